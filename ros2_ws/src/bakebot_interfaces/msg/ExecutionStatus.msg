@@ -1,0 +1,21 @@
+# State of the executive, published on /bakebot/status.
+string IDLE=idle
+string PARSING=parsing
+string PLANNING=planning
+string RUNNING=running
+string WAITING_FOR_HELP=waiting_for_help
+string DONE=done
+string FAILED=failed
+string CANCELED=canceled
+string ERROR=error
+
+std_msgs/Header header
+string recipe_id
+string state
+uint32 step_index
+uint32 step_total
+string sentence
+string primitive
+ActionParameter[] parameters
+string message
+string bag_path

@@ -1,0 +1,24 @@
+<?xml version="1.0"?>
+<?xml-model href="http://download.ros.org/schema/package_format3.xsd" schematypens="http://www.w3.org/2001/XMLSchema"?>
+<package format="3">
+  <name>bakebot_bringup</name>
+  <version>0.1.0</version>
+  <description>Bring-up of the BakeBot-AKG graph: launch files, a launch-less runner, the MCAP recorder and command-line clients.</description>
+  <maintainer email="dev@bakebot-akg.invalid">BakeBot-AKG developers</maintainer>
+  <license>Apache-2.0</license>
+
+  <exec_depend>rclpy</exec_depend>
+  <exec_depend>std_msgs</exec_depend>
+  <exec_depend>sensor_msgs</exec_depend>
+  <exec_depend>bakebot_interfaces</exec_depend>
+  <exec_depend>recipe_parser</exec_depend>
+  <exec_depend>akg_reasoner</exec_depend>
+  <exec_depend>bakebot_executive</exec_depend>
+  <exec_depend>pr2_sim_bridge</exec_depend>
+
+  <test_depend>python3-pytest</test_depend>
+
+  <export>
+    <build_type>ament_python</build_type>
+  </export>
+</package>

@@ -1,0 +1,1 @@
+"""Recipe text to instruction verbs with arguments (spaCy), published as ParsedRecipe."""
