@@ -13,6 +13,8 @@ setup(
         ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
         ('share/' + package_name, ['package.xml']),
         ('share/' + package_name + '/launch', glob('launch/*.launch.py')),
+        ('share/' + package_name + '/config', glob('../../config/*.yaml')),
+        ('share/' + package_name + '/recipes', glob('../../recipes/*.txt')),
     ],
     package_data={package_name: ['data/*', 'data/**/*']},
     include_package_data=True,
@@ -28,6 +30,9 @@ setup(
             'bakebot-send = bakebot_bringup.send:main',
             'bakebot-run = bakebot_bringup.run:main',
             'bakebot-record = bakebot_bringup.recorder:main',
+            'bakebot-demo = bakebot_bringup.demo:main',
+            'bakebot-bag-info = bakebot_bringup.bag_tools:info_main',
+            'bakebot-bag-reindex = bakebot_bringup.bag_tools:reindex_main',
         ],
     },
 )

@@ -1,0 +1,135 @@
+"""Rosbag2 (MCAP storage) writing for the recorder: one bag per recipe execution.
+
+Plain Python over `rosbags`; the node hands it serialized CDR messages as they arrive. Chunks are closed and the
+file flushed at least every `flush_period_s`, so a SIGKILL loses at most that much (the bag is then recovered with
+`bakebot-bag-reindex`).
+"""
+from __future__ import annotations
+
+import re
+import time
+from collections import deque
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from rosbags.rosbag2 import StoragePlugin, Writer
+from rosbags.typesys import Stores, get_typestore, get_types_from_msg
+
+TERMINAL_STATES = frozenset({'done', 'failed', 'canceled', 'error'})
+_SAFE_ID = re.compile(r'[^A-Za-z0-9_.-]+')
+
+
+def build_typestore(interface_dirs: list[Path]):
+    """Jazzy's standard types plus every .msg of bakebot_interfaces found in `interface_dirs`."""
+    store = get_typestore(Stores.ROS2_JAZZY)
+    types: dict = {}
+    seen: set[str] = set()
+    for base in interface_dirs:
+        for msg in sorted(Path(base).glob('msg/*.msg')):
+            if msg.stem in seen:
+                continue
+            seen.add(msg.stem)
+            types.update(get_types_from_msg(msg.read_text(), f'bakebot_interfaces/msg/{msg.stem}'))
+    store.register(types)
+    return store
+
+
+def safe_bag_name(recipe_id: str) -> str:
+    """A directory name derived from a recipe id (no path separators, never empty)."""
+    name = _SAFE_ID.sub('_', recipe_id).strip('._')[:120]
+    return name or 'recipe'
+
+
+@dataclass
+class BufferedMessage:
+    """A serialized message waiting for a bag."""
+
+    topic: str
+    msgtype: str
+    stamp_ns: int
+    data: bytes
+
+
+class McapBag:
+    """One open rosbag2 bag with MCAP storage, with periodic chunk flushing."""
+
+    def __init__(self, path: Path, typestore, flush_period_s: float = 0.5) -> None:
+        self.path = Path(path)
+        self._typestore = typestore
+        self._writer = Writer(self.path, version=9, storage_plugin=StoragePlugin.MCAP)
+        self._writer.open()
+        self._connections: dict[str, object] = {}
+        self._flush_period_s = flush_period_s
+        self._last_flush = time.monotonic()
+        self.counts: dict[str, int] = {}
+
+    def write(self, msg: BufferedMessage) -> None:
+        """Append one serialized message."""
+        conn = self._connections.get(msg.topic)
+        if conn is None:
+            conn = self._writer.add_connection(msg.topic, msg.msgtype, typestore=self._typestore)
+            self._connections[msg.topic] = conn
+        self._writer.write(conn, msg.stamp_ns, msg.data)
+        self.counts[msg.topic] = self.counts.get(msg.topic, 0) + 1
+        self.flush_if_due()
+
+    def flush_if_due(self, force: bool = False) -> None:
+        """Close the pending MCAP chunk and flush the file when the flush period has passed."""
+        now = time.monotonic()
+        if not force and now - self._last_flush < self._flush_period_s:
+            return
+        self._last_flush = now
+        storage = getattr(self._writer, 'storage', None)
+        chunk = getattr(storage, 'chunk', None)
+        if storage is None or chunk is None:
+            return
+        if chunk.bio.tell():
+            storage.close_chunk()
+        bio = getattr(storage, 'bio', None)
+        if bio is not None:
+            bio.flush()
+
+    def close(self) -> None:
+        """Write the MCAP summary and metadata.yaml."""
+        self._writer.close()
+
+
+@dataclass
+class ExecutionSegmenter:
+    """Decides which bag a message goes to: a new bag per recipe execution, keyed by recipe id.
+
+    Messages seen while no execution is active are kept in a pre-roll buffer (`preroll_s`) so the recipe text that
+    started an execution lands in its bag.
+    """
+
+    preroll_s: float = 3.0
+    max_preroll: int = 5000
+    active_id: str | None = None
+    preroll: deque = field(default_factory=deque)
+
+    def on_status(self, recipe_id: str, state: str) -> tuple[str | None, str | None]:
+        """Return (bag to open, bag to close) for a status update."""
+        to_open = to_close = None
+        if recipe_id and recipe_id != self.active_id and state not in TERMINAL_STATES | {'idle'}:
+            to_close = self.active_id
+            to_open = recipe_id
+            self.active_id = recipe_id
+        elif recipe_id and recipe_id != self.active_id and state in TERMINAL_STATES:
+            # e.g. a refused recipe: a bag with just its status and what led to it
+            to_close = self.active_id
+            to_open = recipe_id
+            self.active_id = recipe_id
+        return to_open, to_close
+
+    def buffer(self, msg: BufferedMessage) -> None:
+        """Keep a message for the next bag (bounded by age and count)."""
+        self.preroll.append(msg)
+        horizon = msg.stamp_ns - int(self.preroll_s * 1e9)
+        while self.preroll and (self.preroll[0].stamp_ns < horizon or len(self.preroll) > self.max_preroll):
+            self.preroll.popleft()
+
+    def drain_preroll(self) -> list[BufferedMessage]:
+        """Messages buffered so far, oldest first; the buffer is emptied."""
+        out = list(self.preroll)
+        self.preroll.clear()
+        return out

@@ -1,0 +1,152 @@
+"""`bakebot-up`: start the whole BakeBot-AKG graph, each node its own process.
+
+Reads config/bringup.yaml (the same nodes and params files as launch/bakebot.launch.py), respawns a node that
+dies (back-off as launch's `respawn`), reports when every server answers, and on Ctrl-C/SIGTERM stops all
+children cleanly (SIGINT, then SIGKILL after a timeout). No orphans: children die with the runner.
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import shutil
+import signal
+import sys
+import time
+from pathlib import Path
+
+import yaml
+
+from bakebot_bringup import paths
+from bakebot_bringup.supervisor import BackoffPolicy, ProcessSpec, Supervisor
+
+
+def load_config(config_dir: Path) -> dict:
+    """The `bakebot_up` section of config/bringup.yaml."""
+    with open(config_dir / 'bringup.yaml', encoding='utf-8') as fh:
+        return yaml.safe_load(fh)['bakebot_up']
+
+
+def executable_path(package: str, executable: str) -> list[str]:
+    """argv prefix for a package's executable: install/<pkg>/lib/<pkg>/<exe>, as `ros2 run` finds it."""
+    try:
+        from ament_index_python.packages import get_package_prefix
+        candidate = Path(get_package_prefix(package)) / 'lib' / package / executable
+        if candidate.exists():
+            return [str(candidate)]
+    except Exception:  # noqa: BLE001 - package not in the ament index
+        pass
+    found = shutil.which(executable)
+    if found:
+        return [found]
+    raise FileNotFoundError(f'executable {executable!r} of package {package!r} not found; '
+                            'run `make setup` and `source env.sh`')
+
+
+def build_specs(cfg: dict, config_dir: Path, *, record: bool = True, gui: bool = False,
+                bag_dir: str | None = None, only: list[str] | None = None,
+                respawn: bool | None = None) -> list[ProcessSpec]:
+    """ProcessSpecs for the configured nodes, with command-line overrides applied as ROS parameters."""
+    specs = []
+    for node in cfg['nodes']:
+        name = node['name']
+        if only and name not in only:
+            continue
+        if not record and name == 'bakebot_recorder':
+            continue
+        argv = executable_path(node['package'], node['executable']) + ['--ros-args', '-r', f'__node:={name}']
+        params = config_dir / node['params_file']
+        if params.exists():
+            argv += ['--params-file', str(params)]
+        if name == 'pr2_sim_bridge' and gui:
+            argv += ['-p', 'gui:=true']
+        if bag_dir and name in ('bakebot_recorder', 'bakebot_executive'):
+            argv += ['-p', f'bag_dir:={bag_dir}']
+        specs.append(ProcessSpec(name=name, argv=argv,
+                                 respawn=cfg.get('respawn', True) if respawn is None else respawn))
+    return specs
+
+
+def missing_servers(node, services: list[str], actions: list[str]) -> list[str]:
+    """Names of the configured services/actions that are not yet offered in the graph."""
+    offered = {name for name, _ in node.get_service_names_and_types()}
+    missing = [s for s in services if s not in offered]
+    missing += [a for a in actions if f'{a}/_action/send_goal' not in offered]
+    return missing
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Entry point of `bakebot-up`."""
+    parser = argparse.ArgumentParser(prog='bakebot-up', description=__doc__.splitlines()[0])
+    parser.add_argument('--config-dir', type=Path, default=None, help='directory of the params YAML files')
+    parser.add_argument('--no-record', action='store_true', help='do not start the recorder')
+    parser.add_argument('--gui', action='store_true', help='open the PyBullet GUI')
+    parser.add_argument('--bag-dir', default=None, help='where the recorder writes one bag per execution')
+    parser.add_argument('--log-dir', type=Path, default=None, help='per-node log files (default: log/bakebot-up)')
+    parser.add_argument('--only', nargs='*', default=None, help='start only these nodes')
+    parser.add_argument('--no-respawn', action='store_true', help='do not restart nodes that die')
+    parser.add_argument('--quiet', action='store_true', help='only print errors and the ready line')
+    opts = parser.parse_args(argv)
+
+    config_dir = opts.config_dir or paths.config_dir()
+    cfg = load_config(config_dir)
+    log_dir = opts.log_dir or Path('log') / 'bakebot-up'
+
+    def event(msg: str) -> None:
+        if not opts.quiet or 'died' in msg or 'SIGKILL' in msg:
+            print(f'[bakebot-up] {msg}', flush=True)
+
+    specs = build_specs(cfg, config_dir, record=not opts.no_record, gui=opts.gui, bag_dir=opts.bag_dir,
+                        only=opts.only, respawn=False if opts.no_respawn else None)
+    policy = BackoffPolicy(initial_s=float(cfg.get('respawn_initial_delay_s', 1.0)),
+                           max_s=float(cfg.get('respawn_max_delay_s', 10.0)),
+                           stable_after_s=float(cfg.get('respawn_stable_after_s', 30.0)))
+    sup = Supervisor(specs, policy=policy, log_dir=log_dir, on_event=event)
+
+    stop = {'requested': False}
+
+    def request_stop(signum, _frame) -> None:
+        stop['requested'] = True
+
+    signal.signal(signal.SIGINT, request_stop)
+    signal.signal(signal.SIGTERM, request_stop)
+
+    import rclpy
+    rclpy.init(args=None, signal_handler_options=rclpy.signals.SignalHandlerOptions.NO)
+    probe = rclpy.create_node('bakebot_up_probe')
+    sup.start()
+    started = time.monotonic()
+    ready = False
+    started_nodes = {s.name for s in specs}
+    wanted = [r for r in cfg.get('ready', []) if r['node'] in started_nodes]
+    services = [r['name'] for r in wanted if r['kind'] == 'service']
+    actions = [r['name'] for r in wanted if r['kind'] == 'action']
+    ready_timeout = float(cfg.get('ready_timeout_s', 120.0))
+    warned = False
+    try:
+        while not stop['requested']:
+            sup.poll()
+            if not ready:
+                missing = missing_servers(probe, services, actions)
+                if not missing:
+                    ready = True
+                    print(f'[bakebot-up] graph ready in {time.monotonic() - started:.1f} s '
+                          f'({", ".join(sup.names)}); logs in {log_dir}; Ctrl-C to stop', flush=True)
+                elif not warned and time.monotonic() - started > ready_timeout:
+                    warned = True
+                    print(f'[bakebot-up] still waiting after {ready_timeout:.0f} s for: {", ".join(missing)} '
+                          f'(see {log_dir}/*.log)', file=sys.stderr, flush=True)
+            time.sleep(0.2)
+    finally:
+        print('[bakebot-up] stopping', flush=True)
+        codes = sup.stop(timeout_s=float(cfg.get('shutdown_timeout_s', 10.0)), order=cfg.get('stop_order'))
+        probe.destroy_node()
+        rclpy.try_shutdown()
+        bad = {n: c for n, c in codes.items() if c not in (0, None, -2, 130)}
+        if bad:
+            print(f'[bakebot-up] exit codes: {bad}', file=sys.stderr, flush=True)
+    return 0
+
+
+if __name__ == '__main__':
+    os.environ.setdefault('PYTHONUNBUFFERED', '1')
+    sys.exit(main())

@@ -1,0 +1,47 @@
+"""Launch the whole BakeBot-AKG graph on a full ROS 2 Jazzy install: `ros2 launch bakebot_bringup bakebot.launch.py`.
+
+The same nodes, names and params files as `bakebot-up` (config/bringup.yaml), with respawn like it.
+"""
+import os
+
+from ament_index_python.packages import get_package_share_directory
+from launch import LaunchDescription
+from launch.actions import DeclareLaunchArgument
+from launch.conditions import IfCondition
+from launch.substitutions import LaunchConfiguration, PathJoinSubstitution
+from launch_ros.actions import Node
+
+
+def generate_launch_description():
+    """Parser, reasoner, bridge, executive and recorder, each with its params file."""
+    default_config = os.environ.get(
+        'BAKEBOT_CONFIG_DIR', os.path.join(get_package_share_directory('bakebot_bringup'), 'config'))
+    config_dir = LaunchConfiguration('config_dir')
+    gui = LaunchConfiguration('gui')
+    bag_dir = LaunchConfiguration('bag_dir')
+    record = LaunchConfiguration('record')
+
+    def params(name):
+        return PathJoinSubstitution([config_dir, f'{name}.yaml'])
+
+    return LaunchDescription([
+        DeclareLaunchArgument('config_dir', default_value=default_config,
+                              description='directory of the ROS 2 params files'),
+        DeclareLaunchArgument('gui', default_value='false', description='open the PyBullet GUI'),
+        DeclareLaunchArgument('bag_dir', default_value='bags',
+                              description='one rosbag2 (MCAP) per execution goes here'),
+        DeclareLaunchArgument('record', default_value='true', description='start the recorder'),
+        Node(package='recipe_parser', executable='recipe_parser', name='recipe_parser',
+             parameters=[params('recipe_parser')], respawn=True, respawn_delay=1.0, output='screen'),
+        Node(package='akg_reasoner', executable='akg_reasoner', name='akg_reasoner',
+             parameters=[params('akg_reasoner')], respawn=True, respawn_delay=1.0, output='screen'),
+        Node(package='pr2_sim_bridge', executable='pr2_sim_bridge', name='pr2_sim_bridge',
+             parameters=[params('pr2_sim_bridge'), {'gui': gui}], respawn=True, respawn_delay=1.0,
+             output='screen'),
+        Node(package='bakebot_executive', executable='bakebot_executive', name='bakebot_executive',
+             parameters=[params('bakebot_executive'), {'bag_dir': bag_dir}], respawn=True, respawn_delay=1.0,
+             output='screen'),
+        Node(package='bakebot_bringup', executable='bakebot-record', name='bakebot_recorder',
+             parameters=[params('bakebot_recorder'), {'bag_dir': bag_dir}], respawn=True, respawn_delay=1.0,
+             condition=IfCondition(record), output='screen'),
+    ])
