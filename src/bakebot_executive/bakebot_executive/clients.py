@@ -1,0 +1,486 @@
+"""Facades over the executive's ROS clients (nav2-commander style), their result types and fakes.
+
+The executor only sees plain calls that return values and never hang:
+
+- ``ParserClient.parse(text, recipe_id) -> ParseOutcome``
+- ``ReasonerClient.resolve(verb, obj, context) -> Resolution``
+- ``BridgeClient.world_state() -> WorldView`` and ``BridgeClient.run_primitive(goal, cancel, on_feedback)
+  -> PrimitiveResult``
+
+The dataclasses, enums and fakes import no rclpy; the ``Ros*`` classes import it lazily, take an
+existing node (spun by a MultiThreadedExecutor elsewhere) and wait on futures with deadlines.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+import enum
+import threading
+import time
+from typing import Any, Callable, Mapping, Sequence
+
+from .primitives import MotionPrimitive, ObjectView, Param, WorldView
+
+
+class CallStatus(enum.Enum):
+    """How a call to another node ended."""
+
+    OK = 'ok'
+    ERROR = 'error'              # the other node answered with an error
+    UNAVAILABLE = 'unavailable'  # no server, or no answer within the deadline
+
+
+@dataclass(frozen=True)
+class Resolution:
+    """What /akg/resolve_action said about one verb."""
+
+    status: CallStatus
+    verb: str = ''
+    action_core: str = ''
+    action_group: str = ''
+    match_kind: str = 'none'
+    score: float = 0.0
+    parameters: tuple[Param, ...] = ()
+    prior_tasks: tuple[str, ...] = ()
+    explanation: str = ''
+    error: str = ''
+
+    @property
+    def matched(self) -> bool:
+        """True when the AKG knows an action core for the verb."""
+        return self.status is CallStatus.OK and self.match_kind != 'none' and bool(self.action_core)
+
+
+@dataclass(frozen=True)
+class ParseOutcome:
+    """The parser's answer: a ParsedRecipe as a dict (same field names as the message)."""
+
+    status: CallStatus
+    recipe: Mapping[str, Any] = field(default_factory=dict)
+    error: str = ''
+
+
+class PrimitiveStatus(enum.Enum):
+    """How one /pr2/run_primitive goal ended."""
+
+    SUCCEEDED = 'succeeded'
+    FAILED = 'failed'            # the bridge tried and failed (replan)
+    UNSUPPORTED = 'unsupported'  # the bridge has no such primitive (ask a human)
+    REJECTED = 'rejected'        # the bridge refused the goal
+    UNAVAILABLE = 'unavailable'  # no bridge, or it vanished mid-primitive (pause, resume when back)
+    TIMEOUT = 'timeout'          # no result within primitive_timeout_s
+    CANCELED = 'canceled'
+
+
+@dataclass(frozen=True)
+class PrimitiveResult:
+    """Result of one bridge goal."""
+
+    status: PrimitiveStatus
+    reason: str = ''
+    detail: str = ''
+    sim_duration_s: float = 0.0
+    motion_steps_done: int = 0
+    elapsed_s: float = 0.0
+
+    @property
+    def ok(self) -> bool:
+        """True on success."""
+        return self.status is PrimitiveStatus.SUCCEEDED
+
+
+@dataclass(frozen=True)
+class ClientTimeouts:
+    """Deadlines of the facades (s)."""
+
+    server_wait_s: float = 2.0
+    service_call_s: float = 5.0
+    parse_call_s: float = 30.0
+    primitive_timeout_s: float = 600.0
+    liveness_timeout_s: float = 3.0
+    cancel_wait_s: float = 5.0
+    poll_period_s: float = 0.1
+
+
+# ------------------------------------------------------------------------------------------
+# Message conversions (lazy: the message modules are only touched when called)
+# ------------------------------------------------------------------------------------------
+
+def param_from_msg(msg: Any) -> Param:
+    """ActionParameter -> Param."""
+    return Param(msg.name, msg.value, float(msg.numeric_value) if msg.has_numeric else None, msg.unit, msg.source)
+
+
+def param_to_msg(p: Param) -> Any:
+    """Param -> ActionParameter."""
+    from bakebot_interfaces.msg import ActionParameter
+    m = ActionParameter()
+    m.name, m.value, m.unit, m.source = p.name, str(p.value), p.unit, p.source
+    m.has_numeric = p.numeric is not None
+    m.numeric_value = float(p.numeric) if p.numeric is not None else 0.0
+    return m
+
+
+def world_from_msg(resp: Any) -> WorldView:
+    """WorldState.Response -> WorldView."""
+    objects = {o.name: ObjectView(o.name, o.kind, tuple(o.contents), int(o.particle_count), o.holder)
+               for o in resp.objects}
+    return WorldView(ok=bool(resp.ok), error=resp.error, sim_time_s=float(resp.sim_time_s),
+                     base_location=resp.base_location, objects=objects,
+                     oven_temperature_c=float(resp.oven_temperature_c), oven_setpoint_c=float(resp.oven_setpoint_c),
+                     oven_door_angle_rad=float(resp.oven_door_angle_rad), oven_contents=tuple(resp.oven_contents))
+
+
+def parsed_to_dict(msg: Any) -> dict:
+    """ParsedRecipe -> dict with the message's field names (nested lists of dicts)."""
+    try:  # the parser's own helper, when it exists
+        from recipe_parser.convert import parsed_from_msg  # type: ignore
+        return dict(parsed_from_msg(msg))
+    except Exception:  # noqa: BLE001 - fall back to our conversion
+        pass
+
+    def arg(a: Any) -> dict:
+        return {'role': a.role, 'text': a.text, 'start': a.start, 'end': a.end, 'has_value': a.has_value,
+                'value': a.value, 'unit': a.unit, 'resolved': list(a.resolved)}
+
+    return {
+        'recipe_id': msg.recipe_id, 'text': msg.text, 'ok': bool(msg.ok), 'error': msg.error,
+        'ingredients': list(msg.ingredients), 'parse_time_s': float(msg.parse_time_s),
+        'sentences': [{'index': s.index, 'step_index': s.step_index, 'text': s.text, 'start': s.start,
+                       'end': s.end} for s in msg.sentences],
+        'verbs': [{'recipe_id': v.recipe_id, 'index': v.index, 'sentence_index': v.sentence_index,
+                   'step_index': v.step_index, 'surface': v.surface, 'lemma': v.lemma,
+                   'lemma_untrimmed': v.lemma_untrimmed, 'particle': v.particle, 'start': v.start,
+                   'end': v.end, 'arguments': [arg(a) for a in v.arguments]} for v in msg.verbs],
+    }
+
+
+# ------------------------------------------------------------------------------------------
+# Waiting on rclpy futures from a worker thread (the node is spun elsewhere)
+# ------------------------------------------------------------------------------------------
+
+def _wait_future(future: Any, timeout_s: float, cancel: threading.Event | None = None,
+                 poll_s: float = 0.1, alive: Callable[[], str] | None = None) -> str:
+    """Wait for future: '' when done, else 'timeout', 'canceled' or the reason alive() returned."""
+    done = threading.Event()
+    future.add_done_callback(lambda _f: done.set())
+    deadline = time.monotonic() + timeout_s
+    while not done.is_set():
+        remaining = deadline - time.monotonic()
+        if remaining <= 0:
+            return 'timeout'
+        if done.wait(min(poll_s, remaining)):
+            break
+        if cancel is not None and cancel.is_set():
+            return 'canceled'
+        if alive is not None:
+            why = alive()
+            if why:
+                return why
+    return ''
+
+
+def _wait_server(is_ready: Callable[[], bool], timeout_s: float, poll_s: float = 0.05) -> bool:
+    deadline = time.monotonic() + timeout_s
+    while True:
+        if is_ready():
+            return True
+        if time.monotonic() >= deadline:
+            return False
+        time.sleep(poll_s)
+
+
+class RosParserClient:
+    """Facade over the /recipe/parse service."""
+
+    def __init__(self, node: Any, timeouts: ClientTimeouts, callback_group: Any = None,
+                 service: str = '/recipe/parse') -> None:
+        """Create the client (no waiting)."""
+        from bakebot_interfaces.srv import ParseRecipe
+        self._srv_type = ParseRecipe
+        self._t = timeouts
+        self.name = service
+        self._client = node.create_client(ParseRecipe, service, callback_group=callback_group)
+
+    def available(self) -> bool:
+        """True when the service is up."""
+        return self._client.service_is_ready()
+
+    def parse(self, text: str, recipe_id: str = '', ingredients: Sequence[str] = ()) -> ParseOutcome:
+        """Parse text; UNAVAILABLE when the parser is missing or slow."""
+        if not _wait_server(self._client.service_is_ready, self._t.server_wait_s):
+            return ParseOutcome(CallStatus.UNAVAILABLE, error=f'service {self.name} not available')
+        req = self._srv_type.Request(text=text, recipe_id=recipe_id, ingredients=list(ingredients))
+        future = self._client.call_async(req)
+        why = _wait_future(future, self._t.parse_call_s, poll_s=self._t.poll_period_s)
+        if why:
+            return ParseOutcome(CallStatus.UNAVAILABLE, error=f'{self.name}: no answer ({why})')
+        recipe = parsed_to_dict(future.result().recipe)
+        if not recipe.get('ok', False):
+            return ParseOutcome(CallStatus.ERROR, recipe, recipe.get('error') or 'parser refused the text')
+        return ParseOutcome(CallStatus.OK, recipe)
+
+
+class RosReasonerClient:
+    """Facade over /akg/resolve_action."""
+
+    def __init__(self, node: Any, timeouts: ClientTimeouts, callback_group: Any = None,
+                 service: str = '/akg/resolve_action') -> None:
+        """Create the client (no waiting)."""
+        from bakebot_interfaces.srv import ResolveAction
+        self._srv_type = ResolveAction
+        self._t = timeouts
+        self.name = service
+        self._client = node.create_client(ResolveAction, service, callback_group=callback_group)
+
+    def available(self) -> bool:
+        """True when the service is up."""
+        return self._client.service_is_ready()
+
+    def resolve(self, verb: str, obj: str = '', context: str = '') -> Resolution:
+        """Resolve a verb; UNAVAILABLE instead of hanging."""
+        if not _wait_server(self._client.service_is_ready, self._t.server_wait_s):
+            return Resolution(CallStatus.UNAVAILABLE, verb=verb, error=f'service {self.name} not available')
+        future = self._client.call_async(self._srv_type.Request(verb=verb, object=obj, context=context))
+        why = _wait_future(future, self._t.service_call_s, poll_s=self._t.poll_period_s)
+        if why:
+            return Resolution(CallStatus.UNAVAILABLE, verb=verb, error=f'{self.name}: no answer ({why})')
+        r = future.result()
+        if not r.ok:
+            return Resolution(CallStatus.ERROR, verb=r.verb or verb, match_kind='none', error=r.error)
+        return Resolution(CallStatus.OK, r.verb or verb, r.action_core, r.action_group, r.match_kind or 'none',
+                          float(r.score), tuple(param_from_msg(p) for p in r.parameters),
+                          tuple(r.prior_tasks), r.explanation)
+
+
+class RosBridgeClient:
+    """Facade over /pr2/run_primitive and /pr2/world_state, watching the bridge's liveness.
+
+    Liveness: the action server must stay discovered, and, once the bridge has been seen
+    publishing its heartbeat topic (/joint_states, >= 50 Hz), the heartbeat must not pause for
+    more than liveness_timeout_s. A SIGKILLed bridge is thus noticed in about liveness_timeout_s
+    (DDS discovery alone can take the 20 s lease duration).
+    """
+
+    def __init__(self, node: Any, timeouts: ClientTimeouts, callback_group: Any = None,
+                 action: str = '/pr2/run_primitive', world_service: str = '/pr2/world_state',
+                 heartbeat_topic: str = '/joint_states') -> None:
+        """Create clients and the heartbeat subscription (no waiting)."""
+        from rclpy.action import ActionClient
+        from rclpy.qos import qos_profile_sensor_data
+        from bakebot_interfaces.action import RunPrimitive
+        from bakebot_interfaces.srv import WorldState
+        self._t = timeouts
+        self._action_type = RunPrimitive
+        self._srv_type = WorldState
+        self.action_name = action
+        self.world_name = world_service
+        self._action = ActionClient(node, RunPrimitive, action, callback_group=callback_group)
+        self._world = node.create_client(WorldState, world_service, callback_group=callback_group)
+        self._last_beat: float | None = None
+        self.heartbeat_topic = heartbeat_topic
+        if heartbeat_topic:
+            from sensor_msgs.msg import JointState
+            node.create_subscription(JointState, heartbeat_topic, self._beat, qos_profile_sensor_data,
+                                     callback_group=callback_group)
+
+    def _beat(self, _msg: Any) -> None:
+        self._last_beat = time.monotonic()
+
+    def heartbeat_age(self) -> float | None:
+        """Seconds since the last heartbeat, None when never seen."""
+        return None if self._last_beat is None else time.monotonic() - self._last_beat
+
+    def why_unavailable(self) -> str:
+        """'' when the bridge looks alive, else the reason."""
+        if not self._action.server_is_ready():
+            return f'action server {self.action_name} not available'
+        age = self.heartbeat_age()
+        if age is not None and age > self._t.liveness_timeout_s:
+            return f'bridge heartbeat {self.heartbeat_topic} silent for {age:.1f} s'
+        return ''
+
+    def available(self) -> bool:
+        """True when the action server and the world-state service are up and the heartbeat is fresh."""
+        return not self.why_unavailable() and self._world.service_is_ready()
+
+    def world_state(self) -> WorldView:
+        """Read /pr2/world_state; ok=False with the reason instead of hanging."""
+        if not _wait_server(self._world.service_is_ready, self._t.server_wait_s):
+            return WorldView(ok=False, error=f'unavailable: service {self.world_name} not available')
+        future = self._world.call_async(self._srv_type.Request())
+        why = _wait_future(future, self._t.service_call_s, poll_s=self._t.poll_period_s)
+        if why:
+            return WorldView(ok=False, error=f'unavailable: {self.world_name}: no answer ({why})')
+        resp = future.result()
+        view = world_from_msg(resp)
+        return view
+
+    def run_primitive(self, goal: MotionPrimitive, cancel: threading.Event | None = None,
+                      on_feedback: Callable[[int, int, str, str], None] | None = None) -> PrimitiveResult:
+        """Send one goal and wait for its result, the bridge's death, a timeout or a cancel."""
+        t0 = time.monotonic()
+        if not _wait_server(self._action.server_is_ready, self._t.server_wait_s):
+            return PrimitiveResult(PrimitiveStatus.UNAVAILABLE, f'action server {self.action_name} not available',
+                                   elapsed_s=time.monotonic() - t0)
+        msg = self._action_type.Goal(primitive=goal.primitive, target=goal.target, destination=goal.destination,
+                                     parameters=[param_to_msg(p) for p in goal.parameters])
+
+        def fb(fmsg: Any) -> None:
+            if on_feedback is not None:
+                f = fmsg.feedback
+                on_feedback(int(f.motion_index), int(f.motion_total), f.motion, f.detail)
+
+        send = self._action.send_goal_async(msg, feedback_callback=fb)
+        why = _wait_future(send, self._t.service_call_s, cancel, self._t.poll_period_s, self.why_unavailable)
+        if why == 'canceled':
+            send.add_done_callback(lambda f: f.result() and f.result().cancel_goal_async())
+            return PrimitiveResult(PrimitiveStatus.CANCELED, 'canceled before the bridge accepted',
+                                   elapsed_s=time.monotonic() - t0)
+        if why:
+            return PrimitiveResult(PrimitiveStatus.UNAVAILABLE, f'bridge did not accept the goal: {why}',
+                                   elapsed_s=time.monotonic() - t0)
+        handle = send.result()
+        if handle is None or not handle.accepted:
+            return PrimitiveResult(PrimitiveStatus.REJECTED, 'bridge rejected the goal',
+                                   elapsed_s=time.monotonic() - t0)
+        res_future = handle.get_result_async()
+        why = _wait_future(res_future, self._t.primitive_timeout_s, cancel, self._t.poll_period_s,
+                           self.why_unavailable)
+        if why == 'canceled':
+            cf = handle.cancel_goal_async()
+            _wait_future(cf, self._t.cancel_wait_s, poll_s=self._t.poll_period_s)
+            _wait_future(res_future, self._t.cancel_wait_s, poll_s=self._t.poll_period_s,
+                         alive=self.why_unavailable)
+            return PrimitiveResult(PrimitiveStatus.CANCELED, 'canceled: bridge goal canceled',
+                                   elapsed_s=time.monotonic() - t0)
+        if why == 'timeout':
+            handle.cancel_goal_async()
+            return PrimitiveResult(PrimitiveStatus.TIMEOUT,
+                                   f'no result within {self._t.primitive_timeout_s:.0f} s',
+                                   elapsed_s=time.monotonic() - t0)
+        if why:
+            handle.cancel_goal_async()
+            return PrimitiveResult(PrimitiveStatus.UNAVAILABLE, f'bridge lost mid-primitive: {why}',
+                                   elapsed_s=time.monotonic() - t0)
+        wrapped = res_future.result()
+        r = wrapped.result
+        from action_msgs.msg import GoalStatus
+        elapsed = time.monotonic() - t0
+        if wrapped.status == GoalStatus.STATUS_CANCELED:
+            return PrimitiveResult(PrimitiveStatus.CANCELED, r.failure_reason or 'canceled', r.detail,
+                                   float(r.sim_duration_s), int(r.motion_steps_done), elapsed)
+        if r.success:
+            return PrimitiveResult(PrimitiveStatus.SUCCEEDED, '', r.detail, float(r.sim_duration_s),
+                                   int(r.motion_steps_done), elapsed)
+        status = PrimitiveStatus.UNSUPPORTED if 'unsupported' in r.failure_reason.lower() \
+            else PrimitiveStatus.FAILED
+        return PrimitiveResult(status, r.failure_reason or 'bridge reported failure', r.detail,
+                               float(r.sim_duration_s), int(r.motion_steps_done), elapsed)
+
+
+# ------------------------------------------------------------------------------------------
+# Fakes for tests (deterministic, no ROS)
+# ------------------------------------------------------------------------------------------
+
+class FakeReasoner:
+    """Resolves verbs from a table {lemma: Resolution}; unknown verbs match 'none'."""
+
+    def __init__(self, table: Mapping[str, Resolution] | None = None, available: bool = True) -> None:
+        """Create with a table."""
+        self.table = dict(table or {})
+        self.up = available
+        self.calls: list[tuple[str, str]] = []
+
+    def available(self) -> bool:
+        """Whether the fake is up."""
+        return self.up
+
+    def resolve(self, verb: str, obj: str = '', context: str = '') -> Resolution:
+        """Look the verb up."""
+        self.calls.append((verb, obj))
+        if not self.up:
+            return Resolution(CallStatus.UNAVAILABLE, verb=verb, error='service /akg/resolve_action not available')
+        return self.table.get(verb, Resolution(CallStatus.OK, verb=verb, match_kind='none'))
+
+
+class FakeBridge:
+    """A scripted bridge: keeps a tiny world, fails primitives as scripted.
+
+    script: {primitive name: [PrimitiveResult or PrimitiveStatus, ...]} consumed in order; when
+    exhausted the primitive succeeds. unsupported: names answered 'unsupported primitive'.
+    """
+
+    def __init__(self, script: Mapping[str, Sequence[Any]] | None = None,
+                 unsupported: Sequence[str] = (), available: bool = True) -> None:
+        """Create the fake."""
+        self.script = {k: list(v) for k, v in (script or {}).items()}
+        self.unsupported = set(unsupported)
+        self.up = available
+        self.goals: list[MotionPrimitive] = []
+        self.objects: dict[str, ObjectView] = {}
+        self.oven_setpoint_c = 0.0
+        self.world_reads = 0
+        self.on_run: Callable[[MotionPrimitive], None] | None = None
+
+    def available(self) -> bool:
+        """Whether the fake is up."""
+        return self.up
+
+    def why_unavailable(self) -> str:
+        """Reason the fake is down."""
+        return '' if self.up else 'fake bridge down'
+
+    def world_state(self) -> WorldView:
+        """The fake world."""
+        self.world_reads += 1
+        if not self.up:
+            return WorldView(ok=False, error='unavailable: fake bridge down')
+        return WorldView(objects=dict(self.objects), oven_setpoint_c=self.oven_setpoint_c,
+                         oven_temperature_c=self.oven_setpoint_c)
+
+    def run_primitive(self, goal: MotionPrimitive, cancel: threading.Event | None = None,
+                      on_feedback: Callable[[int, int, str, str], None] | None = None) -> PrimitiveResult:
+        """Apply the goal to the fake world, or fail as scripted."""
+        self.goals.append(goal)
+        if self.on_run is not None:
+            self.on_run(goal)
+        if cancel is not None and cancel.is_set():
+            return PrimitiveResult(PrimitiveStatus.CANCELED, 'canceled')
+        if not self.up:
+            return PrimitiveResult(PrimitiveStatus.UNAVAILABLE, 'fake bridge down')
+        if goal.primitive in self.unsupported:
+            return PrimitiveResult(PrimitiveStatus.UNSUPPORTED, f"unsupported primitive '{goal.primitive}'")
+        queue = self.script.get(goal.primitive)
+        if queue:
+            item = queue.pop(0)
+            res = item if isinstance(item, PrimitiveResult) else PrimitiveResult(item, f'scripted {item.value}')
+            if not res.ok:
+                return res
+        if on_feedback is not None:
+            on_feedback(0, 1, goal.primitive, '')
+        self._apply(goal)
+        return PrimitiveResult(PrimitiveStatus.SUCCEEDED, motion_steps_done=1)
+
+    def _apply(self, g: MotionPrimitive) -> None:
+        objs = self.objects
+        if g.primitive == 'mise_en_place':
+            objs.clear()
+            for p in g.parameters:
+                if p.name == 'ingredient':
+                    objs[p.value] = ObjectView(p.value, 'ingredient_bowl', (p.value,), 10, 'table')
+            objs['mixing_bowl'] = ObjectView('mixing_bowl', 'mixing_bowl', (), 0, 'table')
+            objs['cookie_sheet'] = ObjectView('cookie_sheet', 'cookie_sheet', (), 0, 'table')
+        elif g.primitive in ('pour', 'sprinkle') and g.target in objs:
+            dst = objs.get(g.destination, ObjectView(g.destination))
+            objs[g.destination] = ObjectView(dst.name, dst.kind, dst.contents + (g.target,),
+                                             dst.particle_count + 10, dst.holder)
+            objs[g.target] = ObjectView(g.target, 'ingredient_bowl', (), 0, 'table')
+        elif g.primitive == 'scrape' and g.target in objs:
+            src = objs[g.target]
+            dst = objs.get(g.destination, ObjectView(g.destination))
+            objs[g.destination] = ObjectView(dst.name, dst.kind, dst.contents + src.contents,
+                                             dst.particle_count + src.particle_count, dst.holder)
+            objs[g.target] = ObjectView(src.name, src.kind, (), 0, src.holder)
+        elif g.primitive == 'preheat':
+            p = g.param('temperature_c')
+            self.oven_setpoint_c = p.numeric if p is not None and p.numeric is not None else 0.0

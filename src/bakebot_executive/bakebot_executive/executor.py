@@ -1,0 +1,309 @@
+"""Execution (BakeBot 4.4): run an assembled plan through its state machine against the bridge.
+
+For each robot step: read /pr2/world_state, plan the motion primitives from it, send them to
+/pr2/run_primitive; on failure read the state again and replan (next grasp orientation, a tighter
+mixing circle, a restock after a simulator restart) up to ``max_attempts``, then ask a person.
+A missing bridge pauses the recipe (status ``paused`` with the reason) for up to
+``unavailable_wait_s`` and resumes when the bridge is back. No rclpy here: the bridge and the help
+desk are injected facades, ``report`` receives every state change.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+import threading
+import time
+from typing import Any, Callable
+
+from .clients import PrimitiveStatus
+from .help import HelpDesk
+from .machine import ROBOT, AssembledPlan, Step, apply_effects, build_machine, symbolic_check
+from .primitives import Defaults, MotionPrimitive, Param, PlanContext, describe_facts, plan_motions, \
+    retry_context
+
+# ExecutionStatus.state values (msg constants), plus 'paused' (appended to ExecutionStatus.msg).
+IDLE, PARSING, PLANNING, RUNNING = 'idle', 'parsing', 'planning', 'running'
+WAITING_FOR_HELP, DONE, FAILED, CANCELED, ERROR, PAUSED = \
+    'waiting_for_help', 'done', 'failed', 'canceled', 'error', 'paused'
+# StepOutcome.outcome values.
+SUCCEEDED, HUMAN_DONE, SKIPPED, STEP_FAILED, ABORTED, STEP_CANCELED = \
+    'succeeded', 'human_done', 'skipped', 'failed', 'aborted', 'canceled'
+
+
+@dataclass(frozen=True)
+class ExecConfig:
+    """Execution policy (all from the node's parameters)."""
+
+    max_attempts: int = 3                 # bridge tries per baking primitive before asking a person
+    precondition_policy: str = 'help'     # unmet STRIPS precondition: help | run | fail
+    unavailable_wait_s: float = 60.0      # pause this long for a missing bridge, then fail the recipe
+    availability_poll_s: float = 0.5
+    defaults: Defaults = field(default_factory=Defaults)
+
+    def __post_init__(self) -> None:
+        """Validate."""
+        if self.max_attempts < 1:
+            raise ValueError('max_attempts must be >= 1')
+        if self.precondition_policy not in ('help', 'run', 'fail'):
+            raise ValueError("precondition_policy must be help, run or fail")
+
+
+@dataclass(frozen=True)
+class StatusEvent:
+    """One state change, for /bakebot/status and the action feedback."""
+
+    state: str
+    step_index: int = 0
+    step_total: int = 0
+    sentence: str = ''
+    primitive: str = ''
+    parameters: tuple[Param, ...] = ()
+    message: str = ''
+    level: str = 'step'        # step (feedback-worthy) | motion (status only)
+
+
+@dataclass(frozen=True)
+class StepResult:
+    """How one step ended (mirrors StepOutcome)."""
+
+    step_index: int
+    sentence_index: int
+    sentence: str
+    primitive: str
+    parameters: tuple[Param, ...]
+    outcome: str
+    detail: str = ''
+    attempts: int = 0
+    by_robot: bool = False
+
+
+@dataclass
+class RunReport:
+    """How a recipe run ended."""
+
+    outcome: str                   # done | failed | aborted | canceled
+    message: str
+    steps: list[StepResult]
+    machine_state: str = ''
+    elapsed_s: float = 0.0
+
+    @property
+    def success(self) -> bool:
+        """True when the recipe ran to the end."""
+        return self.outcome == 'done'
+
+    def sentences_without_human(self) -> tuple[int, int]:
+        """(sentences whose every step the robot did, sentences with steps)."""
+        by_sentence: dict[int, bool] = {}
+        for s in self.steps:
+            if s.sentence_index < 0:
+                continue
+            ok = s.by_robot and s.outcome == SUCCEEDED
+            by_sentence[s.sentence_index] = by_sentence.get(s.sentence_index, True) and ok
+        return sum(by_sentence.values()), len(by_sentence)
+
+
+class _Listener:
+    """Forwards machine transitions to the report callback (debug trail)."""
+
+    def __init__(self) -> None:
+        self.trail: list[str] = []
+
+    def on_enter_state(self, state: Any, event: Any) -> None:
+        self.trail.append(f'{event}->{state.id}')
+
+
+class PlanExecutor:
+    """Runs AssembledPlans one at a time."""
+
+    def __init__(self, bridge: Any, help_desk: HelpDesk, config: ExecConfig | None = None,
+                 report: Callable[[StatusEvent], None] | None = None,
+                 log: Callable[[str, str], None] | None = None) -> None:
+        """bridge: BridgeClient-like facade; report: status sink; log(level, text)."""
+        self.bridge = bridge
+        self.help = help_desk
+        self.cfg = config or ExecConfig()
+        self._report = report or (lambda _e: None)
+        self._log = log or (lambda _lvl, _msg: None)
+        self.unsupported: set[str] = set()
+        self.last_trail: list[str] = []
+
+    # -- plumbing -------------------------------------------------------------------------
+    def _emit(self, plan: AssembledPlan, step: Step | None, state: str, message: str = '',
+              primitive: str | None = None, parameters: tuple[Param, ...] | None = None,
+              level: str = 'step') -> None:
+        ev = StatusEvent(state, step.index if step else 0, len(plan.steps), step.sentence if step else '',
+                         primitive if primitive is not None else (step.primitive if step else ''),
+                         parameters if parameters is not None else (step.parameters if step else ()),
+                         message, level)
+        try:
+            self._report(ev)
+        except Exception as exc:  # noqa: BLE001 - a status problem must not stop the robot
+            self._log('warn', f'status not published: {exc}')
+
+    # -- public ---------------------------------------------------------------------------
+    def run(self, plan: AssembledPlan, cancel: threading.Event | None = None) -> RunReport:
+        """Execute plan step by step; returns the per-step outcomes."""
+        cancel = cancel or threading.Event()
+        t0 = time.monotonic()
+        listener = _Listener()
+        machine = build_machine(plan, [listener])
+        facts = plan.initial_facts
+        results: list[StepResult] = []
+        outcome, message = 'done', f'{len(plan.steps)} steps done'
+        machine.send('start')
+        for step in plan.steps:
+            if cancel.is_set():
+                outcome, message = 'canceled', f'canceled before step {step.index}'
+                break
+            res = self._run_step(plan, step, machine, facts, cancel)
+            results.append(res)
+            if res.outcome in (SUCCEEDED, HUMAN_DONE):
+                facts = apply_effects(step, facts)
+            if res.outcome == STEP_CANCELED:
+                outcome, message = 'canceled', f'canceled during step {step.index}: {res.detail}'
+                break
+            if res.outcome == ABORTED:
+                outcome, message = 'aborted', f'aborted at step {step.index}: {res.detail}'
+                break
+            if res.outcome == STEP_FAILED:
+                outcome, message = 'failed', f'step {step.index} ({step.baking.describe()}) failed: {res.detail}'
+                break
+            machine.send('advance')
+        final_event = {'done': None, 'canceled': 'cancel', 'aborted': 'abort', 'failed': 'fail'}[outcome]
+        if final_event is not None:
+            machine.send(final_event)
+        done_ix = {r.step_index for r in results}
+        left = STEP_CANCELED if outcome == 'canceled' else ABORTED
+        for step in plan.steps:
+            if step.index not in done_ix:
+                results.append(StepResult(step.index, step.sentence_index, step.sentence, step.primitive,
+                                          step.parameters, left, 'not started', 0, False))
+        if outcome == 'done':
+            skipped = sum(r.outcome == SKIPPED for r in results)
+            human = sum(r.outcome == HUMAN_DONE for r in results)
+            message = f'{len(results)} steps: {len(results) - skipped - human} by the robot, ' \
+                      f'{human} by a person, {skipped} skipped'
+        self.last_trail = listener.trail
+        final_state = {'done': DONE, 'canceled': CANCELED, 'aborted': FAILED, 'failed': FAILED}[outcome]
+        self._emit(plan, None, final_state, message, primitive='', parameters=())
+        return RunReport(outcome, message, results, str(machine.current_state_value), time.monotonic() - t0)
+
+    # -- one step -------------------------------------------------------------------------
+    def _run_step(self, plan: AssembledPlan, step: Step, machine: Any, facts: frozenset,
+                  cancel: threading.Event) -> StepResult:
+        if step.kind != ROBOT:
+            return self._ask(plan, step, step.reason, cancel, attempts=0)
+        missing = symbolic_check(step, facts)
+        if missing:
+            why = f'precondition not met: {describe_facts(missing)}'
+            self._log('warn', f'step {step.index} {step.baking.describe()}: {why}')
+            if self.cfg.precondition_policy == 'fail':
+                return self._result(step, STEP_FAILED, why, 0, False)
+            if self.cfg.precondition_policy == 'help':
+                machine.send('ask_human')
+                return self._ask(plan, step, why, cancel, attempts=0)
+        if step.primitive in self.unsupported:
+            machine.send('ask_human')
+            return self._ask(plan, step, f"the bridge does not support '{step.primitive}'", cancel, 0)
+        self._emit(plan, step, RUNNING, f'{step.baking.describe()}')
+        outcome, detail, attempts = self._robot(plan, step, facts, cancel)
+        if outcome in (SUCCEEDED, STEP_CANCELED, STEP_FAILED):
+            return self._result(step, outcome, detail, attempts, outcome == SUCCEEDED)
+        machine.send('ask_human')  # outcome == 'human': tries exhausted or unsupported
+        return self._ask(plan, step, detail, cancel, attempts)
+
+    def _robot(self, plan: AssembledPlan, step: Step, facts: frozenset,
+               cancel: threading.Event) -> tuple[str, str, int]:
+        """Plan and run the motion primitives; ('succeeded'|'human'|'failed'|'canceled', detail, tries)."""
+        unused = tuple(f[1] for f in sorted(facts) if f[0] == 'unused')
+        ctx = PlanContext(0, (), unused, dict(plan.consistencies), self.cfg.defaults)
+        attempts = 0
+        history: list[str] = []
+        while attempts < self.cfg.max_attempts:
+            if cancel.is_set():
+                return STEP_CANCELED, 'canceled', attempts
+            world = self.bridge.world_state()
+            if not world.ok:
+                if world.error.startswith('unavailable'):
+                    history.append(world.error)
+                    if not self._wait_for_bridge(plan, step, world.error, cancel):
+                        return self._gave_up(cancel, history, attempts)
+                    continue
+                attempts += 1
+                history.append(f'world state error: {world.error}')
+                ctx = retry_context(ctx, None)
+                continue
+            mplan = plan_motions(step.baking, world, ctx)
+            if not mplan.found:
+                attempts += 1
+                history.append(mplan.note)
+                ctx = retry_context(ctx, None)
+                continue
+            if not mplan.motions:
+                return SUCCEEDED, mplan.note, attempts
+            self._log('info', f'step {step.index} attempt {attempts + 1}: {mplan.note}')
+            failed: MotionPrimitive | None = None
+            lost = False
+            for motion in mplan.motions:
+                self._emit(plan, step, RUNNING, f'attempt {attempts + 1}: {motion.describe()}',
+                           primitive=motion.primitive, parameters=motion.parameters, level='motion')
+                res = self.bridge.run_primitive(motion, cancel)
+                if res.ok:
+                    continue
+                if res.status is PrimitiveStatus.CANCELED:
+                    return STEP_CANCELED, res.reason, attempts + 1
+                if res.status is PrimitiveStatus.UNSUPPORTED:
+                    self.unsupported.add(motion.primitive)
+                    return 'human', res.reason, attempts + 1
+                history.append(f'{motion.describe()}: {res.status.value}: {res.reason}')
+                self._log('warn', f'step {step.index}: {motion.describe()} {res.status.value}: {res.reason}')
+                if res.status is PrimitiveStatus.UNAVAILABLE:
+                    self._emit(plan, step, ERROR, f'step failure: {res.reason}', level='step')
+                    if not self._wait_for_bridge(plan, step, res.reason, cancel):
+                        return self._gave_up(cancel, history, attempts + 1)
+                    lost = True
+                else:
+                    failed = motion
+                break
+            else:
+                return SUCCEEDED, mplan.note + (f' (after: {"; ".join(history)})' if history else ''), attempts + 1
+            if lost:
+                continue  # the bridge is back: re-read the state and replan, no try used up
+            attempts += 1
+            ctx = retry_context(ctx, failed)
+        return 'human', f'{attempts} tries failed: ' + '; '.join(history[-3:]), attempts
+
+    def _gave_up(self, cancel: threading.Event, history: list[str], attempts: int) -> tuple[str, str, int]:
+        if cancel.is_set():
+            return STEP_CANCELED, 'canceled while the bridge was unavailable', attempts
+        return STEP_FAILED, f'bridge unavailable for {self.cfg.unavailable_wait_s:g} s: {history[-1]}', attempts
+
+    def _wait_for_bridge(self, plan: AssembledPlan, step: Step, reason: str, cancel: threading.Event) -> bool:
+        """Pause until the bridge is back (True) or unavailable_wait_s passed / canceled (False)."""
+        self._emit(plan, step, PAUSED, f'paused: {reason}; waiting up to {self.cfg.unavailable_wait_s:g} s '
+                                       f'for the bridge')
+        self._log('error', f'bridge unavailable at step {step.index}: {reason}')
+        deadline = time.monotonic() + self.cfg.unavailable_wait_s
+        while time.monotonic() < deadline:
+            if cancel.wait(self.cfg.availability_poll_s):
+                return False
+            if self.bridge.available():
+                self._emit(plan, step, RUNNING, 'resumed: the bridge is back; re-reading the world state')
+                self._log('info', f'bridge back: resuming step {step.index}')
+                return True
+        return False
+
+    def _ask(self, plan: AssembledPlan, step: Step, reason: str, cancel: threading.Event,
+             attempts: int) -> StepResult:
+        self._emit(plan, step, WAITING_FOR_HELP, f'asking a person: {reason}', primitive='human')
+        self._log('warn', f'step {step.index}: asking a person ({reason})')
+        ans = self.help.ask(plan.recipe_id, step.index, step.sentence, step.verb, step.instruction or step.sentence,
+                            reason, cancel)
+        detail = f'{reason}; person answered {ans.answer}' + (f' ({ans.note})' if ans.note else '')
+        outcome = {'done': HUMAN_DONE, 'skip': SKIPPED, 'abort': ABORTED, 'canceled': STEP_CANCELED}[ans.answer]
+        return self._result(step, outcome, detail, attempts, False)
+
+    @staticmethod
+    def _result(step: Step, outcome: str, detail: str, attempts: int, by_robot: bool) -> StepResult:
+        return StepResult(step.index, step.sentence_index, step.sentence, step.primitive, step.parameters,
+                          outcome, detail, attempts, by_robot)

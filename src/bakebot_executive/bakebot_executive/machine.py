@@ -1,0 +1,258 @@
+"""Plan assembly (BakeBot 4.3): the inferred plan -> a sequential state machine of baking primitives.
+
+``assemble(plan, parsed, resolutions, config)`` turns the inference half's ``RecipePlan.to_dict()``
+into an :class:`AssembledPlan`: a ``mise_en_place`` step for the recipe's ingredients, then one step
+per plan action. A step is a robot baking primitive (STRIPS model + AKG and recipe parameters) or a
+*user-interaction* state when no primitive exists (plan primitive ``human``, a primitive the robot
+lacks or the bridge reported unsupported, or a verb the AKG does not know).
+
+``build_machine(plan)`` makes a python-statemachine ``StateMachine`` class with one state per step
+(``step_<i>``; robot steps also get ``help_<i>`` for the human fallback), and the final states
+done / failed / aborted / canceled. Events: start, advance, ask_human, fail, abort, cancel.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Iterable, Mapping, Sequence
+
+from statemachine import State, StateMachine
+
+from .clients import CallStatus, Resolution
+from .primitives import (BakingPrimitive, CUT_FAMILY, FIXED_OBJECTS, HUMAN, Param, ROBOT_PRIMITIVES,
+                         initial_facts, make_baking_primitive, norm_name, recipe_parameters)
+
+ROBOT = 'robot'
+MISE_EN_PLACE = 'mise_en_place'
+INGREDIENT_PRIMITIVES = ('pour', 'sprinkle', 'drain', 'peel', 'core') + CUT_FAMILY
+
+
+@dataclass(frozen=True)
+class AssemblyConfig:
+    """What the robot can do, as configured."""
+
+    robot_primitives: tuple[str, ...] = ROBOT_PRIMITIVES
+    human_on_akg_none: bool = True
+    unsupported: frozenset = frozenset()   # primitives the bridge reported unsupported at run time
+
+
+@dataclass(frozen=True)
+class Step:
+    """One state of the sequential machine."""
+
+    index: int
+    sentence_index: int            # -1 for the mise en place step
+    sentence: str
+    primitive: str                 # the plan primitive (pour, mix, ..., human)
+    args: Mapping[str, Any]
+    kind: str                      # robot | human
+    baking: BakingPrimitive
+    verb: str = ''
+    verb_index: int | None = None
+    akg_core: str = ''
+    match_kind: str = ''
+    reason: str = ''               # why a person is asked (human steps)
+    instruction: str = ''          # what a person is asked to do
+
+    @property
+    def parameters(self) -> tuple[Param, ...]:
+        """AKG + recipe parameters of the step."""
+        return self.baking.parameters
+
+    @property
+    def state_id(self) -> str:
+        """Id of the step's state in the machine."""
+        return f'step_{self.index}' if self.kind == ROBOT else f'help_{self.index}'
+
+
+@dataclass(frozen=True)
+class AssembledPlan:
+    """The executable plan."""
+
+    recipe_id: str
+    steps: tuple[Step, ...]
+    ingredients: tuple[str, ...]
+    consistencies: Mapping[str, str] = field(default_factory=dict)
+    sentence_total: int = 0
+
+    @property
+    def initial_facts(self) -> frozenset:
+        """Symbolic kitchen at the start."""
+        return initial_facts(self.ingredients)
+
+    def summary(self) -> list[str]:
+        """One line per step."""
+        return [f'{s.index}: [{s.kind}] {s.baking.describe()}' + (f' - {s.reason}' if s.reason else '')
+                for s in self.steps]
+
+
+_POUR = frozenset({'pouring_angle_min', 'pouring_angle_max', 'pouring_duration', 'consistency', 'destination'})
+_CUT = frozenset({'tool', 'position', 'repetitions', 'motion'})
+#: Which AKG parameters each bridge primitive understands (PARAMS.md); the others stay off its goal.
+RELEVANT_PARAMETERS: dict[str, frozenset] = {
+    'pour': _POUR, 'sprinkle': _POUR, 'drain': frozenset({'tool', 'destination', 'duration'}),
+    'mix': frozenset({'motion', 'radius_fraction_min', 'radius_fraction_max', 'repetitions', 'tool'}),
+    **{c: _CUT for c in CUT_FAMILY},
+    'preheat': frozenset({'temperature_c'}), 'bake': frozenset({'temperature_c', 'duration'}),
+    'cool': frozenset({'temperature_c', 'duration'}), 'refrigerate': frozenset({'temperature_c', 'duration'}),
+    'wait': frozenset({'duration'}), 'scrape': frozenset({'tool'}), 'grease': frozenset({'tool'}),
+    'place': frozenset({'destination', 'object'}),
+}
+
+
+def relevant_parameters(primitive: str, params: Iterable[Param]) -> tuple[Param, ...]:
+    """The AKG parameters that apply to primitive (all of them for an unknown primitive)."""
+    keep = RELEVANT_PARAMETERS.get(primitive)
+    return tuple(p for p in params if keep is None or p.name in keep)
+
+
+def _verbs_by_index(parsed: Mapping[str, Any]) -> dict[int, Mapping[str, Any]]:
+    return {int(v.get('index', i)): v for i, v in enumerate(parsed.get('verbs', []) or [])}
+
+
+def _verb_numbers(verb: Mapping[str, Any] | None) -> dict[str, float]:
+    """temperature_c / duration_s from the verb's parsed arguments."""
+    out: dict[str, float] = {}
+    for a in (verb or {}).get('arguments', []) or []:
+        if not a.get('has_value'):
+            continue
+        unit, role = a.get('unit', ''), a.get('role', '')
+        if unit == 'degC' or role == 'temperature':
+            out.setdefault('temperature_c', float(a.get('value', 0.0)))
+        elif unit == 's' or role == 'duration':
+            out.setdefault('duration_s', float(a.get('value', 0.0)))
+    return out
+
+
+def plan_ingredients(plan: Mapping[str, Any]) -> list[str]:
+    """Ingredient names the plan acts on, in first-use order (plus the plan's own list, if any)."""
+    names: list[str] = []
+
+    def add(x: Any) -> None:
+        n = norm_name(x) if isinstance(x, str) else ''
+        if n and n not in names and n not in FIXED_OBJECTS:
+            names.append(n)
+
+    for s in plan.get('sentences', []) or []:
+        for act in s.get('actions', []) or []:
+            if act.get('primitive') in INGREDIENT_PRIMITIVES:
+                add((act.get('args') or {}).get('ingredient', ''))
+    for x in plan.get('ingredients', []) or []:
+        add(x if isinstance(x, str) else (x or {}).get('name', ''))
+    return names
+
+
+def assemble(plan: Mapping[str, Any], parsed: Mapping[str, Any] | None = None,
+             resolutions: Mapping[int, Resolution] | None = None,
+             config: AssemblyConfig | None = None, recipe_id: str = '') -> AssembledPlan:
+    """Turn a RecipePlan dict into the executable step sequence."""
+    cfg = config or AssemblyConfig()
+    parsed = parsed or {}
+    resolutions = resolutions or {}
+    verbs = _verbs_by_index(parsed)
+    sentences = list(plan.get('sentences', []) or [])
+    ingredients = plan_ingredients(plan)
+    consistencies: dict[str, str] = {}
+    steps: list[Step] = []
+    mise = make_baking_primitive(MISE_EN_PLACE, {'ingredients': tuple(ingredients)},
+                                 [Param.symbol('ingredient', i, 'recipe') for i in ingredients])
+    steps.append(Step(0, -1, 'mise en place: ' + (', '.join(ingredients) or 'nothing'), MISE_EN_PLACE,
+                      {'ingredients': tuple(ingredients)}, ROBOT, mise))
+    for s_pos, sent in enumerate(sentences):
+        s_index = int(sent.get('index', s_pos))
+        text = str(sent.get('text', ''))
+        for act in sent.get('actions', []) or []:
+            name = str(act.get('primitive', HUMAN) or HUMAN)
+            args = dict(act.get('args') or {})
+            v_index = act.get('verb_index')
+            v_index = int(v_index) if isinstance(v_index, (int, float)) and v_index >= 0 else None
+            verb = verbs.get(v_index) if v_index is not None else None
+            res = resolutions.get(v_index) if v_index is not None else None
+            lemma = str((verb or {}).get('lemma') or args.get('verb') or (res.verb if res else ''))
+            for k, v in _verb_numbers(verb).items():
+                args.setdefault(k, v)
+            akg_params: tuple[Param, ...] = relevant_parameters(
+                name, res.parameters if res is not None and res.status is CallStatus.OK else ())
+            params = tuple(akg_params) + tuple(p for p in recipe_parameters(name, args)
+                                               if p.name not in {q.name for q in akg_params})
+            if name in ('pour', 'sprinkle') and res is not None:
+                cons = next((p.value for p in akg_params if p.name == 'consistency'), '')
+                if cons and args.get('ingredient'):
+                    consistencies.setdefault(norm_name(args['ingredient']), cons)
+            reason = ''
+            if name == HUMAN:
+                reason = str(args.get('reason') or 'no robot primitive for this instruction')
+            elif name not in cfg.robot_primitives:
+                reason = f"the robot has no '{name}' primitive"
+            elif name in cfg.unsupported:
+                reason = f"the bridge does not support '{name}'"
+            elif cfg.human_on_akg_none and res is not None and res.status is CallStatus.OK \
+                    and res.match_kind == 'none':
+                reason = f"the AKG has no action core for the verb '{lemma}'"
+            kind = HUMAN if reason else ROBOT
+            instruction = str(args.get('instruction') or text)
+            steps.append(Step(len(steps), s_index, text, name, args, kind,
+                              make_baking_primitive(name, args, params), lemma, v_index,
+                              str(act.get('akg_core') or (res.action_core if res else '')),
+                              res.match_kind if res else '', reason, instruction))
+    return AssembledPlan(recipe_id or str(parsed.get('recipe_id', '')), tuple(steps), tuple(ingredients),
+                         consistencies, len(sentences))
+
+
+def build_machine(plan: AssembledPlan, listeners: Sequence[Any] = ()) -> StateMachine:
+    """The sequential state machine of plan's steps (one class per plan), already in 'idle'."""
+    attrs: dict[str, Any] = {'idle': State('idle', initial=True)}
+    finals = {n: State(n, final=True) for n in ('done', 'failed', 'aborted', 'canceled')}
+    attrs.update(finals)
+    entry: list[State] = []     # the state each step starts in
+    helpers: dict[int, State] = {}
+    for s in plan.steps:
+        if s.kind == ROBOT:
+            robot = State(f'{s.index}: {s.baking.describe()}', value=f'step_{s.index}')
+            attrs[f'step_{s.index}'] = robot
+            entry.append(robot)
+        helper = State(f'{s.index}: ask a person', value=f'help_{s.index}')
+        attrs[f'help_{s.index}'] = helper
+        helpers[s.index] = helper
+        if s.kind != ROBOT:
+            entry.append(helper)
+    active = [attrs['idle']] + [attrs[k] for k in attrs if k.startswith(('step_', 'help_'))]
+    nxt = entry + [finals['done']]
+    advance = attrs['idle'].to(nxt[0], event='start')
+    adv = None
+    for i, s in enumerate(plan.steps):
+        for st in ({entry[i], helpers[s.index]}):
+            t = st.to(nxt[i + 1])
+            adv = t if adv is None else adv | t
+    attrs['start'] = advance
+    attrs['advance'] = adv if adv is not None else attrs['idle'].to(finals['done'], event='advance')
+    ask = None
+    for s in plan.steps:
+        if s.kind == ROBOT:
+            t = attrs[f'step_{s.index}'].to(helpers[s.index])
+            ask = t if ask is None else ask | t
+    if ask is None:  # keep the event defined; a self-transition on idle is harmless
+        ask = attrs['idle'].to.itself()
+    attrs['ask_human'] = ask
+    for ev, dst in (('fail', 'failed'), ('abort', 'aborted'), ('cancel', 'canceled')):
+        group = None
+        for st in active:
+            t = st.to(finals[dst])
+            group = t if group is None else group | t
+        attrs[ev] = group
+    cls = type(StateMachine)(f'RecipeMachine_{abs(hash(plan.recipe_id)) % 10**8}', (StateMachine,), attrs)
+    return cls(listeners=list(listeners))
+
+
+def symbolic_check(step: Step, facts: frozenset) -> frozenset:
+    """Preconditions of step that do not hold in facts (empty = applicable)."""
+    return step.baking.strips.missing(facts)
+
+
+def apply_effects(step: Step, facts: frozenset) -> frozenset:
+    """Facts after step's effects."""
+    return step.baking.strips.apply(facts)
+
+
+def iter_robot_primitives(plan: AssembledPlan) -> Iterable[str]:
+    """Names of the robot baking primitives of plan."""
+    return (s.primitive for s in plan.steps if s.kind == ROBOT)

@@ -1,0 +1,5 @@
+"""Make the test folder importable (fixtures, fake nodes)."""
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
