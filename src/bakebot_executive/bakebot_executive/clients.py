@@ -484,3 +484,28 @@ class FakeBridge:
         elif g.primitive == 'preheat':
             p = g.param('temperature_c')
             self.oven_setpoint_c = p.numeric if p is not None and p.numeric is not None else 0.0
+
+
+class FakeParser:
+    """Parses with a callable text -> ParsedRecipe dict (or a fixed dict)."""
+
+    def __init__(self, parse: Callable[[str, str], Mapping[str, Any]] | Mapping[str, Any],
+                 available: bool = True) -> None:
+        """Create the fake."""
+        self._parse = parse
+        self.up = available
+        self.calls: list[str] = []
+
+    def available(self) -> bool:
+        """Whether the fake is up."""
+        return self.up
+
+    def parse(self, text: str, recipe_id: str = '', ingredients: Sequence[str] = ()) -> ParseOutcome:
+        """Parse text."""
+        self.calls.append(text)
+        if not self.up:
+            return ParseOutcome(CallStatus.UNAVAILABLE, error='service /recipe/parse not available')
+        recipe = dict(self._parse(text, recipe_id) if callable(self._parse) else self._parse)
+        if not recipe.get('ok', True):
+            return ParseOutcome(CallStatus.ERROR, recipe, recipe.get('error', ''))
+        return ParseOutcome(CallStatus.OK, recipe)

@@ -9,14 +9,16 @@ desk are injected facades, ``report`` receives every state change.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from collections.abc import Mapping
+from dataclasses import dataclass, field, replace
 import threading
 import time
 from typing import Any, Callable
 
 from .clients import PrimitiveStatus
 from .help import HelpDesk
-from .machine import ROBOT, AssembledPlan, Step, apply_effects, build_machine, symbolic_check
+from .machine import ROBOT, AssembledPlan, AssemblyConfig, Step, apply_effects, assemble, build_machine, \
+    symbolic_check
 from .primitives import Defaults, MotionPrimitive, Param, PlanContext, describe_facts, plan_motions, \
     retry_context
 
@@ -258,8 +260,8 @@ class PlanExecutor:
                 history.append(f'{motion.describe()}: {res.status.value}: {res.reason}')
                 self._log('warn', f'step {step.index}: {motion.describe()} {res.status.value}: {res.reason}')
                 if res.status is PrimitiveStatus.UNAVAILABLE:
-                    self._emit(plan, step, ERROR, f'step failure: {res.reason}', level='step')
-                    if not self._wait_for_bridge(plan, step, res.reason, cancel):
+                    # not state 'error': listeners (the recorder) take 'error' as the end of a recipe
+                    if not self._wait_for_bridge(plan, step, f'step failure: {res.reason}', cancel):
                         return self._gave_up(cancel, history, attempts + 1)
                     lost = True
                 else:
@@ -307,3 +309,155 @@ class PlanExecutor:
     def _result(step: Step, outcome: str, detail: str, attempts: int, by_robot: bool) -> StepResult:
         return StepResult(step.index, step.sentence_index, step.sentence, step.primitive, step.parameters,
                           outcome, detail, attempts, by_robot)
+
+
+# --------------------------------------------------------------------------------------------
+# The whole pipeline for one recipe: parse -> resolve verbs -> infer plan -> assemble -> execute.
+# --------------------------------------------------------------------------------------------
+
+@dataclass
+class RecipeJob:
+    """One recipe to cook: text (action goals) or an already parsed recipe (/recipe/parsed)."""
+
+    recipe_id: str
+    text: str = ''
+    parsed: dict | None = None
+    source: str = 'action'
+    cancel: threading.Event = field(default_factory=threading.Event)
+
+
+class RecipeRunner:
+    """Runs RecipeJobs through parser, reasoner, plan inference, assembly and the PlanExecutor."""
+
+    def __init__(self, parser: Any, reasoner: Any, inferencer: Callable[[], Any], executor: PlanExecutor,
+                 assembly: Any = None, report: Callable[[StatusEvent], None] | None = None,
+                 log: Callable[[str, str], None] | None = None) -> None:
+        """inferencer: a zero-argument callable returning an object with infer(parsed, core_of=...)."""
+        self.parser = parser
+        self.reasoner = reasoner
+        self._inferencer_factory = inferencer
+        self._inferencer: Any = None
+        self._inferencer_error = ''
+        self.executor = executor
+        self.assembly = assembly or AssemblyConfig()
+        self._report = report or (lambda _e: None)
+        self._log = log or (lambda _lvl, _msg: None)
+        self.last_plan: Any = None
+
+    def inferencer(self) -> Any:
+        """The plan inferencer, loaded on first use (None with inferencer_error set if it cannot load)."""
+        if self._inferencer is None and not self._inferencer_error:
+            try:
+                self._inferencer = self._inferencer_factory()
+            except Exception as exc:  # noqa: BLE001 - reported per recipe
+                self._inferencer_error = f'plan inference unavailable: {type(exc).__name__}: {exc}'
+        return self._inferencer
+
+    def _emit(self, state: str, message: str) -> None:
+        try:
+            self._report(StatusEvent(state, message=message))
+        except Exception as exc:  # noqa: BLE001
+            self._log('warn', f'status not published: {exc}')
+
+    def _wait_for(self, what: str, available: Callable[[], bool], reason: str, cancel: threading.Event) -> bool:
+        cfg = self.executor.cfg
+        self._emit(PAUSED, f'paused: {reason}; waiting up to {cfg.unavailable_wait_s:g} s for {what}')
+        self._log('error', f'{what} unavailable: {reason}')
+        deadline = time.monotonic() + cfg.unavailable_wait_s
+        while time.monotonic() < deadline:
+            if cancel.wait(cfg.availability_poll_s):
+                return False
+            if available():
+                self._emit(PLANNING, f'resumed: {what} is back')
+                return True
+        return False
+
+    def _end(self, outcome: str, message: str, state: str, t0: float) -> RunReport:
+        self._emit(state, message)
+        return RunReport(outcome, message, [], 'idle', time.monotonic() - t0)
+
+    def run(self, job: RecipeJob) -> RunReport:
+        """Cook one recipe; never raises."""
+        t0 = time.monotonic()
+        try:
+            return self._run(job, t0)
+        except Exception as exc:  # noqa: BLE001 - bad input must never crash the node
+            self._log('error', f'recipe {job.recipe_id} crashed: {type(exc).__name__}: {exc}')
+            return self._end('failed', f'internal error: {type(exc).__name__}: {exc}', ERROR, t0)
+
+    def _run(self, job: RecipeJob, t0: float) -> RunReport:
+        parsed = job.parsed
+        if parsed is None:
+            if not job.text.strip():
+                return self._end('refused', 'empty recipe text', ERROR, t0)
+            self._emit(PARSING, f'parsing {len(job.text)} characters')
+            while True:
+                out = self.parser.parse(job.text, job.recipe_id)
+                if out.status.value == 'ok':
+                    parsed = dict(out.recipe)
+                    break
+                if out.status.value == 'error':
+                    return self._end('refused', f'parse error: {out.error}', ERROR, t0)
+                if not self._wait_for('the parser', self.parser.available, out.error, job.cancel):
+                    if job.cancel.is_set():
+                        return self._end('canceled', 'canceled while waiting for the parser', CANCELED, t0)
+                    return self._end('failed', f'parser unavailable: {out.error}', FAILED, t0)
+        if not parsed.get('ok', True):
+            return self._end('refused', f"parse error: {parsed.get('error') or 'parser refused the text'}", ERROR, t0)
+        if job.cancel.is_set():
+            return self._end('canceled', 'canceled before planning', CANCELED, t0)
+        self._emit(PLANNING, f"resolving {len(parsed.get('verbs', []) or [])} verbs")
+        resolutions = self._resolve_all(parsed, job)
+        if isinstance(resolutions, RunReport):
+            return resolutions
+        inf = self.inferencer()
+        if inf is None:
+            return self._end('failed', self._inferencer_error, ERROR, t0)
+        by_lemma = {str(v.get('lemma', '')): resolutions.get(int(v.get('index', i)))
+                    for i, v in enumerate(parsed.get('verbs', []) or [])}
+
+        def core_of(verb: Any, *_a: Any, **_k: Any) -> str | None:
+            """AKG action core of a verb (lemma, verb dict or verb index), None when unknown."""
+            if isinstance(verb, Mapping):
+                r = resolutions.get(int(verb.get('index', -1))) or by_lemma.get(str(verb.get('lemma', '')))
+            elif isinstance(verb, int):
+                r = resolutions.get(verb)
+            else:
+                r = by_lemma.get(str(verb))
+                if r is None and str(verb):
+                    r = self.reasoner.resolve(str(verb))
+                    by_lemma[str(verb)] = r
+            return r.action_core if r is not None and r.matched else None
+
+        plan_obj = inf.infer(parsed, core_of=core_of)
+        plan = plan_obj.to_dict() if hasattr(plan_obj, 'to_dict') else dict(plan_obj)
+        cfg = replace(self.assembly, unsupported=frozenset(self.assembly.unsupported) | self.executor.unsupported)
+        assembled = assemble(plan, parsed, resolutions, cfg, recipe_id=job.recipe_id)
+        self.last_plan = assembled
+        self._log('info', f'recipe {job.recipe_id}: {len(assembled.steps)} steps:\n  ' +
+                  '\n  '.join(assembled.summary()))
+        if job.cancel.is_set():
+            return self._end('canceled', 'canceled before execution', CANCELED, t0)
+        return self.executor.run(assembled, job.cancel)
+
+    def _resolve_all(self, parsed: dict, job: RecipeJob) -> dict | RunReport:
+        t0 = time.monotonic()
+        out: dict = {}
+        cache: dict = {}
+        sentences = {int(s.get('index', i)): s.get('text', '') for i, s in enumerate(parsed.get('sentences', []) or [])}
+        for i, v in enumerate(parsed.get('verbs', []) or []):
+            lemma = str(v.get('lemma') or v.get('surface') or '')
+            obj = next((a.get('text', '') for a in v.get('arguments', []) or [] if a.get('role') == 'object'), '')
+            key = (lemma, obj)
+            while key not in cache:
+                r = self.reasoner.resolve(lemma, obj, sentences.get(int(v.get('sentence_index', -1)), ''))
+                if r.status.value != 'unavailable':
+                    cache[key] = r
+                    break
+                if not self._wait_for('the reasoner', self.reasoner.available, r.error, job.cancel):
+                    if job.cancel.is_set():
+                        return self._end('canceled', 'canceled while waiting for the reasoner', CANCELED, t0)
+                    return self._end('failed', f'reasoner unavailable: {r.error}', FAILED, t0)
+            out[int(v.get('index', i))] = cache[key]
+        return out
+

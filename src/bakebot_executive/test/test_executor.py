@@ -113,8 +113,9 @@ def test_bridge_lost_mid_primitive_pauses_and_resumes_when_back():
     rep, events, _, _ = _run(b)
     assert rep.success
     states = [e.state for e in events]
-    assert 'paused' in states and 'error' in states
+    assert 'paused' in states and 'error' not in states
     i = states.index('paused')
+    assert events[i].message.startswith('paused: step failure: fake bridge down')
     assert any(e.message.startswith('resumed') for e in events[i:])
     assert rep.steps[2].outcome == 'succeeded' and rep.steps[2].attempts == 1  # the loss costs no try
 

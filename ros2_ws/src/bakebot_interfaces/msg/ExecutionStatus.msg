@@ -8,6 +8,7 @@ string DONE=done
 string FAILED=failed
 string CANCELED=canceled
 string ERROR=error
+string PAUSED=paused      # a node the recipe needs (bridge, reasoner, parser) is gone; resumes when back
 
 std_msgs/Header header
 string recipe_id
