@@ -1,0 +1,300 @@
+"""Plan inference facade: a parsed recipe in, a per-sentence plan of robot primitives out.
+
+    from bakebot_executive.inference import PlanInferencer
+    plan = PlanInferencer.load_default().infer(parsed, core_of=None, ingredients=None)
+    plan.to_dict()   # the `bakebot-plan --json` contract
+
+`parsed` follows the parser's contract (`recipe-parse --json` / RecipeParser().parse(...).to_dict()):
+{text, ingredients, sentences: [{index, text, start, end}], verbs: [{sentence_index, surface, lemma,
+particle, start, end, arguments: [{role, text, value, unit, resolved}]}]}.
+"""
+from __future__ import annotations
+
+import os
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable, Iterator, Sequence
+
+from . import beam as B
+from . import features as F
+from . import kitchen as K
+from . import model as M
+
+WEIGHTS_FILE = Path(__file__).resolve().parent / 'data' / 'plan_weights.json'
+
+#: Common baking ingredients, used to find world names in the text when no list is given.
+BASIC_INGREDIENTS = '''butter margarine shortening oil vegetable_oil olive_oil sugar brown_sugar
+powdered_sugar icing_sugar honey maple_syrup golden_syrup molasses flour self_raising_flour
+whole_wheat_flour bread_flour cake_flour cocoa baking_soda baking_powder salt yeast eggs egg_yolks
+egg_whites milk buttermilk cream heavy_cream sour_cream cream_cheese yogurt water vanilla_extract
+almond_extract cinnamon nutmeg ginger cloves allspice oats rolled_oats cornflakes coconut
+chocolate_chips chocolate walnuts pecans almonds hazelnuts peanut_butter raisins dried_cranberries
+dates bananas apples apple pears lemon lemon_juice lemon_zest orange_juice orange_zest blueberries
+strawberries raspberries cherries peaches carrots zucchini pumpkin_puree pineapple applesauce
+cornstarch cornmeal sprinkles jam marshmallows nuts'''.split()
+
+
+@dataclass
+class PlannedAction:
+    """One robot action of the plan (contract: primitive, args, verb_index, akg_core)."""
+
+    primitive: str
+    args: dict
+    verb_index: int | None = None
+    akg_core: str | None = None
+
+    @property
+    def action(self) -> K.Action:
+        return K.Action.make(self.primitive, **self.args)
+
+    def to_dict(self) -> dict:
+        return {'primitive': self.primitive, 'args': dict(self.args), 'verb_index': self.verb_index,
+                'akg_core': self.akg_core}
+
+
+@dataclass
+class SentencePlan:
+    index: int
+    text: str
+    start: int
+    end: int
+    actions: list[PlannedAction] = field(default_factory=list)
+
+    @property
+    def needs_human(self) -> bool:
+        return any(a.primitive == 'human' for a in self.actions)
+
+    def to_dict(self) -> dict:
+        return {'index': self.index, 'text': self.text, 'start': self.start, 'end': self.end,
+                'actions': [a.to_dict() for a in self.actions]}
+
+
+@dataclass
+class RecipePlan:
+    """The inferred plan: one SentencePlan per instruction sentence, plus the kitchen states."""
+
+    sentences: list[SentencePlan]
+    ingredients: list[str]
+    score: float = 0.0
+    model: str = ''
+    states: list[K.KitchenState] = field(default_factory=list)  # state after each sentence
+
+    @property
+    def initial_state(self) -> K.KitchenState:
+        return K.KitchenState.initial(self.ingredients)
+
+    def steps(self) -> Iterator[tuple[SentencePlan, PlannedAction]]:
+        """(sentence, action) in execution order."""
+        for s in self.sentences:
+            for a in s.actions:
+                yield s, a
+
+    def to_dict(self) -> dict:
+        return {'sentences': [s.to_dict() for s in self.sentences], 'ingredients': list(self.ingredients),
+                'score': round(self.score, 4), 'model': self.model}
+
+
+class PlanInferencer:
+    """Log-linear model + beam search over the whole recipe."""
+
+    def __init__(self, models: dict[str, M.LogLinearModel], meta: dict | None = None,
+                 beam_width: int = 8, sentence_width: int = 10, per_sentence: int = 4):
+        if 'without_akg' not in models:
+            raise ValueError("weights need at least a 'without_akg' model")
+        self.models = models
+        self.meta = meta or {}
+        self.beam_width = beam_width
+        self.sentence_width = sentence_width
+        self.per_sentence = per_sentence
+
+    @staticmethod
+    def load_default(path: str | os.PathLike | None = None) -> 'PlanInferencer':
+        """Load the committed weights (data/plan_weights.json) or `path`."""
+        p = Path(path) if path else WEIGHTS_FILE
+        if not p.is_file():
+            raise FileNotFoundError(f'no plan weights at {p}; run bakebot-plan-train')
+        models, meta = M.load(p)
+        return PlanInferencer(models, meta)
+
+    def model_for(self, core_of) -> tuple[str, M.LogLinearModel]:
+        if core_of is not None and 'with_akg' in self.models:
+            return 'with_akg', self.models['with_akg']
+        return 'without_akg', self.models['without_akg']
+
+    def contexts(self, parsed: dict, names: Sequence[str], core_of=None) -> list[F.SentenceContext]:
+        """Sentence contexts of the instruction sentences of `parsed`."""
+        verbs = [dict(v, index=v.get('index', i)) for i, v in enumerate(parsed.get('verbs') or [])]
+        out = []
+        for k, s in enumerate(parsed.get('sentences') or []):
+            text = str(s.get('text', ''))
+            idx = int(s.get('index', k))
+            if not text.strip() or is_ingredient_line_block(text):
+                continue
+            sv = [v for v in verbs if int(v.get('sentence_index', -1)) == idx]
+            out.append(F.build_context(idx, text, int(s.get('start', 0)), int(s.get('end', len(text))),
+                                       sv, names, core_of))
+        F.add_neighbor_features(out)
+        return out
+
+    def infer(self, parsed: dict, core_of: Callable[[str], str | None] | None = None,
+              ingredients: Sequence[str] | None = None) -> RecipePlan:
+        """Best plan for `parsed`; ingredient world names from `ingredients`, else from the text."""
+        if not isinstance(parsed, dict) or not isinstance(parsed.get('sentences'), list):
+            raise ValueError("parsed recipe must be a dict with a 'sentences' list")
+        names = resolve_ingredients(parsed, ingredients)
+        name, model = self.model_for(core_of)
+        ctxs = self.contexts(parsed, names, core_of)
+        return self.decode(ctxs, names, name)
+
+    def decode(self, ctxs: Sequence[F.SentenceContext], names: Sequence[str],
+               model_name: str = 'without_akg') -> RecipePlan:
+        """Beam-search the plan for prepared sentence contexts (used by infer and the evaluation)."""
+        model = self.models[model_name]
+        name = model_name
+        model.clear_cache()
+        state0 = K.KitchenState.initial(names)
+        hyps = B.recipe_beam(model, ctxs, state0, width=self.beam_width,
+                             sentence_width=self.sentence_width, per_sentence=self.per_sentence)
+        best = hyps[0] if hyps else B.RecipeHypothesis(0.0, (), state0)
+        sentences, states, st = [], [], state0
+        for ctx, acts in zip(ctxs, best.plans):
+            planned = [attribute(ctx, a) for a in acts]
+            sentences.append(SentencePlan(ctx.index, ctx.text, ctx.start, ctx.end, planned))
+            st = K.run(st, acts)
+            states.append(st)
+        model.clear_cache()
+        return RecipePlan(sentences, list(names), best.score, name, states)
+
+
+def attribute(ctx: F.SentenceContext, action: K.Action) -> PlannedAction:
+    """Attach the verb (global index) that the action realizes and that verb's AKG core."""
+    verb = None
+    ing = action.arg.get('ingredient') or action.arg.get('object')
+    m = ctx.mention(ing) if isinstance(ing, str) else None
+    if m is not None and ctx.verbs:
+        verb = F._governing_verb(ctx, m.start)
+    if verb is None and ctx.verbs:
+        want = K.PRIMITIVE_CORE.get(action.primitive)
+        cores = dict(ctx.cores)
+        for v in ctx.verbs:
+            if want and cores.get(int(v.get('index', -1))) == want:
+                verb = v
+                break
+        if verb is None:
+            for v in ctx.verbs:
+                lemma = (v.get('lemma_untrimmed') or v.get('lemma') or '').lower()
+                if F.stem(lemma) == F.stem(action.primitive):
+                    verb = v
+                    break
+        if verb is None:
+            verb = ctx.verbs[0]
+    vi = int(verb['index']) if verb is not None and 'index' in verb else None
+    core = dict(ctx.cores).get(vi) if vi is not None else None
+    return PlannedAction(action.primitive, action.arg, vi, core)
+
+
+_QTY = re.compile(r'^\s*(?:\d|½|¼|¾|⅓|⅔|a pinch|a dash|pinch|one |two |three |half )', re.I)
+
+
+def is_ingredient_line_block(text: str) -> bool:
+    """True when every line of `text` looks like an ingredient line ("200g (7 oz) butter")."""
+    lines = [ln for ln in text.splitlines() if ln.strip()]
+    return bool(lines) and all(_QTY.match(ln) and len(ln.split()) <= 10 and
+                               not re.search(r'\b(minutes?|hours?|°|degrees)\b', ln, re.I)
+                               for ln in lines)
+
+
+def split_recipe_text(text: str) -> tuple[str, list[str], str]:
+    """(title, ingredient lines, instructions) of a plain recipe text with an ingredient section.
+
+    Lines that start with a quantity are ingredient lines; a short first line without a full stop
+    is the title; everything else is the instructions.  A text without such lines is returned as
+    the instructions unchanged.
+    """
+    lines = text.splitlines()
+    ingredients = [ln.strip() for ln in lines if ln.strip() and is_ingredient_line_block(ln)]
+    if not ingredients:
+        return '', [], text
+    rest = [ln for ln in lines if ln.strip() and not is_ingredient_line_block(ln)]
+    title = ''
+    if rest and not re.search(r'[.!?]\s*$', rest[0]) and len(rest[0].split()) <= 6 and \
+            lines.index(rest[0]) < lines.index(next(ln for ln in lines if ln.strip() in ingredients)):
+        title = rest.pop(0).strip()
+    rest = [ln for ln in rest if not re.fullmatch(r'\s*(ingredients|method|directions|instructions)'
+                                                  r'\s*:?\s*', ln, re.I)]
+    return title, ingredients, '\n'.join(ln.strip() for ln in rest)
+
+
+def resolve_ingredients(parsed: dict, ingredients: Sequence[str] | None) -> list[str]:
+    """World names: from `ingredients`, else parsed['ingredients'], else found in the text."""
+    if ingredients:
+        names = F.ingredient_names(ingredients)
+        if names:
+            return names
+    lines = parsed.get('ingredients') or []
+    if lines:
+        names = F.ingredient_names(lines)
+        if names:
+            return names
+    text = ' '.join(str(s.get('text', '')) for s in parsed.get('sentences') or []) or \
+        str(parsed.get('text', ''))
+    return [m.ingredient for m in F.find_mentions(text, BASIC_INGREDIENTS)]
+
+
+def simple_parse(text: str) -> dict:
+    """Minimal stand-in for recipe_parser (sentence split only, no verbs) when it is unavailable."""
+    sentences = []
+    for m in re.finditer(r'[^.!?\n]+(?:[.!?]+|$)', text):
+        seg = m.group()
+        if not seg.strip():
+            continue
+        lead = len(seg) - len(seg.lstrip())
+        start = m.start() + lead
+        sentences.append({'index': len(sentences), 'text': seg.strip(), 'start': start,
+                          'end': start + len(seg.strip())})
+    return {'text': text, 'ingredients': [], 'sentences': sentences, 'verbs': []}
+
+
+def parser_available() -> bool:
+    try:
+        from recipe_parser import RecipeParser  # noqa: F401
+    except Exception:
+        return False
+    return True
+
+
+_PARSER: Any = None
+
+
+def parse(text: str, ingredients: Sequence[str] | None = None) -> tuple[dict, str]:
+    """Parse with recipe_parser.RecipeParser when importable, else `simple_parse`; (dict, which)."""
+    global _PARSER
+    try:
+        from recipe_parser import RecipeParser
+    except Exception:
+        return simple_parse(text), 'simple'
+    if _PARSER is None:
+        _PARSER = RecipeParser()
+    result = _PARSER.parse(text, ingredients=list(ingredients) if ingredients else None)
+    data = result.to_dict() if hasattr(result, 'to_dict') else dict(result)
+    return data, 'recipe_parser'
+
+
+def default_core_of() -> tuple[Callable[[str], str | None] | None, str]:
+    """A core lookup backed by akg_reasoner.Reasoner when importable; (callable or None, which)."""
+    try:
+        from akg_reasoner import Reasoner
+        reasoner = Reasoner.from_default_graph()
+    except Exception:
+        return None, 'none'
+    cache: dict[str, str | None] = {}
+
+    def core_of(lemma: str) -> str | None:
+        if lemma not in cache:
+            try:
+                cache[lemma] = reasoner.resolve(lemma).action_core or None
+            except Exception:
+                cache[lemma] = None
+        return cache[lemma]
+    return core_of, 'akg_reasoner'
