@@ -21,7 +21,7 @@ from typing import Callable, Dict, List, Optional, Sequence, Set, Tuple
 from . import ingredients as ingr
 from .data import (ArgumentData, ROLE_CONDITION, ROLE_DESTINATION, ROLE_DURATION, ROLE_MANNER,
                    ROLE_OBJECT, ROLE_SOURCE, ROLE_TEMPERATURE, ROLE_TOOL, SentenceData, VerbData)
-from .normalize import SpellFixer, clean, is_known_verb, normalize_verb
+from .normalize import COOKING_VERBS, SpellFixer, clean, is_known_verb, normalize_verb
 from .quantities import Quantity, find_durations, find_temperatures
 
 NON_ACTION = frozenset('''
@@ -30,6 +30,16 @@ must shall remain try wish like prefer please seem use get become go make_sure s
 note depend yield serve_hot give
 '''.split()) - {'serve', 'give'}
 # Words that look like verbs at the start of a line but are headers or nouns there.
+# Verbs that are rarely nouns in recipes: accepted after "and"/"," before a preposition.
+CONJ_SAFE_VERBS = frozenset('''
+place put cool transfer pour stir mix cook bake chill heat set serve remove simmer refrigerate
+freeze fry boil drain whisk beat fold blend knead toss bring reduce let sprinkle spread arrange
+wrap cover uncover seal shake sift combine add melt saute brown roast grill broil steam poach
+return repeat continue discard reserve slice chop dice mince peel rinse wash dry pat marinate
+soak rest stand sit shape form press flatten spoon scoop top garnish store keep turn flip
+'''.split())
+CONJ_NOUNISH = frozenset('top brown dry steam form rest stand sit turn keep store press spoon '
+                         'scoop return set continue add'.split())
 NOT_INITIAL_VERB = frozenset('''
 note notes tip tips step steps ingredients method directions yield serves makes total time
 variation option optional salt_and_pepper oven water
@@ -145,23 +155,48 @@ class Extractor:
     def _candidate_lemma(self, t) -> str:
         return self.normalize(t.text)[1]
 
-    def _is_clause_initial(self, toks, i: int) -> bool:
+    def _clause_position(self, toks, i: int) -> str:
+        """'start' (sentence start, after ; : then, let/allow to), 'conj' (after and/or/,) or ''."""
         j = i - 1
         while j >= 0 and (toks[j].is_space or toks[j].is_punct and toks[j].text in '"\'(*-•'):
             j -= 1
         if j < 0:
-            return True
+            return 'start'
         p = toks[j]
-        if p.text in (';', ':', '.', '!', '?'):
-            return True
-        if p.lower_ == 'then' or p.lower_ in ('and', 'or', ','):
-            return True
+        if p.text in (';', ':', '.', '!', '?') or p.lower_ == 'then':
+            return 'start'
+        if p.lower_ in ('let', 'allow', 'leave') or (
+                p.lower_ == 'to' and j > 0 and toks[j - 1].lower_ in ('allow', 'allowed', 'leave')):
+            return 'start'
+        if p.lower_ in ('and', 'or', ',', '&'):
+            if j > 0 and toks[j - 1].lower_ == 'then':
+                return 'start'
+            if p.text == ',':
+                first = next((x for x in toks[:j] if not x.is_space and not x.is_punct), None)
+                if first is not None and (first.pos_ in ('ADP', 'SCONJ') or first.lower_ in (
+                        'meanwhile', 'when', 'once', 'after', 'while', 'using', 'if', 'for')) and \
+                        not any(x.text == ',' or (x.pos_ == 'VERB' and x.tag_ != 'VBN')
+                                for x in toks[:j]):
+                    return 'start'
+            return 'conj'
         if p.lower_ in ('gently', 'carefully', 'quickly', 'slowly', 'lightly', 'roughly', 'finely',
-                        'then', 'also', 'again', 'thoroughly', 'immediately', 'just', 'first',
+                        'also', 'again', 'thoroughly', 'immediately', 'just', 'first',
                         'next', 'finally', 'meanwhile', 'now', 'coarsely', 'thinly', 'evenly',
-                        'generously', 'well', 'simply', 'repeat'):
-            return self._is_clause_initial(toks, j)
-        return False
+                        'generously', 'well', 'simply', 'gradually', 'carefully', 'quickly',
+                        'lightly', 'vigorously', 'continuously', 'constantly', 'carefully',
+                        'slightly', 'partially', 'completely', 'firmly', 'briefly', 'uncovered',
+                        'covered', 'alternately', 'always', 'occasionally', 'together'):
+            return self._clause_position(toks, j)
+        return ''
+
+    def _is_clause_initial(self, toks, i: int) -> bool:
+        return self._clause_position(toks, i) != ''
+
+    def _next_content(self, toks, i: int):
+        j = i + 1
+        while j < len(toks) and (toks[j].is_space or toks[j].lower_ in (',', 'and', 'or', '&')):
+            j += 1
+        return toks[j] if j < len(toks) else None
 
     def _is_verb(self, toks, i: int, blocked: Set[int]) -> bool:
         t = toks[i]
@@ -177,62 +212,93 @@ class Extractor:
             return False
         nxt = toks[i + 1] if i + 1 < len(toks) else None
         prev = toks[i - 1] if i > 0 else None
-        if t.pos_ == 'VERB' and low == lemma and t.tag_ in ('VBN', 'VBD') and \
-                self._is_clause_initial(toks, i) and t.dep_ not in ('amod', 'compound'):
+        pos = self._clause_position(toks, i)
+        if lemma == 'make' and nxt is not None and nxt.lower_ == 'sure':
+            return False
+        if prev is not None and prev.lower_ == 'to' and any(
+                x.lower_ in ('allow', 'allowed', 'let', 'leave') for x in toks[max(0, i - 5):i - 1]):
+            return True  # "allow cookies to cool"
+        if prev is not None and prev.lower_ == 'to':
+            # infinitive: "water to cover them" is kept (AKG Table 4) when the verb is a cooking
+            # verb with an object; "shake to coat", "rack to cool" are purpose clauses
+            if not self.config.include_purpose_infinitives or lemma not in COOKING_VERBS:
+                return False
+            if nxt is None or nxt.pos_ not in ('PRON', 'DET'):
+                return False
+            return True
+        if t.tag_ == 'VBG' and nxt is not None and nxt.pos_ in ('NOUN', 'PROPN') and \
+                nxt.dep_ != 'dobj' and pos == '':
+            return False  # "baking dish", "cooking spray"
+        if t.dep_ in ('amod', 'compound') and t.head.i > t.i and t.head.pos_ in ('NOUN', 'PROPN') \
+                and pos != 'start':
+            return False  # "brown sugar", "mixed fruit"
+        if t.pos_ == 'VERB' and low == lemma and t.tag_ in ('VBN', 'VBD') and pos == 'start' \
+                and t.dep_ not in ('amod', 'compound'):
             return True  # "Set aside", "Put into": base form read as a past tense
         if t.pos_ == 'VERB':
             if t.tag_ == 'VBZ' or (t.tag_ == 'VBD' and low != lemma):
                 return False
+            if t.tag_ == 'VBN' and not (pos == 'start' and low == lemma):
+                return False  # participles: "bake uncovered", "mixed fruit", "sprinkled with"
             if t.dep_ in ('amod', 'compound', 'nsubj', 'nsubjpass', 'poss', 'pobj', 'dobj', 'attr') \
-                    and t.tag_ in ('VBN', 'VBG', 'JJ'):
+                    and t.tag_ in ('VBG', 'JJ'):
                 return False
-            if t.tag_ in ('VBN', 'VBG') and prev is not None and prev.pos_ in ('DET', 'ADJ', 'NUM', 'ADP') \
+            if t.tag_ == 'VBG' and prev is not None and prev.pos_ in ('DET', 'ADJ', 'NUM', 'ADP') \
                     and nxt is not None and nxt.pos_ in ('NOUN', 'PROPN', 'ADJ'):
                 return False
-            if t.tag_ == 'VBN' and (prev is None or prev.pos_ == 'AUX' or prev.lower_ in ('is', 'are', 'be')):
-                return False
-            if t.tag_ == 'VBN' and nxt is not None and nxt.pos_ in ('NOUN', 'PROPN') and \
-                    not self._is_clause_initial(toks, i):
-                return False
-            if low in ('remaining', 'boiling', 'melted', 'softened', 'beaten', 'greased', 'prepared',
-                       'reserved', 'chopped', 'sliced', 'diced', 'minced', 'grated', 'cooked',
-                       'preheated', 'desired', 'following', 'cooled', 'whipped', 'packed'):
-                if prev is not None and (prev.pos_ in ('DET', 'ADJ', 'ADP', 'NUM', 'CCONJ', 'PRON')
-                                         or prev.text == ','):
-                    return False
-                if nxt is not None and nxt.pos_ in ('NOUN', 'PROPN'):
-                    return False
+            if low in ('remaining', 'boiling', 'following', 'desired', 'according', 'filling',
+                       'shortening', 'dressing', 'frosting', 'topping', 'icing', 'seasoning',
+                       'stuffing', 'coating', 'baking', 'cooking', 'serving', 'rolling'):
+                if pos != 'start' or (nxt is not None and nxt.pos_ in ('NOUN', 'PROPN')):
+                    if not (low in ('baking', 'cooking', 'serving') and prev is not None and
+                            prev.lower_ in ('continue', 'while', 'before', 'after', 'keep')):
+                        return False
             subj = [c for c in t.children if c.dep_ in ('nsubj', 'nsubjpass', 'expl')]
             if subj and all(s.lower_ not in ('you',) for s in subj):
                 # a finite clause with its own subject ("the mixture thickens"), unless the
                 # "subject" is itself a mis-tagged clause-initial imperative
-                if not (self._is_clause_initial(toks, i) and t.tag_ == 'VB'):
-                    return False
-            if prev is not None and prev.lower_ == 'to' and t.tag_ == 'VB':
-                # infinitive: "to cover them" (purpose) is kept only when configured; "to make
-                # the filling" at the start of a sentence never
-                if not self.config.include_purpose_infinitives:
-                    return False
+                if not (pos == 'start' and t.tag_ == 'VB'):
+                    if not all(self._clause_position(toks, s.i - toks[0].i) == 'start'
+                               and is_known_verb(self._candidate_lemma(s)) for s in subj
+                               if 0 <= s.i - toks[0].i < len(toks)):
+                        return False
+            if pos == 'conj' and t.tag_ not in ('VB', 'VBP', 'VBG') and nxt is not None \
+                    and nxt.pos_ in ('NOUN', 'PROPN'):
+                return False
             return True
-        if t.pos_ in ('NOUN', 'PROPN', 'ADJ', 'ADV', 'X', 'INTJ', 'ADP', 'SCONJ', 'NUM', 'AUX'):
-            if not self._is_clause_initial(toks, i) or low in NOT_INITIAL_VERB:
+        if t.pos_ in ('NOUN', 'PROPN', 'ADJ', 'ADV', 'X', 'INTJ', 'ADP', 'SCONJ', 'NUM'):
+            if not pos or low in NOT_INITIAL_VERB:
                 return False
-            if t.pos_ == 'AUX':
-                return False
-            if low != lemma and not low.endswith('e') and t.tag_ not in ('NN', 'NNP', 'JJ', 'VB', 'VBP'):
+            if low != lemma and t.tag_ not in ('NN', 'NNP', 'JJ', 'VB', 'VBP'):
                 return False
             if t.tag_ in ('NNS', 'NNPS') or (low.endswith('s') and lemma != low):
                 return False
             if nxt is None:
-                return prev is None or prev.text in '.;:' or True
-            if nxt.pos_ in ('AUX',) or (nxt.pos_ == 'VERB' and nxt.tag_ in ('VBZ', 'VBD', 'VBN')):
+                return pos == 'start'
+            if nxt.pos_ in ('AUX',) or (nxt.pos_ == 'VERB' and nxt.tag_ in ('VBZ', 'VBD', 'VBN')
+                                        and pos != 'start'):
                 return False
-            if nxt.lower_ in ('of', "'s"):
+            if nxt.lower_ in ('of', "'s", 'is', 'are', 'should', 'will', 'can', 'may'):
                 return False
-            if nxt.lower_ in ('and', 'or', ',') and i + 2 < len(toks):
-                n2 = toks[i + 2]
-                if not (n2.pos_ == 'VERB' or (is_known_verb(self._candidate_lemma(n2))
-                                              and n2.pos_ != 'NOUN')):
+            if pos == 'conj':
+                # "and core the apple" yes; "salt and pepper", "and brown sugar" no
+                if nxt.pos_ in ('DET', 'PRON') or nxt.lower_ in ('until', 'till', 'well'):
+                    return lemma in COOKING_VERBS
+                if lemma in CONJ_SAFE_VERBS and (nxt.pos_ in ('ADP', 'ADV', 'PUNCT', 'PART')
+                                                 or nxt.is_punct):
+                    return True
+                if lemma in COOKING_VERBS and nxt.lower_ == 'with':
+                    return True
+                if lemma in CONJ_SAFE_VERBS and lemma not in CONJ_NOUNISH and \
+                        nxt.pos_ in ('NOUN', 'PROPN', 'ADJ'):
+                    return True
+                return False
+            if nxt.lower_ in ('and', 'or', ','):
+                n2 = self._next_content(toks, i)
+                if n2 is None:
+                    return True
+                n2l = self._candidate_lemma(n2)
+                if not (n2.pos_ == 'VERB' or n2l in COOKING_VERBS):
                     return False
             return True
         return False
@@ -328,6 +394,19 @@ class Extractor:
                     v.args = [ArgumentData(a.role, a.text, a.start, a.end, a.value, a.unit,
                                            list(a.resolved))
                               for a in w.args if a.role == ROLE_OBJECT]
+        # "bring (the water) to a boil" -> the action is "boil" (RISeC, and what the robot does)
+        for v in verbs:
+            if self._candidate_lemma(toks[v.tok]) != 'bring':
+                continue
+            lo = v.tok + 1
+            hi = next((w.tok for w in verbs if w.tok > v.tok), n)
+            for j in range(lo, min(hi, n)):
+                if toks[j].lower_ in ('boil', 'simmer') and j > 0 and any(
+                        x.lower_ == 'to' for x in toks[max(lo, j - 4):j]):
+                    v.tok = j
+                    v.particle_tok = None
+                    v.args = [a for a in v.args if not (a.start <= toks[j].idx < a.end)]
+                    break
         out = []
         for vi, v in enumerate(verbs):
             t = toks[v.tok]
