@@ -1,0 +1,130 @@
+# The simulated kitchen of pr2_sim_bridge (world frame "odom": x forward from the robot's table pose, y left, z up).
+# Units: m, rad, s, kg, degC (REP-103). Read by pr2_sim_bridge.world.KitchenConfig.
+physics:
+  time_step_s: 0.008333          # fixed physics step (120 Hz)
+  solver_iterations: 10
+  gravity_m_s2: -9.81
+  joint_snapshot_period_s: 0.01  # how often (wall) the joint snapshot for /joint_states is refreshed
+
+robot:
+  torso_lift_m: 0.15
+  head_pan_rad: 0.0
+  head_tilt_rad: 0.75            # head camera looking down at the table
+  table_base_xy: [-0.05, 0.0]     # nominal base pose in front of the preparation table
+  oven_base_xy: [-0.05, 2.2]     # open-loop drive goal in front of the oven (servoed on the handle)
+  base_speed_m_s: 0.6
+  base_yaw_rad: 0.0
+  arm_speed_rad_s: 1.5           # joint-space execution speed cap (below the URDF limits)
+  gripper_open: 0.45             # finger joint angle when open
+  gripper_closed: 0.02
+  # tucked-ish arm configurations used as "home" (r_shoulder_pan ... r_wrist_roll; left mirrored)
+  r_arm_home: [-0.6, 0.9, -1.2, -1.9, 0.0, -0.8, 0.0]
+  l_arm_home: [0.6, 0.9, 1.2, -1.9, 0.0, -0.8, 0.0]
+
+camera:
+  width_px: 320
+  height_px: 240
+  fov_deg: 62.0
+  near_m: 0.1
+  far_m: 4.0
+  mount_offset_m: [0.07, 0.0, 0.11]   # camera origin in head_tilt_link
+
+table:
+  center_xy: [0.85, 0.0]
+  size_m: [0.8, 2.4]
+  height_m: 0.72
+
+counter:                          # second surface, carries the toaster oven
+  center_xy: [0.85, 2.2]
+  size_m: [0.6, 0.9]
+  height_m: 0.72
+
+particles:
+  radius_m: 0.009
+  mass_kg: 0.003
+  per_bowl: 40
+  lateral_friction: 0.5
+  rolling_friction: 0.0005
+
+ingredient_bowl:
+  inner_radius_m: 0.055
+  wall_height_m: 0.06
+  wall_thickness_m: 0.006
+  flange_width_m: 0.03
+  flange_thickness_m: 0.006
+  segments: 12
+  mass_kg: 0.25
+
+mixing_bowl:
+  position_xy: [0.60, 0.0]
+  inner_radius_m: 0.10
+  wall_height_m: 0.09
+  wall_thickness_m: 0.006
+  flange_width_m: 0.03
+  flange_thickness_m: 0.006
+  segments: 15
+  mass_kg: 0.6
+
+# labelled ingredient bowls: a grid of slots on the right part of the table, filled in order
+ingredient_grid:
+  origin_xy: [0.58, -0.28]       # slot 0
+  row_step_m: [0.22, 0.0]        # next row (further from the robot)
+  col_step_m: [0.0, -0.22]       # next column (to the right)
+  rows: 2
+  cols: 4
+
+cookie_sheet:
+  position_xy: [0.62, 0.42]
+  size_m: [0.22, 0.30]           # x depth, y width
+  rim_height_m: 0.015
+  thickness_m: 0.006
+  mass_kg: 0.4
+
+cutting_board:
+  position_xy: [0.62, 0.85]
+  size_m: [0.2, 0.28, 0.02]
+
+knife:
+  position_xy: [0.50, 0.66]
+  blade_m: [0.012, 0.002, 0.10]
+  handle_m: [0.02, 0.02, 0.10]
+
+spatula:
+  position_xy: [0.50, -0.12]
+  blade_m: [0.045, 0.004, 0.06]
+  handle_m: [0.02, 0.02, 0.16]
+
+utensil_stand_height_m: 0.05    # spatula / knife hang upright from a small stand
+
+discard_bin:
+  position_xy: [0.30, -0.62]
+  size_m: [0.25, 0.3, 0.35]
+
+oven:
+  front_x_m: 0.62                # x of the oven front face (door plane when closed)
+  center_y_m: 2.2
+  outer_m: [0.40, 0.50, 0.30]    # depth (x), width (y), height (z)
+  wall_m: 0.02
+  door_thickness_m: 0.02
+  door_mass_kg: 0.8
+  door_friction_nm: 1.6          # holds the door where it is left
+  door_open_min_rad: 1.2         # "open" when at least this angle
+  door_closed_max_rad: 0.06      # "closed" when at most this angle
+  door_max_rad: 1.62
+  handle_height_m: 0.24          # above the hinge
+  handle_offset_m: 0.04          # protrudes in front of the door
+  handle_width_m: 0.28
+  # thermal model: C dT/dt = P u - h (T - T_amb)
+  ambient_c: 22.0
+  heater_power_w: 1500.0
+  heat_capacity_j_per_k: 2500.0
+  loss_closed_w_per_k: 4.0
+  loss_open_w_per_k: 25.0
+  preheat_tolerance_c: 3.0
+  thermostat_hysteresis_c: 2.0
+  bake_min_fraction_of_setpoint: 0.9
+
+# cuttable ingredients are small solid bodies placed on the cutting board by mise_en_place
+solid_ingredient:
+  size_m: [0.08, 0.06, 0.05]
+  mass_kg: 0.15

@@ -1,0 +1,334 @@
+"""Arm, gripper, head, torso and base motion of the simulated PR2, executed in the PyBullet world.
+
+Every arm motion of the primitives goes through :class:`Motion`:
+
+* :meth:`Motion.move_arm_to_pose` - IK (Pinocchio, ``kinematics.PR2Kinematics``) for a world-frame tool
+  pose, then a joint-space path (OMPL through ``planning`` when available, else the straight joint
+  segment), time-parameterised within the URDF velocity limits (``trajectory`` when available) and
+  executed with PyBullet position control, stepping the physics;
+* :meth:`Motion.move_cartesian` - a straight tool path (orientation held or interpolated) as IK
+  waypoints seeded one from the other (lifting, carrying upright, mixing circles, cutting strokes);
+* :meth:`Motion.move_joints` - a joint-space goal (pour tilt = wrist roll, shake);
+* grippers, head pointing, torso, base driving (kinematic, in small increments with physics steps).
+
+Results are :class:`MotionResult` (ok + reason); nothing here decides whether a task succeeded.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Callable
+
+import numpy as np
+import pybullet as p
+
+from .world import ARM_JOINTS, World
+
+ARM_LONG = {'r': 'right', 'l': 'left'}
+
+
+@dataclass
+class MotionResult:
+    """Outcome of one motion."""
+
+    ok: bool
+    reason: str = ''
+    steps: int = 0
+
+
+def quat_from_axes(x_axis, y_axis) -> np.ndarray:
+    """Quaternion (xyzw) of the frame with the given x and (orthogonalised) y axes."""
+    x = np.asarray(x_axis, float)
+    x = x / np.linalg.norm(x)
+    y = np.asarray(y_axis, float)
+    y = y - x * (x @ y)
+    y = y / np.linalg.norm(y)
+    z = np.cross(x, y)
+    m = np.column_stack([x, y, z])
+    return matrix_to_quat(m)
+
+
+def matrix_to_quat(m: np.ndarray) -> np.ndarray:
+    """Rotation matrix -> quaternion xyzw."""
+    tr = m[0, 0] + m[1, 1] + m[2, 2]
+    if tr > 0:
+        s = math.sqrt(tr + 1.0) * 2
+        q = [(m[2, 1] - m[1, 2]) / s, (m[0, 2] - m[2, 0]) / s, (m[1, 0] - m[0, 1]) / s, 0.25 * s]
+    elif m[0, 0] > m[1, 1] and m[0, 0] > m[2, 2]:
+        s = math.sqrt(1.0 + m[0, 0] - m[1, 1] - m[2, 2]) * 2
+        q = [0.25 * s, (m[0, 1] + m[1, 0]) / s, (m[0, 2] + m[2, 0]) / s, (m[2, 1] - m[1, 2]) / s]
+    elif m[1, 1] > m[2, 2]:
+        s = math.sqrt(1.0 + m[1, 1] - m[0, 0] - m[2, 2]) * 2
+        q = [(m[0, 1] + m[1, 0]) / s, 0.25 * s, (m[1, 2] + m[2, 1]) / s, (m[0, 2] - m[2, 0]) / s]
+    else:
+        s = math.sqrt(1.0 + m[2, 2] - m[0, 0] - m[1, 1]) * 2
+        q = [(m[0, 2] + m[2, 0]) / s, (m[1, 2] + m[2, 1]) / s, 0.25 * s, (m[1, 0] - m[0, 1]) / s]
+    q = np.array(q)
+    return q / np.linalg.norm(q)
+
+
+def quat_matrix(q) -> np.ndarray:
+    """Quaternion xyzw -> rotation matrix."""
+    return np.array(p.getMatrixFromQuaternion(list(q))).reshape(3, 3)
+
+
+def slerp(q0, q1, t: float) -> np.ndarray:
+    """Spherical interpolation between quaternions (xyzw)."""
+    q0 = np.asarray(q0, float)
+    q1 = np.asarray(q1, float)
+    d = float(q0 @ q1)
+    if d < 0:
+        q1, d = -q1, -d
+    if d > 0.9995:
+        q = q0 + t * (q1 - q0)
+        return q / np.linalg.norm(q)
+    th = math.acos(d)
+    return (math.sin((1 - t) * th) * q0 + math.sin(t * th) * q1) / math.sin(th)
+
+
+class Motion:
+    """Motion execution for one :class:`World`."""
+
+    def __init__(self, world: World, kinematics=None, use_planner: bool = True,
+                 planner_name: str = 'RRTConnect', planning_time_s: float = 0.5):
+        self.world = world
+        self.kin = kinematics if kinematics is not None else self._load_kinematics()
+        self.use_planner = use_planner
+        self.planner_name = planner_name
+        self.planning_time_s = planning_time_s
+        self.planner = None
+        self.ik_backend = 'pinocchio' if self.kin is not None else 'pybullet'
+        self.speed = float(world.cfg['robot']['arm_speed_rad_s'])
+        self.step_cb: Callable[[], None] | None = None    # called every physics step (cancel checks)
+        self.cancelled: Callable[[], bool] = lambda: False
+        self.stats = {'ik_calls': 0, 'ik_failures': 0, 'plans': 0, 'plan_failures': 0}
+
+    @staticmethod
+    def _load_kinematics():
+        try:
+            from .kinematics import PR2Kinematics
+            return PR2Kinematics(seed_table_size=3000)
+        except Exception:  # noqa: BLE001 - fall back to PyBullet IK
+            return None
+
+    # ------------------------------------------------------------------ frames
+    def world_to_base(self, pos, quat) -> tuple[np.ndarray, np.ndarray]:
+        """World pose -> base_footprint pose."""
+        bpos, born = self.world.base_pose()
+        ip, io = p.invertTransform(bpos.tolist(), born.tolist())
+        rp, ro = p.multiplyTransforms(ip, io, list(pos), list(quat))
+        return np.array(rp), np.array(ro)
+
+    def torso(self) -> float:
+        """Current torso lift (m)."""
+        return self.world.joint_positions(['torso_lift_joint'])[0]
+
+    def arm_q(self, arm: str) -> np.ndarray:
+        """Current 7 joint values of ``arm``."""
+        return np.array(self.world.joint_positions(self.world.arm_joint_names(arm)))
+
+    # ------------------------------------------------------------------ IK
+    def ik(self, arm: str, pos, quat, seed=None) -> np.ndarray | None:
+        """Joint values putting ``arm``'s tool frame at the world pose (pos, quat), or None."""
+        self.stats['ik_calls'] += 1
+        bp, bq = self.world_to_base(pos, quat)
+        seed = self.arm_q(arm) if seed is None else np.asarray(seed, float)
+        if self.kin is not None:
+            res = self.kin.solve_ik(ARM_LONG[arm], bp, bq, q_seed=seed, torso=self.torso(),
+                                    pos_tol=2e-3, rot_tol=2e-2)
+            if not res.success:
+                self.stats['ik_failures'] += 1
+                return None
+            q = np.array(res.q, float)
+            # continuous joints: stay close to the seed (no needless full turns)
+            for i in (4, 6):
+                q[i] = seed[i] + (q[i] - seed[i] + math.pi) % (2 * math.pi) - math.pi
+            return q
+        return self._pybullet_ik(arm, pos, quat, seed)
+
+    def _pybullet_ik(self, arm, pos, quat, seed):
+        """Temporary fallback when Pinocchio is unavailable: PyBullet damped least squares on the wrist."""
+        w = self.world
+        rot = quat_matrix(quat)
+        wrist = np.asarray(pos) - rot[:, 0] * 0.18
+        link = w.link_index[f'{arm}_wrist_roll_link']
+        names = w.arm_joint_names(arm)
+        q = p.calculateInverseKinematics(w.robot, link, wrist.tolist(), list(quat), maxNumIterations=200,
+                                         residualThreshold=1e-5, physicsClientId=w.client)
+        movable = [n for n in w.joint_names]
+        q7 = np.array([q[movable.index(n)] for n in names])
+        tp, _ = self._fk_pybullet(arm, q7)
+        if np.linalg.norm(tp - np.asarray(pos)) > 0.01:
+            self.stats['ik_failures'] += 1
+            return None
+        return q7
+
+    def _fk_pybullet(self, arm, q7):
+        w = self.world
+        names = w.arm_joint_names(arm)
+        old = w.joint_positions(names)
+        for n, v in zip(names, q7):
+            p.resetJointState(w.robot, w.joint_index[n], v, physicsClientId=w.client)
+        tp = w.tool_pose(arm)
+        for n, v in zip(names, old):
+            p.resetJointState(w.robot, w.joint_index[n], v, physicsClientId=w.client)
+        return tp
+
+    # ------------------------------------------------------------------ execution
+    def _segment_time(self, arm: str, qa, qb) -> float:
+        vmax = np.full(7, self.speed)
+        if self.kin is not None:
+            vmax = np.minimum(vmax, self.kin.velocity_limits[ARM_LONG[arm]])
+        return float(np.max(np.abs(np.asarray(qb) - np.asarray(qa)) / vmax))
+
+    def execute_path(self, arm: str, path: list, settle_tol: float = 0.02,
+                     max_settle_s: float = 0.6) -> MotionResult:
+        """Follow joint waypoints ``path`` with position control (linear in joint space per segment)."""
+        w = self.world
+        names = w.arm_joint_names(arm)
+        steps = 0
+        q_prev = np.asarray(path[0], float)
+        for q_next in path[1:]:
+            q_next = np.asarray(q_next, float)
+            t_seg = max(self._segment_time(arm, q_prev, q_next), w.dt)
+            n = max(1, int(math.ceil(t_seg / w.dt)))
+            for k in range(1, n + 1):
+                if self.cancelled():
+                    return MotionResult(False, 'cancelled', steps)
+                s = k / n
+                s = s * s * (3 - 2 * s) if n > 3 else s   # smooth start/stop per segment
+                q = q_prev + (q_next - q_prev) * s
+                with w.lock:
+                    for nm, v in zip(names, q):
+                        w.targets[nm] = float(v)
+                    w.apply_targets(names)
+                w.step()
+                steps += 1
+                if self.step_cb:
+                    self.step_cb()
+            q_prev = q_next
+        # settle: wait until the arm is at the goal (or give up after max_settle_s)
+        goal = q_prev
+        for _ in range(int(max_settle_s / w.dt)):
+            err = np.max(np.abs(self.arm_q(arm) - goal))
+            if err < settle_tol:
+                break
+            w.step()
+            steps += 1
+        err = np.max(np.abs(self.arm_q(arm) - goal))
+        if err > 0.1:
+            return MotionResult(False, f'arm did not reach its goal (joint error {err:.2f} rad: blocked?)', steps)
+        return MotionResult(True, '', steps)
+
+    def move_joints(self, arm: str, q_goal, plan: bool = False) -> MotionResult:
+        """Move ``arm`` to joint values ``q_goal``."""
+        q0 = self.arm_q(arm)
+        path = self.plan(arm, q0, q_goal) if plan else [q0, np.asarray(q_goal, float)]
+        if path is None:
+            return MotionResult(False, 'no collision-free path found')
+        return self.execute_path(arm, path)
+
+    def plan(self, arm: str, q_start, q_goal) -> list | None:
+        """Joint path from q_start to q_goal (OMPL via ``planning`` when present, else straight)."""
+        self.stats['plans'] += 1
+        if self.use_planner and self.planner is not None:
+            try:
+                path = self.planner(arm, np.asarray(q_start), np.asarray(q_goal))
+            except Exception:  # noqa: BLE001
+                path = None
+            if path is None:
+                self.stats['plan_failures'] += 1
+            return path
+        return [np.asarray(q_start, float), np.asarray(q_goal, float)]
+
+    def move_arm_to_pose(self, arm: str, pos, quat, plan: bool = True) -> MotionResult:
+        """IK + path + execution: put ``arm``'s tool frame at the world pose (pos, quat)."""
+        q = self.ik(arm, pos, quat)
+        if q is None:
+            return MotionResult(False, f'IK found no solution for the {ARM_LONG[arm]} arm at '
+                                       f'({pos[0]:.2f}, {pos[1]:.2f}, {pos[2]:.2f})')
+        return self.move_joints(arm, q, plan=plan)
+
+    def move_cartesian(self, arm: str, pos, quat=None, step_m: float = 0.02,
+                       step_rad: float = 0.1) -> MotionResult:
+        """Straight tool-frame line to (pos, quat) as IK waypoints (orientation slerped or held)."""
+        p0, q0 = self.world.tool_pose(arm)
+        quat = q0 if quat is None else np.asarray(quat, float)
+        dist = float(np.linalg.norm(np.asarray(pos) - p0))
+        ang = 2 * math.acos(min(1.0, abs(float(np.asarray(q0) @ quat))))
+        n = max(1, int(math.ceil(max(dist / step_m, ang / step_rad))))
+        waypoints = [(p0 + (np.asarray(pos) - p0) * k / n, slerp(q0, quat, k / n)) for k in range(1, n + 1)]
+        return self.follow_poses(arm, waypoints)
+
+    def follow_poses(self, arm: str, waypoints: list) -> MotionResult:
+        """Track a list of world tool poses (IK per waypoint, each seeded by the previous)."""
+        q = self.arm_q(arm)
+        path = [q]
+        for pos, quat in waypoints:
+            qn = self.ik(arm, pos, quat, seed=q)
+            if qn is None:
+                return MotionResult(False, f'IK failed along the Cartesian path at '
+                                           f'({pos[0]:.2f}, {pos[1]:.2f}, {pos[2]:.2f})')
+            if np.max(np.abs(qn - q)) > 0.6:   # a jump in configuration: not a continuous path
+                return MotionResult(False, 'Cartesian path needs a configuration jump')
+            path.append(qn)
+            q = qn
+        return self.execute_path(arm, path)
+
+    # ------------------------------------------------------------------ grippers, head, torso, base
+    def set_gripper(self, arm: str, opening: float, duration_s: float = 0.3) -> MotionResult:
+        """Open (0.45) / close (0.02) the fingers of ``arm`` (finger joint angle, rad)."""
+        w = self.world
+        names = w.gripper_joints(arm)
+        with w.lock:
+            for n in names:
+                w.targets[n] = opening
+            w.apply_targets(names)
+        n = int(duration_s / w.dt)
+        w.step(n)
+        return MotionResult(True, '', n)
+
+    def point_head(self, target) -> None:
+        """Pan/tilt the head so the camera looks at world point ``target``."""
+        w = self.world
+        bpos, born = w.base_pose()
+        local, _ = self.world_to_base(target, [0, 0, 0, 1])
+        pan = math.atan2(local[1], local[0])
+        head_z = 0.74 + self.torso() + 0.38   # head tilt axis height above the floor (approx.)
+        tilt = math.atan2(head_z - local[2], math.hypot(local[0], local[1]))
+        vals = {'head_pan_joint': pan, 'head_tilt_joint': float(np.clip(tilt, -0.47, 1.39))}
+        with w.lock:
+            w.reset_joints(vals)
+
+    def set_torso(self, height_m: float) -> None:
+        """Move the torso (teleported: the torso moves at 0.013 m/s, too slow to watch)."""
+        self.world.reset_joints({'torso_lift_joint': float(np.clip(height_m, 0.0, 0.31))})
+
+    def drive_base(self, x: float, y: float, yaw: float | None = None, speed: float | None = None) -> MotionResult:
+        """Drive the base in a straight line to (x, y, yaw), stepping the physics (held objects follow)."""
+        w = self.world
+        speed = speed or float(w.cfg['robot']['base_speed_m_s'])
+        x0, y0 = w.base_xy
+        yaw0 = w.base_yaw
+        yaw = yaw0 if yaw is None else yaw
+        dist = math.hypot(x - x0, y - y0)
+        n = max(1, int(math.ceil(max(dist / speed, abs(yaw - yaw0) / 0.8) / w.dt)))
+        steps = 0
+        for k in range(1, n + 1):
+            if self.cancelled():
+                return MotionResult(False, 'cancelled', steps)
+            s = k / n
+            w.set_base_pose(x0 + (x - x0) * s, y0 + (y - y0) * s, yaw0 + (yaw - yaw0) * s)
+            w.step()
+            steps += 1
+            if self.step_cb:
+                self.step_cb()
+        w.step(int(0.2 / w.dt))   # let carried things settle
+        return MotionResult(True, '', steps)
+
+    def go_home(self, arm: str) -> MotionResult:
+        """Move ``arm`` to its configured home configuration."""
+        return self.move_joints(arm, np.array(self.world.cfg['robot'][f'{arm}_arm_home'], float), plan=True)
+
+
+__all__ = ['ARM_JOINTS', 'Motion', 'MotionResult', 'quat_from_axes', 'quat_matrix', 'slerp']

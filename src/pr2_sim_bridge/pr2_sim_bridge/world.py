@@ -1,0 +1,959 @@
+"""The simulated kitchen: PyBullet world with a PR2, a preparation table, particles and a toaster oven.
+
+No ROS here. ``World`` owns one PyBullet client (DIRECT by default, GUI optional) and everything in it:
+
+* the PR2 from example-robot-data (fixed base, moved kinematically between the table and the oven);
+* the preparation table with labelled ingredient bowls on a grid (``config/kitchen.yaml``), the mixing
+  bowl, the cookie sheet, a cutting board, a knife and a spatula standing in small stands, a discard bin;
+* a counter with a toaster oven: the door is a revolute joint (bottom hinge) with a handle bar;
+* ingredients as spherical particles (one colour per ingredient) so pouring and scraping move real matter;
+* an oven temperature model (lumped heat capacity, thermostat) integrated with the sim clock; long waits
+  (preheat, bake, cool) advance the clock with :meth:`World.advance_clock` without stepping the physics.
+
+Thread-safety: every PyBullet call goes through ``World.lock`` (an RLock held per step), and the joint
+snapshot used by ``/joint_states`` is a plain copy refreshed every ``joint_snapshot_period_s`` of wall time.
+"""
+from __future__ import annotations
+
+import contextlib
+import glob
+import math
+import os
+import re
+import site
+import sys
+import tempfile
+import threading
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pybullet as p
+import yaml
+
+ARMS = ('r', 'l')
+ARM_JOINTS = ('shoulder_pan', 'shoulder_lift', 'upper_arm_roll', 'elbow_flex',
+              'forearm_roll', 'wrist_flex', 'wrist_roll')
+TOOL_OFFSET_M = 0.18          # r_gripper_tool_frame is 0.18 m along x of the palm (URDF)
+INGREDIENT_COLOURS = [
+    (0.98, 0.92, 0.55, 1), (0.95, 0.95, 0.95, 1), (0.93, 0.87, 0.75, 1), (0.40, 0.25, 0.15, 1),
+    (0.95, 0.75, 0.30, 1), (0.85, 0.20, 0.20, 1), (0.30, 0.70, 0.30, 1), (0.60, 0.40, 0.80, 1),
+]
+
+
+# ----------------------------------------------------------------------------------------------- config
+def package_root() -> Path:
+    """Return the pr2_sim_bridge Python package folder."""
+    return Path(__file__).resolve().parent
+
+
+def find_config_file(name: str) -> Path:
+    """Find ``config/<name>`` via BAKEBOT_CONFIG_DIR, BAKEBOT_ROOT, the source tree or the package share."""
+    candidates = []
+    if os.environ.get('BAKEBOT_CONFIG_DIR'):
+        candidates.append(Path(os.environ['BAKEBOT_CONFIG_DIR']) / name)
+    if os.environ.get('BAKEBOT_ROOT'):
+        candidates.append(Path(os.environ['BAKEBOT_ROOT']) / 'config' / name)
+    here = package_root()
+    for parent in here.parents:
+        candidates.append(parent / 'config' / name)
+    try:  # installed package share
+        from ament_index_python.packages import get_package_share_directory
+        candidates.append(Path(get_package_share_directory('pr2_sim_bridge')) / 'config' / name)
+    except Exception:  # noqa: BLE001 - ament index is optional
+        pass
+    for c in candidates:
+        if c.is_file():
+            return c
+    raise FileNotFoundError(f'config file {name!r} not found (set BAKEBOT_CONFIG_DIR)')
+
+
+def load_kitchen_config(path: str | Path | None = None) -> dict:
+    """Load ``config/kitchen.yaml`` (or ``path``) into a dict."""
+    path = Path(path) if path else find_config_file('kitchen.yaml')
+    with open(path, encoding='utf-8') as f:
+        cfg = yaml.safe_load(f)
+    if not isinstance(cfg, dict):
+        raise ValueError(f'{path}: not a mapping')
+    return cfg
+
+
+def find_pr2_urdf() -> Path:
+    """Locate the PR2 URDF of example-robot-data (env PR2_URDF overrides)."""
+    if os.environ.get('PR2_URDF'):
+        return Path(os.environ['PR2_URDF'])
+    rel = 'cmeel.prefix/share/example-robot-data/robots/pr2_description/urdf/pr2.urdf'
+    roots = list(site.getsitepackages()) + [p_ for p_ in sys.path if p_.endswith('site-packages')]
+    for r in roots:
+        c = Path(r) / rel
+        if c.is_file():
+            return c
+    hits = glob.glob(os.path.join(sys.prefix, 'lib', 'python*', 'site-packages', rel))
+    if hits:
+        return Path(hits[0])
+    raise FileNotFoundError('PR2 URDF of example-robot-data not found (pip install example-robot-data)')
+
+
+def urdf_with_mesh_paths(urdf_path: Path, scheme: str = '') -> str:
+    """Return the URDF text with ``package://example-robot-data/`` mapped to absolute file paths.
+
+    ``scheme='file://'`` gives URIs usable by RViz; ``''`` gives plain paths for PyBullet.
+    """
+    share = urdf_path.parents[4]  # .../share (example-robot-data/robots/pr2_description/urdf/pr2.urdf)
+    text = urdf_path.read_text(encoding='utf-8')
+    return text.replace('package://example-robot-data/', f'{scheme}{share}/example-robot-data/')
+
+
+@contextlib.contextmanager
+def suppress_c_stdout():
+    """Silence C-level stdout/stderr (PyBullet's URDF inertia warnings)."""
+    try:
+        fds = [sys.stdout.fileno(), sys.stderr.fileno()]
+    except (AttributeError, ValueError, OSError):
+        yield
+        return
+    sys.stdout.flush()
+    sys.stderr.flush()
+    saved = [os.dup(fd) for fd in fds]
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    try:
+        for fd in fds:
+            os.dup2(devnull, fd)
+        yield
+    finally:
+        for fd, s in zip(fds, saved):
+            os.dup2(s, fd)
+            os.close(s)
+        os.close(devnull)
+
+
+def normalize_name(name: str) -> str:
+    """World object name of an ingredient: lowercase, spaces -> '_'."""
+    return re.sub(r'[^a-z0-9_]+', '_', name.strip().lower().replace(' ', '_')).strip('_')
+
+
+# ----------------------------------------------------------------------------------------------- objects
+@dataclass
+class WorldObject:
+    """One object of the kitchen (a PyBullet body plus what we know about it)."""
+
+    name: str
+    kind: str
+    body: int
+    geometry: dict = field(default_factory=dict)
+    holder: str = 'table'
+    ingredient: str = ''
+    consistency: str = ''
+    state: str = ''             # e.g. 'raw', 'baked', 'cut'
+    perceived_pose: tuple | None = None
+
+
+CONTAINER_KINDS = ('ingredient_bowl', 'mixing_bowl', 'cookie_sheet')
+
+
+@dataclass
+class Particle:
+    """One grain of an ingredient: a dynamic sphere, or dormant (visual only) inside a container."""
+
+    ingredient: str
+    colour: tuple
+    body: int
+    active: bool
+    container: str | None = None
+    local: np.ndarray | None = None
+    consistency: str = 'powder'
+    state: str = 'raw'
+
+
+@dataclass
+class OvenModel:
+    """Lumped thermal model of the toaster oven with a bang-bang thermostat."""
+
+    ambient_c: float = 22.0
+    heater_power_w: float = 1500.0
+    heat_capacity_j_per_k: float = 2500.0
+    loss_closed_w_per_k: float = 4.0
+    loss_open_w_per_k: float = 25.0
+    hysteresis_c: float = 2.0
+    temperature_c: float = 22.0
+    setpoint_c: float = 0.0
+    heater_on: bool = False
+
+    def step(self, dt: float, door_open: bool) -> None:
+        """Integrate the oven temperature over ``dt`` seconds (sub-stepped at <= 1 s)."""
+        n = max(1, int(math.ceil(dt / 1.0)))
+        h = self.loss_open_w_per_k if door_open else self.loss_closed_w_per_k
+        for _ in range(n):
+            d = dt / n
+            if self.setpoint_c <= 0.0:
+                self.heater_on = False
+            elif self.temperature_c < self.setpoint_c - self.hysteresis_c:
+                self.heater_on = True
+            elif self.temperature_c > self.setpoint_c:
+                self.heater_on = False
+            power = self.heater_power_w if self.heater_on else 0.0
+            self.temperature_c += d * (power - h * (self.temperature_c - self.ambient_c)) \
+                / self.heat_capacity_j_per_k
+
+    def steady_state_c(self, door_open: bool = False) -> float:
+        """Highest temperature the heater can reach."""
+        h = self.loss_open_w_per_k if door_open else self.loss_closed_w_per_k
+        return self.ambient_c + self.heater_power_w / h
+
+
+# ----------------------------------------------------------------------------------------------- world
+class World:
+    """The PyBullet kitchen. Construct, then :meth:`build` (done by the constructor)."""
+
+    def __init__(self, config: dict | None = None, gui: bool = False):
+        self.cfg = config if config is not None else load_kitchen_config()
+        self.gui = gui
+        self.lock = threading.RLock()
+        self.client = p.connect(p.GUI if gui else p.DIRECT)
+        self.urdf_path = find_pr2_urdf()
+        self.robot_description = urdf_with_mesh_paths(self.urdf_path, 'file://')
+        self._tmpdir = tempfile.TemporaryDirectory(prefix='pr2_sim_bridge_')
+        self._pb_urdf = Path(self._tmpdir.name) / 'pr2.urdf'
+        self._pb_urdf.write_text(urdf_with_mesh_paths(self.urdf_path, ''), encoding='utf-8')
+        self.objects: dict[str, WorldObject] = {}
+        self.particles: list[Particle] = []
+        self._particle_col = -1
+        self._particle_vis: dict[tuple, int] = {}
+        self.constraints: dict[str, tuple[int, str]] = {}   # arm -> (constraint id, object name)
+        self.sim_time = 0.0
+        self.physics_steps = 0
+        self.base_location = 'table'
+        self.base_xy = tuple(self.cfg['robot']['table_base_xy'])
+        self.base_yaw = float(self.cfg['robot'].get('base_yaw_rad', 0.0))
+        oc = self.cfg['oven']
+        self.oven = OvenModel(ambient_c=oc['ambient_c'], heater_power_w=oc['heater_power_w'],
+                              heat_capacity_j_per_k=oc['heat_capacity_j_per_k'],
+                              loss_closed_w_per_k=oc['loss_closed_w_per_k'],
+                              loss_open_w_per_k=oc['loss_open_w_per_k'],
+                              hysteresis_c=oc['thermostat_hysteresis_c'], temperature_c=oc['ambient_c'])
+        self.bake_log: dict[str, float] = {}           # object -> seconds baked at >= target fraction
+        self.bake_target_c = 0.0
+        self.step_hooks: list = []                     # callables(world) run after each physics step
+        self._snapshot_lock = threading.Lock()
+        self._snapshot: tuple[list[str], list[float], list[float], float] = ([], [], [], 0.0)
+        self._last_snapshot_wall = 0.0
+        self._build()
+
+    # ---------------------------------------------------------------- construction
+    def _build(self) -> None:
+        with self.lock:
+            ph = self.cfg['physics']
+            self.dt = float(ph['time_step_s'])
+            p.resetSimulation(physicsClientId=self.client)
+            p.setGravity(0, 0, ph['gravity_m_s2'], physicsClientId=self.client)
+            p.setTimeStep(self.dt, physicsClientId=self.client)
+            p.setPhysicsEngineParameter(numSolverIterations=int(ph['solver_iterations']),
+                                        deterministicOverlappingPairs=1, physicsClientId=self.client)
+            if self.gui:
+                p.configureDebugVisualizer(p.COV_ENABLE_GUI, 0, physicsClientId=self.client)
+            self.objects.clear()
+            self.particles.clear()
+            self._particle_col = -1
+            self._particle_vis.clear()
+            self.constraints.clear()
+            self.bake_log.clear()
+            self._build_robot()
+            self._build_furniture()
+            self._build_oven()
+            self._build_fixed_objects()
+
+    def _build_robot(self) -> None:
+        flags = p.URDF_USE_INERTIA_FROM_FILE | p.URDF_MERGE_FIXED_LINKS
+        with suppress_c_stdout():
+            self.robot = p.loadURDF(str(self._pb_urdf), [self.base_xy[0], self.base_xy[1], 0.0],
+                                    p.getQuaternionFromEuler([0, 0, self.base_yaw]),
+                                    useFixedBase=True, flags=flags, physicsClientId=self.client)
+        self.joint_index: dict[str, int] = {}
+        self.link_index: dict[str, int] = {}
+        self.joint_names: list[str] = []
+        self.joint_limits: dict[str, tuple[float, float, float]] = {}
+        for j in range(p.getNumJoints(self.robot, physicsClientId=self.client)):
+            info = p.getJointInfo(self.robot, j, physicsClientId=self.client)
+            name, jtype = info[1].decode(), info[2]
+            self.link_index[info[12].decode()] = j
+            if jtype != p.JOINT_FIXED:
+                self.joint_index[name] = j
+                self.joint_names.append(name)
+                lo, hi = float(info[8]), float(info[9])
+                if hi < lo:   # continuous
+                    lo, hi = -math.pi * 4, math.pi * 4
+                self.joint_limits[name] = (lo, hi, float(info[11]) or 1.0)
+        # the robot does not collide with itself; turn off joint damping motors
+        for j in self.joint_index.values():
+            p.changeDynamics(self.robot, j, linearDamping=0, angularDamping=0, physicsClientId=self.client)
+        rc = self.cfg['robot']
+        self.targets: dict[str, float] = {n: 0.0 for n in self.joint_names}
+        self.targets['torso_lift_joint'] = rc['torso_lift_m']
+        self.targets['head_pan_joint'] = rc['head_pan_rad']
+        self.targets['head_tilt_joint'] = rc['head_tilt_rad']
+        for arm in ARMS:
+            for jn, q in zip(ARM_JOINTS, rc[f'{arm}_arm_home']):
+                self.targets[f'{arm}_{jn}_joint'] = q
+            for g in self.gripper_joints(arm):
+                self.targets[g] = rc['gripper_open']
+        self.reset_joints(self.targets)
+
+    def gripper_joints(self, arm: str) -> list[str]:
+        """Finger joints of one gripper."""
+        return [n for n in self.joint_names if n.startswith(f'{arm}_gripper_') and 'finger' in n
+                or n.startswith(f'{arm}_gripper_') and 'parallel' in n]
+
+    def arm_joint_names(self, arm: str) -> list[str]:
+        """The 7 joints of ``arm`` ('r' or 'l'), shoulder to wrist."""
+        return [f'{arm}_{j}_joint' for j in ARM_JOINTS]
+
+    def _box(self, half, pos, mass=0.0, colour=(0.7, 0.7, 0.7, 1), orn=(0, 0, 0, 1), friction=0.8) -> int:
+        col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=self.client)
+        vis = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=colour, physicsClientId=self.client)
+        b = p.createMultiBody(mass, col, vis, pos, orn, physicsClientId=self.client)
+        p.changeDynamics(b, -1, lateralFriction=friction, physicsClientId=self.client)
+        return b
+
+    def _compound(self, parts, pos, mass, colour, orn=(0, 0, 0, 1)) -> int:
+        """A body made of boxes: parts = [(half_extents, position, orientation)].
+
+        PyBullet keeps at most 16 shapes per compound, so larger part lists become extra links on fixed
+        joints (16 shapes each); the mass is shared by part count.
+        """
+        chunks = [parts[i:i + 16] for i in range(0, len(parts), 16)]
+        cols, viss = [], []
+        for ch in chunks:
+            halfs = [list(h) for h, _, _ in ch]
+            poss = [list(q) for _, q, _ in ch]
+            orns = [list(o) for _, _, o in ch]
+            cols.append(p.createCollisionShapeArray([p.GEOM_BOX] * len(ch), halfExtents=halfs,
+                                                    collisionFramePositions=poss,
+                                                    collisionFrameOrientations=orns, physicsClientId=self.client))
+            # (rgbaColors in createVisualShapeArray segfaults PyBullet: colour set below)
+            viss.append(p.createVisualShapeArray([p.GEOM_BOX] * len(ch), halfExtents=halfs,
+                                                 visualFramePositions=poss, visualFrameOrientations=orns,
+                                                 physicsClientId=self.client))
+        share = [len(ch) / len(parts) * mass for ch in chunks]
+        n = len(chunks) - 1
+        b = p.createMultiBody(share[0], cols[0], viss[0], pos, orn,
+                              linkMasses=share[1:], linkCollisionShapeIndices=cols[1:],
+                              linkVisualShapeIndices=viss[1:], linkPositions=[[0, 0, 0]] * n,
+                              linkOrientations=[[0, 0, 0, 1]] * n, linkInertialFramePositions=[[0, 0, 0]] * n,
+                              linkInertialFrameOrientations=[[0, 0, 0, 1]] * n, linkParentIndices=[0] * n,
+                              linkJointTypes=[p.JOINT_FIXED] * n, linkJointAxis=[[0, 0, 1]] * n,
+                              physicsClientId=self.client)
+        for link in range(-1, n):
+            p.changeVisualShape(b, link, rgbaColor=list(colour), physicsClientId=self.client)
+        return b
+
+    def _build_furniture(self) -> None:
+        for key, colour in (('table', (0.55, 0.4, 0.25, 1)), ('counter', (0.5, 0.5, 0.55, 1))):
+            t = self.cfg[key]
+            h = t['height_m']
+            b = self._box([t['size_m'][0] / 2, t['size_m'][1] / 2, h / 2],
+                          [t['center_xy'][0], t['center_xy'][1], h / 2], colour=colour)
+            self.objects[key] = WorldObject(key, key, b, {'height': h, 'size': t['size_m'],
+                                                          'center': t['center_xy']}, holder='floor')
+        self.floor = self._box([5, 5, 0.01], [0, 0, -0.01], colour=(0.9, 0.9, 0.9, 1))
+        d = self.cfg['discard_bin']
+        sx, sy, sz = d['size_m']
+        w = 0.01
+        parts = [([sx / 2, sy / 2, w], [0, 0, w], (0, 0, 0, 1)),
+                 ([w, sy / 2, sz / 2], [sx / 2, 0, sz / 2], (0, 0, 0, 1)),
+                 ([w, sy / 2, sz / 2], [-sx / 2, 0, sz / 2], (0, 0, 0, 1)),
+                 ([sx / 2, w, sz / 2], [0, sy / 2, sz / 2], (0, 0, 0, 1)),
+                 ([sx / 2, w, sz / 2], [0, -sy / 2, sz / 2], (0, 0, 0, 1))]
+        b = self._compound(parts, [d['position_xy'][0], d['position_xy'][1], 0], 0.0, (0.2, 0.2, 0.2, 1))
+        self.objects['discard_bin'] = WorldObject('discard_bin', 'bin', b, {'size': d['size_m'],
+                                                                            'top_z': sz}, holder='floor')
+
+    def _build_oven(self) -> None:
+        o = self.cfg['oven']
+        top = self.cfg['counter']['height_m']
+        dx, dy, dz = o['outer_m']
+        w = o['wall_m']
+        fx = o['front_x_m']
+        cy = o['center_y_m']
+        # housing: base frame at the front-bottom-centre of the oven
+        parts = [([dx / 2, dy / 2, w / 2], [dx / 2, 0, w / 2], (0, 0, 0, 1)),                  # floor
+                 ([dx / 2, dy / 2, w / 2], [dx / 2, 0, dz - w / 2], (0, 0, 0, 1)),             # roof
+                 ([w / 2, dy / 2, dz / 2], [dx - w / 2, 0, dz / 2], (0, 0, 0, 1)),             # back
+                 ([dx / 2, w / 2, dz / 2], [dx / 2, dy / 2 - w / 2, dz / 2], (0, 0, 0, 1)),    # left
+                 ([dx / 2, w / 2, dz / 2], [dx / 2, -dy / 2 + w / 2, dz / 2], (0, 0, 0, 1))]   # right
+        halfs = [list(h) for h, _, _ in parts]
+        poss = [list(q) for _, q, _ in parts]
+        hcol = p.createCollisionShapeArray([p.GEOM_BOX] * 5, halfExtents=halfs, collisionFramePositions=poss,
+                                           physicsClientId=self.client)
+        hvis = p.createVisualShapeArray([p.GEOM_BOX] * 5, halfExtents=halfs, visualFramePositions=poss,
+                                        physicsClientId=self.client)
+        # door (link frame at the hinge = bottom front edge; closed door spans z in [0, dz])
+        t = o['door_thickness_m']
+        hh, ho, hw = o['handle_height_m'], o['handle_offset_m'], o['handle_width_m']
+        dparts = [([t / 2, dy / 2, dz / 2], [-t / 2, 0, dz / 2]),                       # door panel
+                  ([0.01, 0.01, 0.01], [-t - ho / 2, hw / 2 - 0.01, hh]),               # handle posts
+                  ([0.01, 0.01, 0.01], [-t - ho / 2, -hw / 2 + 0.01, hh]),
+                  ([0.01, hw / 2, 0.01], [-t - ho + 0.01, 0, hh])]                      # handle bar
+        dh = [list(h) for h, _ in dparts]
+        dpos = [list(q) for _, q in dparts]
+        dcol = p.createCollisionShapeArray([p.GEOM_BOX] * 4, halfExtents=dh, collisionFramePositions=dpos,
+                                           physicsClientId=self.client)
+        dvis = p.createVisualShapeArray([p.GEOM_BOX] * 4, halfExtents=dh, visualFramePositions=dpos,
+                                        physicsClientId=self.client)
+        self.oven_body = p.createMultiBody(
+            baseMass=0, baseCollisionShapeIndex=hcol, baseVisualShapeIndex=hvis,
+            basePosition=[fx, cy, top], baseOrientation=[0, 0, 0, 1],
+            linkMasses=[o['door_mass_kg']], linkCollisionShapeIndices=[dcol], linkVisualShapeIndices=[dvis],
+            linkPositions=[[0, 0, 0]], linkOrientations=[[0, 0, 0, 1]],
+            linkInertialFramePositions=[[-t / 2, 0, dz / 2]], linkInertialFrameOrientations=[[0, 0, 0, 1]],
+            linkParentIndices=[0], linkJointTypes=[p.JOINT_REVOLUTE], linkJointAxis=[[0, -1, 0]],
+            physicsClientId=self.client)
+        p.changeVisualShape(self.oven_body, -1, rgbaColor=[0.25, 0.25, 0.28, 1], physicsClientId=self.client)
+        p.changeVisualShape(self.oven_body, 0, rgbaColor=[0.6, 0.6, 0.65, 1], physicsClientId=self.client)
+        p.changeDynamics(self.oven_body, 0, jointLowerLimit=0.0, jointUpperLimit=o['door_max_rad'],
+                         physicsClientId=self.client)
+        p.setJointMotorControl2(self.oven_body, 0, p.VELOCITY_CONTROL, targetVelocity=0,
+                                force=o['door_friction_nm'], physicsClientId=self.client)
+        self.objects['oven'] = WorldObject('oven', 'oven', self.oven_body, {
+            'front_x': fx, 'center_y': cy, 'floor_z': top + w, 'outer': o['outer_m'], 'wall': w,
+            'handle_height': hh, 'handle_offset': ho, 'door_thickness': t, 'hinge_z': top}, holder='counter')
+
+    def _bowl_parts(self, g: dict) -> list:
+        r, h, wt = g['inner_radius_m'], g['wall_height_m'], g['wall_thickness_m']
+        fw, ft, n = g['flange_width_m'], g['flange_thickness_m'], int(g['segments'])
+        parts = [([r + wt, r + wt, wt / 2], [0, 0, wt / 2], (0, 0, 0, 1))]   # square-ish bottom plate
+        # the bottom as n rotated boxes would be rounder; a square plate under a round wall is fine
+        for i in range(n):
+            a = 2 * math.pi * i / n
+            q = p.getQuaternionFromEuler([0, 0, a])
+            rr = r + wt / 2
+            # walls start above the plate's underside so only the plate touches the table (fewer contacts)
+            parts.append(([wt / 2, math.pi * (r + wt) / n * 1.05, (h - wt / 2) / 2],
+                          [rr * math.cos(a), rr * math.sin(a), wt / 2 + (h - wt / 2) / 2], q))
+            rf = r + wt + fw / 2
+            parts.append(([fw / 2, math.pi * (r + wt + fw) / n * 1.05, ft / 2],
+                          [rf * math.cos(a), rf * math.sin(a), h - ft / 2], q))
+        return parts
+
+    def add_bowl(self, name: str, kind: str, xy, geom: dict, colour=(0.8, 0.8, 0.85, 1)) -> WorldObject:
+        """Create a bowl (bottom, wall segments, horizontal rim flange) standing on the table."""
+        top = self.cfg['table']['height_m']
+        parts = self._bowl_parts(geom)
+        # bottom plate as a disc would be better; keep the plate inside the flange footprint
+        b = self._compound(parts, [xy[0], xy[1], top + 0.0005], geom['mass_kg'], colour)
+        p.changeDynamics(b, -1, lateralFriction=0.9, spinningFriction=0.01, physicsClientId=self.client)
+        obj = WorldObject(name, kind, b, {
+            'inner_radius': geom['inner_radius_m'], 'height': geom['wall_height_m'],
+            'wall': geom['wall_thickness_m'], 'flange_width': geom['flange_width_m'],
+            'flange_thickness': geom['flange_thickness_m'],
+            'outer_radius': geom['inner_radius_m'] + geom['wall_thickness_m'] + geom['flange_width_m'],
+            'home_xy': list(xy)})
+        self.objects[name] = obj
+        return obj
+
+    def _build_fixed_objects(self) -> None:
+        top = self.cfg['table']['height_m']
+        self.add_bowl('mixing_bowl', 'mixing_bowl', self.cfg['mixing_bowl']['position_xy'],
+                      self.cfg['mixing_bowl'], colour=(0.75, 0.8, 0.9, 1))
+        s = self.cfg['cookie_sheet']
+        sx, sy = s['size_m']
+        th, rh = s['thickness_m'], s['rim_height_m']
+        parts = [([sx / 2, sy / 2, th / 2], [0, 0, th / 2], (0, 0, 0, 1)),
+                 ([sx / 2, 0.003, rh / 2], [0, sy / 2 - 0.003, rh / 2], (0, 0, 0, 1)),
+                 ([sx / 2, 0.003, rh / 2], [0, -sy / 2 + 0.003, rh / 2], (0, 0, 0, 1)),
+                 ([0.003, sy / 2, rh / 2], [sx / 2 - 0.003, 0, rh / 2], (0, 0, 0, 1)),
+                 # near edge: a horizontal lip the gripper pinches
+                 ([0.015, sy / 2, th / 2], [-sx / 2 - 0.015, 0, rh - th / 2], (0, 0, 0, 1)),
+                 ([0.003, sy / 2, rh / 2], [-sx / 2 + 0.003, 0, rh / 2], (0, 0, 0, 1))]
+        b = self._compound(parts, [s['position_xy'][0], s['position_xy'][1], top + 0.0005], s['mass_kg'],
+                           (0.55, 0.55, 0.6, 1))
+        p.changeDynamics(b, -1, lateralFriction=0.9, physicsClientId=self.client)
+        self.objects['cookie_sheet'] = WorldObject('cookie_sheet', 'cookie_sheet', b, {
+            'size': [sx, sy], 'rim_height': rh, 'thickness': th, 'lip': 0.03, 'home_xy': list(s['position_xy'])})
+        c = self.cfg['cutting_board']
+        bx, by, bz = c['size_m']
+        b = self._box([bx / 2, by / 2, bz / 2], [c['position_xy'][0], c['position_xy'][1], top + bz / 2],
+                      colour=(0.8, 0.65, 0.4, 1))
+        self.objects['cutting_board'] = WorldObject('cutting_board', 'cutting_board', b,
+                                                    {'size': c['size_m'], 'top_z': top + bz})
+        for tool, colour in (('spatula', (0.9, 0.3, 0.2, 1)), ('knife', (0.75, 0.75, 0.8, 1))):
+            self._add_utensil(tool, colour)
+
+    def _add_utensil(self, tool: str, colour) -> None:
+        """A utensil standing upright (blade down, handle up) in a small stand on the table."""
+        top = self.cfg['table']['height_m']
+        u = self.cfg[tool]
+        bx, by, bz = u['blade_m']
+        hx, hy, hz = u['handle_m']
+        sh = self.cfg['utensil_stand_height_m']
+        x, y = u['position_xy']
+        # stand: a small open box (static) the blade hangs in
+        stand = self._compound([([0.04, 0.005, sh / 2], [0, 0.03, sh / 2], (0, 0, 0, 1)),
+                                ([0.04, 0.005, sh / 2], [0, -0.03, sh / 2], (0, 0, 0, 1)),
+                                ([0.005, 0.03, sh / 2], [0.04, 0, sh / 2], (0, 0, 0, 1)),
+                                ([0.005, 0.03, sh / 2], [-0.04, 0, sh / 2], (0, 0, 0, 1))],
+                               [x, y, top], 0.0, (0.3, 0.3, 0.3, 1))
+        # utensil frame at the handle top; blade below the handle
+        parts = [([hx / 2, hy / 2, hz / 2], [0, 0, -hz / 2], (0, 0, 0, 1)),
+                 ([bx / 2, by / 2, bz / 2], [0, 0, -hz - bz / 2], (0, 0, 0, 1))]
+        length = hz + bz
+        b = self._compound(parts, [x, y, top + 0.004 + length], 0.08, colour)
+        p.changeDynamics(b, -1, lateralFriction=0.8, physicsClientId=self.client)
+        self.objects[tool] = WorldObject(tool, tool, b, {'length': length, 'handle': hz, 'blade': list(u['blade_m']),
+                                                         'home_xy': [x, y], 'stand_body': stand})
+        self.objects[tool + '_stand'] = WorldObject(tool + '_stand', 'stand', stand, {}, holder='table')
+
+    # ---------------------------------------------------------------- ingredients
+    def clear_ingredients(self) -> None:
+        """Remove ingredient bowls, particles and solid ingredients."""
+        with self.lock:
+            for arm in list(self.constraints):
+                self.detach(arm)
+            for pt in self.particles:
+                p.removeBody(pt.body, physicsClientId=self.client)
+            self.particles.clear()
+            for name in [n for n, o in self.objects.items() if o.kind in ('ingredient_bowl', 'solid_ingredient')]:
+                p.removeBody(self.objects[name].body, physicsClientId=self.client)
+                del self.objects[name]
+
+    def grid_slot(self, i: int) -> tuple[float, float]:
+        """Table position of ingredient slot ``i``."""
+        g = self.cfg['ingredient_grid']
+        cols = int(g['cols'])
+        r, c = divmod(i, cols)
+        if r >= int(g['rows']):
+            raise ValueError(f'only {int(g["rows"]) * cols} ingredient slots on the table')
+        return (g['origin_xy'][0] + r * g['row_step_m'][0] + c * g['col_step_m'][0],
+                g['origin_xy'][1] + r * g['row_step_m'][1] + c * g['col_step_m'][1])
+
+    def add_ingredient_bowl(self, ingredient: str, slot: int, consistency: str = 'powder',
+                            n_particles: int | None = None) -> WorldObject:
+        """Put a labelled bowl in grid ``slot`` and fill it with particles."""
+        name = normalize_name(ingredient)
+        xy = self.grid_slot(slot)
+        obj = self.add_bowl(name, 'ingredient_bowl', xy, self.cfg['ingredient_bowl'])
+        obj.ingredient = name
+        obj.consistency = consistency
+        obj.state = 'raw'
+        obj.geometry['slot'] = slot
+        colour = INGREDIENT_COLOURS[slot % len(INGREDIENT_COLOURS)]
+        self.fill_with_particles(obj, name, n_particles or int(self.cfg['particles']['per_bowl']), colour,
+                                 consistency)
+        return obj
+
+    def fill_with_particles(self, obj: WorldObject, ingredient: str, n: int, colour, consistency: str) -> None:
+        """Spawn ``n`` particles in a hexagonal packing inside bowl ``obj``."""
+        pc = self.cfg['particles']
+        rad = float(pc['radius_m'])
+        pos, _ = p.getBasePositionAndOrientation(obj.body, physicsClientId=self.client)
+        rin = obj.geometry['inner_radius'] - rad * 1.1
+        pts = []
+        layer = 0
+        while len(pts) < n:
+            z = pos[2] + obj.geometry['wall'] + rad * 1.05 + layer * rad * 2.02
+            off = (layer % 2) * rad
+            k = int(rin / (2.05 * rad)) + 1
+            for i in range(-k, k + 1):
+                for j in range(-k, k + 1):
+                    x = i * 2.05 * rad + off
+                    y = j * 2.05 * rad * 0.866 * 2 / 1.732 + off
+                    if x * x + y * y <= rin * rin and len(pts) < n:
+                        pts.append((pos[0] + x, pos[1] + y, z))
+            layer += 1
+        for q in pts:
+            pt = Particle(ingredient, tuple(colour), -1, False, consistency=consistency)
+            self._make_dynamic(pt, q)
+            self.particles.append(pt)
+        self.sleep(obj.name)
+
+    # particles are dynamic only while their container takes part in a motion; otherwise they are
+    # "dormant": a visual-only body at the same place (costs nothing per physics step)
+    def _make_dynamic(self, pt: Particle, pos) -> None:
+        pc = self.cfg['particles']
+        if self._particle_col < 0:
+            self._particle_col = p.createCollisionShape(p.GEOM_SPHERE, radius=float(pc['radius_m']),
+                                                        physicsClientId=self.client)
+        if pt.body >= 0:
+            p.removeBody(pt.body, physicsClientId=self.client)
+        pt.body = p.createMultiBody(float(pc['mass_kg']), self._particle_col, self._vis(pt.colour), list(pos),
+                                    physicsClientId=self.client)
+        liquid = pt.consistency == 'liquid'
+        p.changeDynamics(pt.body, -1, lateralFriction=float(pc['lateral_friction']) * (0.3 if liquid else 1.0),
+                         rollingFriction=float(pc['rolling_friction']) * (0.2 if liquid else 1.0),
+                         restitution=0.0, physicsClientId=self.client)
+        pt.active = True
+        pt.container = None
+        pt.local = None
+
+    def _vis(self, colour) -> int:
+        key = tuple(round(c, 3) for c in colour)
+        if key not in self._particle_vis:
+            self._particle_vis[key] = p.createVisualShape(p.GEOM_SPHERE, radius=float(self.cfg['particles']['radius_m']),
+                                                          rgbaColor=list(key), physicsClientId=self.client)
+        return self._particle_vis[key]
+
+    def _container_frame(self, name: str):
+        pos, orn = p.getBasePositionAndOrientation(self.objects[name].body, physicsClientId=self.client)
+        return np.array(pos), np.array(p.getMatrixFromQuaternion(orn)).reshape(3, 3)
+
+    def sleep(self, container: str | None = None) -> int:
+        """Make active particles dormant (all, or those inside ``container``); returns how many."""
+        with self.lock:
+            active = [pt for pt in self.particles if pt.active]
+            if not active:
+                return 0
+            pts = np.array([p.getBasePositionAndOrientation(pt.body, physicsClientId=self.client)[0]
+                            for pt in active])
+            names = [container] if container else [n for n, o in self.objects.items()
+                                                    if o.kind in CONTAINER_KINDS]
+            assigned = np.full(len(active), '', dtype=object)
+            for n in names:
+                m = self.inside_bowl(n, pts) & (assigned == '')
+                assigned[m] = n
+            count = 0
+            for pt, q, where in zip(active, pts, assigned):
+                if not where:
+                    if container:
+                        continue
+                    where = 'world'
+                if where == 'world':
+                    local = q
+                else:
+                    cpos, rot = self._container_frame(where)
+                    local = (q - cpos) @ rot
+                p.removeBody(pt.body, physicsClientId=self.client)
+                pt.body = p.createMultiBody(0, -1, self._vis(pt.colour), q.tolist(), physicsClientId=self.client)
+                pt.active, pt.container, pt.local = False, where, local
+                count += 1
+            return count
+
+    def wake(self, container: str) -> int:
+        """Make the dormant particles of ``container`` dynamic again (at its current pose)."""
+        with self.lock:
+            count = 0
+            for pt in self.particles:
+                if not pt.active and pt.container == container:
+                    if container == 'world':
+                        q = pt.local
+                    else:
+                        cpos, rot = self._container_frame(container)
+                        q = cpos + rot @ pt.local
+                    self._make_dynamic(pt, q)
+                    count += 1
+            return count
+
+    def set_particle_colour(self, pt: Particle, colour) -> None:
+        """Recolour one particle (mixed batter, baked dough)."""
+        pt.colour = tuple(colour)
+        p.changeVisualShape(pt.body, -1, rgbaColor=list(colour), physicsClientId=self.client)
+
+    def add_solid_ingredient(self, ingredient: str) -> WorldObject:
+        """A small solid body (e.g. an apple block) on the cutting board, to be cut."""
+        name = normalize_name(ingredient)
+        s = self.cfg['solid_ingredient']
+        board = self.objects['cutting_board']
+        bpos, _ = p.getBasePositionAndOrientation(board.body, physicsClientId=self.client)
+        half = [s['size_m'][0] / 2, s['size_m'][1] / 2, s['size_m'][2] / 2]
+        b = self._box(half, [bpos[0], bpos[1], board.geometry['top_z'] + half[2] + 0.001], s['mass_kg'],
+                      colour=(0.9, 0.2, 0.2, 1))
+        obj = WorldObject(name, 'solid_ingredient', b, {'size': list(s['size_m'])}, holder='cutting_board',
+                          ingredient=name, consistency='solid', state='whole')
+        obj.geometry['pieces'] = [b]
+        self.objects[name] = obj
+        return obj
+
+    # ---------------------------------------------------------------- stepping
+    def step(self, n: int = 1) -> None:
+        """Advance the physics by ``n`` fixed steps (and the oven model with it)."""
+        for _ in range(n):
+            with self.lock:
+                p.stepSimulation(physicsClientId=self.client)
+                self.physics_steps += 1
+                self.sim_time += self.dt
+                self._oven_tick(self.dt)
+                for hook in self.step_hooks:
+                    hook(self)
+                now = time.monotonic()
+                if now - self._last_snapshot_wall >= self.cfg['physics']['joint_snapshot_period_s']:
+                    self._last_snapshot_wall = now
+                    self._take_snapshot()
+
+    def advance_clock(self, seconds: float) -> None:
+        """Let time pass without stepping the physics (nothing moves): oven model, baking, clock."""
+        if seconds < 0:
+            raise ValueError('cannot go back in time')
+        with self.lock:
+            remaining = seconds
+            while remaining > 1e-9:
+                d = min(1.0, remaining)
+                self._oven_tick(d)
+                self.sim_time += d
+                remaining -= d
+            self._take_snapshot()
+
+    def _oven_tick(self, dt: float) -> None:
+        angle = self.door_angle()
+        self.oven.step(dt, door_open=angle > self.cfg['oven']['door_closed_max_rad'])
+        if self.bake_target_c > 0 and angle <= self.cfg['oven']['door_closed_max_rad'] and \
+                self.oven.temperature_c >= self.bake_target_c * self.cfg['oven']['bake_min_fraction_of_setpoint']:
+            for name in self.objects_in_oven():
+                self.bake_log[name] = self.bake_log.get(name, 0.0) + dt
+
+    def _take_snapshot(self) -> None:
+        states = p.getJointStates(self.robot, [self.joint_index[n] for n in self.joint_names],
+                                  physicsClientId=self.client)
+        snap = (list(self.joint_names), [s[0] for s in states], [s[1] for s in states], self.sim_time)
+        with self._snapshot_lock:
+            self._snapshot = snap
+
+    def joint_snapshot(self) -> tuple[list[str], list[float], list[float], float]:
+        """(names, positions, velocities, sim_time) of every PR2 joint; safe from any thread."""
+        with self._snapshot_lock:
+            return self._snapshot
+
+    # ---------------------------------------------------------------- robot state
+    def reset_joints(self, values: dict[str, float]) -> None:
+        """Teleport joints (and hold them there with the position controllers)."""
+        with self.lock:
+            for n, q in values.items():
+                p.resetJointState(self.robot, self.joint_index[n], q, 0.0, physicsClientId=self.client)
+                self.targets[n] = q
+            self.apply_targets()
+            self._take_snapshot()
+
+    def apply_targets(self, names: list[str] | None = None) -> None:
+        """Send the position targets to PyBullet's joint controllers."""
+        names = names or list(self.targets)
+        idx = [self.joint_index[n] for n in names]
+        forces = []
+        for n in names:
+            if n == 'torso_lift_joint':
+                forces.append(10000.0)
+            elif 'gripper' in n:
+                forces.append(100.0)
+            else:
+                forces.append(400.0)
+        p.setJointMotorControlArray(self.robot, idx, p.POSITION_CONTROL,
+                                    targetPositions=[self.targets[n] for n in names], forces=forces,
+                                    positionGains=[0.3] * len(idx), physicsClientId=self.client)
+
+    def joint_positions(self, names: list[str]) -> list[float]:
+        """Current positions of joints ``names``."""
+        with self.lock:
+            return [s[0] for s in p.getJointStates(self.robot, [self.joint_index[n] for n in names],
+                                                   physicsClientId=self.client)]
+
+    def tool_pose(self, arm: str) -> tuple[np.ndarray, np.ndarray]:
+        """World pose (position, quaternion xyzw) of ``<arm>_gripper_tool_frame``."""
+        with self.lock:
+            ls = p.getLinkState(self.robot, self.link_index[f'{arm}_wrist_roll_link'],
+                                computeForwardKinematics=True, physicsClientId=self.client)
+        pos, orn = np.array(ls[4]), np.array(ls[5])
+        rot = np.array(p.getMatrixFromQuaternion(orn)).reshape(3, 3)
+        return pos + rot[:, 0] * TOOL_OFFSET_M, orn
+
+    def base_pose(self) -> tuple[np.ndarray, np.ndarray]:
+        """World pose of base_footprint."""
+        with self.lock:
+            pos, orn = p.getBasePositionAndOrientation(self.robot, physicsClientId=self.client)
+        return np.array(pos), np.array(orn)
+
+    def set_base_pose(self, x: float, y: float, yaw: float) -> None:
+        """Teleport the base (one increment of a base motion)."""
+        with self.lock:
+            p.resetBasePositionAndOrientation(self.robot, [x, y, 0.0], p.getQuaternionFromEuler([0, 0, yaw]),
+                                              physicsClientId=self.client)
+            self.base_xy = (x, y)
+            self.base_yaw = yaw
+
+    # ---------------------------------------------------------------- attach / detach (grasps)
+    def attach(self, arm: str, name: str, p2p: bool = False) -> None:
+        """Rigidly hold object ``name`` in ``arm``'s gripper where it is now (fixed constraint)."""
+        with self.lock:
+            if arm in self.constraints:
+                raise RuntimeError(f'{arm} gripper already holds {self.constraints[arm][1]}')
+            obj = self.objects[name]
+            link = self.link_index[f'{arm}_wrist_roll_link']
+            ls = p.getLinkState(self.robot, link, computeForwardKinematics=True, physicsClientId=self.client)
+            if obj.kind == 'oven':
+                opos, oorn = p.getLinkState(obj.body, 0, physicsClientId=self.client)[4:6]
+                child_link = 0
+            else:
+                opos, oorn = p.getBasePositionAndOrientation(obj.body, physicsClientId=self.client)
+                child_link = -1
+            inv_pos, inv_orn = p.invertTransform(ls[4], ls[5])
+            # parent frame: the object's pose in the wrist link frame
+            rel_pos, rel_orn = p.multiplyTransforms(inv_pos, inv_orn, opos, oorn)
+            if p2p:
+                tool, _ = self.tool_pose(arm)
+                ip, io = p.invertTransform(opos, oorn)
+                child_pivot, _ = p.multiplyTransforms(ip, io, tool.tolist(), [0, 0, 0, 1])
+                cid = p.createConstraint(self.robot, link, obj.body, child_link, p.JOINT_POINT2POINT, [0, 0, 0],
+                                         [TOOL_OFFSET_M, 0, 0], child_pivot, physicsClientId=self.client)
+            else:
+                cid = p.createConstraint(self.robot, link, obj.body, child_link, p.JOINT_FIXED, [0, 0, 0],
+                                         rel_pos, [0, 0, 0], parentFrameOrientation=rel_orn,
+                                         childFrameOrientation=[0, 0, 0, 1], physicsClientId=self.client)
+            p.changeConstraint(cid, maxForce=2000, physicsClientId=self.client)
+            self.constraints[arm] = (cid, name)
+            if obj.kind != 'oven':
+                obj.holder = f'{arm}_gripper'
+
+    def detach(self, arm: str) -> str | None:
+        """Release whatever ``arm`` holds; returns its name."""
+        with self.lock:
+            if arm not in self.constraints:
+                return None
+            cid, name = self.constraints.pop(arm)
+            p.removeConstraint(cid, physicsClientId=self.client)
+            obj = self.objects.get(name)
+            if obj is not None and obj.kind != 'oven':
+                obj.holder = self.support_of(name)
+            return name
+
+    def held(self, arm: str) -> str | None:
+        """Name of the object held by ``arm``."""
+        c = self.constraints.get(arm)
+        return c[1] if c else None
+
+    # ---------------------------------------------------------------- queries (ground truth)
+    def pose(self, name: str) -> tuple[np.ndarray, np.ndarray]:
+        """Ground-truth world pose of object ``name``."""
+        with self.lock:
+            pos, orn = p.getBasePositionAndOrientation(self.objects[name].body, physicsClientId=self.client)
+        return np.array(pos), np.array(orn)
+
+    def door_angle(self) -> float:
+        """Oven door opening angle, 0 = closed (rad)."""
+        with self.lock:
+            return float(p.getJointState(self.oven_body, 0, physicsClientId=self.client)[0])
+
+    def handle_position(self) -> np.ndarray:
+        """Ground-truth centre of the oven handle bar."""
+        g = self.objects['oven'].geometry
+        with self.lock:
+            ls = p.getLinkState(self.oven_body, 0, computeForwardKinematics=True, physicsClientId=self.client)
+        rot = np.array(p.getMatrixFromQuaternion(ls[5])).reshape(3, 3)
+        local = np.array([-g['door_thickness'] - g['handle_offset'] + 0.01, 0, g['handle_height']])
+        return np.array(ls[4]) + rot @ local
+
+    def particle_positions(self, ingredient: str | None = None) -> tuple[list[Particle], np.ndarray]:
+        """Particles (of one ingredient) and their world positions, dormant ones included."""
+        with self.lock:
+            sel = [pt for pt in self.particles if ingredient is None or pt.ingredient == ingredient]
+            pos = np.array([p.getBasePositionAndOrientation(pt.body, physicsClientId=self.client)[0]
+                            for pt in sel])
+        return sel, pos.reshape(-1, 3)
+
+    def inside_bowl(self, name: str, points: np.ndarray, margin: float = 0.0) -> np.ndarray:
+        """Boolean mask: which ``points`` lie inside bowl ``name`` (its own frame, up to the rim)."""
+        if len(points) == 0:
+            return np.zeros(0, bool)
+        obj = self.objects[name]
+        pos, orn = self.pose(name)
+        rot = np.array(p.getMatrixFromQuaternion(orn)).reshape(3, 3)
+        local = (points - pos) @ rot
+        g = obj.geometry
+        r = np.hypot(local[:, 0], local[:, 1])
+        if obj.kind == 'cookie_sheet':
+            sx, sy = g['size']
+            return (np.abs(local[:, 0]) <= sx / 2 + margin) & (np.abs(local[:, 1]) <= sy / 2 + margin) & \
+                (local[:, 2] >= -0.01) & (local[:, 2] <= 0.08)
+        return (r <= g['inner_radius'] + margin) & (local[:, 2] >= -0.005) & \
+            (local[:, 2] <= g['height'] + 0.03 + margin)
+
+    def contents(self, name: str) -> dict[str, int]:
+        """Ingredient -> particle count inside container ``name`` (ground truth)."""
+        sel, pts = self.particle_positions()
+        if not sel:
+            return {}
+        mask = self.inside_bowl(name, pts)
+        out: dict[str, int] = {}
+        for pt, m in zip(sel, mask):
+            if m:
+                out[pt.ingredient] = out.get(pt.ingredient, 0) + 1
+        return out
+
+    def objects_in_oven(self) -> list[str]:
+        """Objects whose AABB lies inside the oven cavity."""
+        g = self.objects['oven'].geometry
+        fx, cy = g['front_x'], g['center_y']
+        dx, dy, dz = g['outer']
+        lo = np.array([fx, cy - dy / 2, g['hinge_z']])
+        hi = np.array([fx + dx, cy + dy / 2, g['hinge_z'] + dz])
+        out = []
+        for name, obj in self.objects.items():
+            if obj.kind in ('cookie_sheet', 'ingredient_bowl', 'mixing_bowl', 'solid_ingredient'):
+                a, b = p.getAABB(obj.body, physicsClientId=self.client)
+                if np.all(np.array(a) >= lo - 0.01) and np.all(np.array(b) <= hi + 0.01):
+                    out.append(name)
+        return out
+
+    def support_of(self, name: str) -> str:
+        """What object ``name`` rests on: 'table', 'counter', 'oven', 'discard_bin', 'floor' or 'air'."""
+        if name in self.objects_in_oven():
+            return 'oven'
+        pos, _ = self.pose(name)
+        for k in ('table', 'counter'):
+            g = self.objects[k].geometry
+            if abs(pos[0] - g['center'][0]) <= g['size'][0] / 2 and abs(pos[1] - g['center'][1]) <= g['size'][1] / 2 \
+                    and abs(pos[2] - g['height']) < 0.05:
+                return k
+        b = self.objects['discard_bin']
+        bp, _ = self.pose('discard_bin')
+        if abs(pos[0] - bp[0]) < b.geometry['size'][0] / 2 and abs(pos[1] - bp[1]) < b.geometry['size'][1] / 2 \
+                and pos[2] < b.geometry['top_z'] + 0.05:
+            return 'discard_bin'
+        return 'floor' if pos[2] < 0.1 else 'air'
+
+    def state(self) -> dict[str, Any]:
+        """The world state as plain data (what /pr2/world_state returns)."""
+        with self.lock:
+            objs = []
+            for name, obj in self.objects.items():
+                if obj.kind in ('table', 'counter', 'stand', 'bin'):
+                    continue
+                pos, orn = self.pose(name)
+                contents = self.contents(name) if obj.kind in ('ingredient_bowl', 'mixing_bowl',
+                                                               'cookie_sheet') else {}
+                objs.append({
+                    'name': name, 'kind': obj.kind, 'position': pos.tolist(), 'orientation': orn.tolist(),
+                    'perceived': obj.perceived_pose is not None,
+                    'perceived_position': list(obj.perceived_pose[0]) if obj.perceived_pose else None,
+                    'perceived_orientation': list(obj.perceived_pose[1]) if obj.perceived_pose else None,
+                    'contents': sorted(contents), 'content_counts': contents,
+                    'particle_count': int(sum(contents.values())),
+                    'holder': obj.holder, 'state': obj.state,
+                    'baked_s': round(self.bake_log.get(name, 0.0), 2)})
+            return {
+                'sim_time_s': self.sim_time, 'base_location': self.base_location,
+                'base_xy': list(self.base_xy), 'objects': objs,
+                'oven': {'temperature_c': self.oven.temperature_c, 'setpoint_c': self.oven.setpoint_c,
+                         'heater_on': self.oven.heater_on, 'door_angle_rad': self.door_angle(),
+                         'contents': self.objects_in_oven()},
+                'held': {arm: self.held(arm) for arm in ARMS},
+            }
+
+    # ---------------------------------------------------------------- reset / close
+    def reset(self) -> None:
+        """Rebuild the kitchen from the configuration (no ingredients)."""
+        with self.lock:
+            self.sim_time = 0.0
+            self.physics_steps = 0
+            self.base_location = 'table'
+            self.base_xy = tuple(self.cfg['robot']['table_base_xy'])
+            self.base_yaw = float(self.cfg['robot'].get('base_yaw_rad', 0.0))
+            oc = self.cfg['oven']
+            self.oven.temperature_c = oc['ambient_c']
+            self.oven.setpoint_c = 0.0
+            self.oven.heater_on = False
+            self.bake_target_c = 0.0
+            self._build()
+
+    def close(self) -> None:
+        """Disconnect PyBullet."""
+        with self.lock:
+            with contextlib.suppress(Exception):
+                p.disconnect(physicsClientId=self.client)
+        self._tmpdir.cleanup()
