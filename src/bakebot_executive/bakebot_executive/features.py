@@ -38,13 +38,14 @@ warm hot lukewarm boiling mashed grated toasted crushed dry active instant pure 
 beaten lightly whipped divided optional about approx approximately cubed diced sliced peeled cored
 halved quartered minced shredded thinly thick thickly pitted seeded rinsed drained organic
 superfine caster castor additional more extra-large shelled raw natural store-bought homemade
-semi semisweet bittersweet unsweetened'''.split())
+semi semisweet bittersweet unsweetened ground'''.split())
 #: Culinary synonyms collapsed to one world name (a small lexicon, not a recipe-specific answer).
 _ALIASES = {
     'cocoa powder': 'cocoa', 'unsweetened cocoa': 'cocoa', 'unsweetened cocoa powder': 'cocoa',
     'cocoa': 'cocoa', 'white sugar': 'sugar', 'caster sugar': 'sugar', 'egg': 'eggs',
     'confectioners sugar': 'powdered_sugar', "confectioners' sugar": 'powdered_sugar',
     'icing sugar': 'powdered_sugar', 'bicarbonate of soda': 'baking_soda', 'bicarb soda': 'baking_soda',
+    'bicarbonate soda': 'baking_soda',
     'vanilla': 'vanilla_extract', 'vanilla essence': 'vanilla_extract',
 }
 _DRY_HEADS = set('''flour sugar soda powder salt cocoa oats oat cinnamon nutmeg ginger spice cornflakes
