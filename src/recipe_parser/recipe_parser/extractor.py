@@ -83,6 +83,7 @@ CONDITION_MARKERS = ('until', 'till', 'til', 'or until', 'unless', 'if', 'when',
 MANNER_PHRASES = ('to taste', 'as needed', 'as desired', 'by hand', 'at once', 'in batches',
                   'in half', 'in thirds', 'in quarters', 'in a single layer', 'in one layer',
                   'at a time', 'a little at a time')
+_FIRST_WORDS: Dict[tuple, Dict[str, List[List[str]]]] = {}
 NP_POS = frozenset({'DET', 'NUM', 'ADJ', 'NOUN', 'PROPN', 'PRON'})
 NP_HEAD_POS = frozenset({'NOUN', 'PROPN', 'PRON', 'NUM'})
 CLAUSE_BREAK = frozenset({';', ':', '.', '!', '?'})
@@ -113,6 +114,7 @@ class Extractor:
         self._lemmatize = lemmatize
         self.speller = SpellFixer(enabled=self.config.spell_check)
         self._norm_cache: Dict[str, Tuple[str, str]] = {}
+        self._cand_cache: Dict[str, str] = {}
 
     # ------------------------------------------------------------------ normalisation
     def normalize(self, surface: str) -> Tuple[str, str]:
@@ -130,20 +132,29 @@ class Extractor:
     def _marker_spans(toks, markers: Sequence[str]) -> List[Tuple[int, int]]:
         """Spans (token index range) starting at a marker and running to the clause end."""
         spans = []
+        lows = [t.lower_ for t in toks]
         n = len(toks)
-        i = 0
-        while i < n:
-            hit = None
+        firsts = _FIRST_WORDS.get(tuple(markers))
+        if firsts is None:
+            firsts = {}
             for m in markers:
                 parts = m.split()
-                if [t.lower_ for t in toks[i:i + len(parts)]] == parts:
+                firsts.setdefault(parts[0], []).append(parts)
+            for v in firsts.values():
+                v.sort(key=len, reverse=True)
+            _FIRST_WORDS[tuple(markers)] = firsts
+        i = 0
+        while i < n:
+            hit = 0
+            for parts in firsts.get(lows[i], ()):
+                if lows[i:i + len(parts)] == parts:
                     hit = len(parts)
                     break
             if hit:
                 j = i + hit
-                while j < n and toks[j].text not in CLAUSE_BREAK and toks[j].text != ',' and \
-                        not (toks[j].lower_ == 'then') and \
-                        not (toks[j].lower_ in ('and', 'or') and j + 1 < n and toks[j + 1].lower_ == 'then'):
+                while j < n and lows[j] not in CLAUSE_BREAK and lows[j] != ',' and \
+                        lows[j] != 'then' and \
+                        not (lows[j] in ('and', 'or') and j + 1 < n and lows[j + 1] == 'then'):
                     j += 1
                 spans.append((i, j))
                 i = j
@@ -153,7 +164,19 @@ class Extractor:
 
     # ------------------------------------------------------------------ verbs
     def _candidate_lemma(self, t) -> str:
-        return self.normalize(t.text)[1]
+        """Verb lemma of a token for the rules; spell check only for tokens tagged VERB."""
+        key = t.lower_
+        r = self._cand_cache.get(key)
+        if r is None:
+            w = clean(key)
+            r = self._lemmatize(w) if w else ''
+            if r and not is_known_verb(r) and is_known_verb(w):
+                r = w
+            if len(self._cand_cache) < 50_000:
+                self._cand_cache[key] = r
+        if t.pos_ == 'VERB' and r and not is_known_verb(r):
+            return self.normalize(t.text)[1]
+        return r
 
     def _clause_position(self, toks, i: int) -> str:
         """'start' (sentence start, after ; : then, let/allow to), 'conj' (after and/or/,) or ''."""
@@ -642,8 +665,11 @@ class Extractor:
 
     @staticmethod
     def _match_phrase(toks, k: int, hi: int, phrases: Sequence[str]) -> int:
+        first = toks[k].lower_
         for ph in phrases:
             parts = ph.split()
+            if parts[0] != first:
+                continue
             if k + len(parts) <= hi and [t.lower_ for t in toks[k:k + len(parts)]] == parts:
                 return len(parts)
         return 0

@@ -41,6 +41,9 @@ _HTML_RE = re.compile(r'<\s*(?:/?\s*[a-zA-Z][a-zA-Z0-9]*(?:\s[^<>]*)?/?|!--.*?--
                       re.DOTALL)
 
 
+_ASCII_CTRL_RE = re.compile(r'[\x00-\x08\x0b\x0c\x0e-\x1f\x7f]')
+
+
 class InputError(ValueError):
     """Raised by :func:`validate` with a clear, user-facing message."""
 
@@ -104,14 +107,21 @@ def validate(text, limits: Limits) -> str:
         raise InputError('input is empty')
     if '\x00' in text:
         raise InputError('input is binary data (contains NUL bytes), not text')
-    ctrl = sum(1 for c in text if unicodedata.category(c) in ('Cc', 'Cs', 'Co', 'Cn')
-               and c not in '\n\r\t')
+    if text.isascii():
+        ctrl = len(_ASCII_CTRL_RE.findall(text))
+    else:
+        ctrl = sum(1 for c in text if unicodedata.category(c) in ('Cc', 'Cs', 'Co', 'Cn')
+                   and c not in '\n\r\t')
     if ctrl > max(2, 0.01 * len(text)):
         raise InputError('input looks like binary data (control characters), not text')
     if text.count('\ufffd') > max(2, 0.01 * len(text)):
         raise InputError('input looks like binary data (undecodable bytes), not text')
     if len(_HTML_RE.findall(text)) >= 2:
         raise InputError('input looks like HTML markup; send the plain recipe text')
+    if text.isascii():
+        if not re.search(r'[A-Za-z]', text):
+            raise InputError('input has no words (only digits, symbols or emoji)')
+        return text
     letters = [c for c in text if c.isalpha()]
     if not letters:
         raise InputError('input has no words (only digits, symbols or emoji)')
