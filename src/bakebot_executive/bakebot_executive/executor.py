@@ -60,7 +60,7 @@ class StatusEvent:
     primitive: str = ''
     parameters: tuple[Param, ...] = ()
     message: str = ''
-    level: str = 'step'        # step (feedback-worthy) | motion (status only)
+    level: str = 'step'        # step (action feedback + status) | motion, recipe (status only)
 
 
 @dataclass(frozen=True)
@@ -187,7 +187,7 @@ class PlanExecutor:
                       f'{human} by a person, {skipped} skipped'
         self.last_trail = listener.trail
         final_state = {'done': DONE, 'canceled': CANCELED, 'aborted': FAILED, 'failed': FAILED}[outcome]
-        self._emit(plan, None, final_state, message, primitive='', parameters=())
+        self._emit(plan, None, final_state, message, primitive='', parameters=(), level='recipe')
         return RunReport(outcome, message, results, str(machine.current_state_value), time.monotonic() - t0)
 
     # -- one step -------------------------------------------------------------------------
@@ -355,7 +355,7 @@ class RecipeRunner:
 
     def _emit(self, state: str, message: str) -> None:
         try:
-            self._report(StatusEvent(state, message=message))
+            self._report(StatusEvent(state, message=message, level='recipe'))
         except Exception as exc:  # noqa: BLE001
             self._log('warn', f'status not published: {exc}')
 

@@ -1,0 +1,127 @@
+"""Node tests: the REAL bakebot_executive process against a fake bridge and fake parser/reasoner nodes.
+
+Each test has its own ROS_DOMAIN_ID (130-139), every wait has a deadline, processes die in finally.
+"""
+import os
+import random
+import signal
+import time
+
+from node_harness import Client, Graph, wait_until
+import pytest
+
+
+@pytest.fixture
+def graph(tmp_path):
+    domain = random.Random(os.getpid() ^ time.monotonic_ns()).randint(130, 139)
+    g = Graph(tmp_path, domain)
+    client = None
+    try:
+        g.start_services()
+        client = Client(domain)
+        yield g, client
+    finally:
+        if client is not None:
+            client.close()
+        codes = g.stop()
+    assert codes.get('executive') in (0, None), f'executive exit code {codes}'
+
+
+def test_recipe_with_help_skip_feedback_and_status(graph):
+    g, c = graph
+    g.start_bridge('--primitive-s', '0.05', '--fail', 'pour:1')
+    g.start_executive('help_timeout_s:=30.0')
+    h = c.send('Add butter. Chop walnuts. Beat it.', 'node-help')
+    assert h is not None and h.accepted, g.log('executive')
+    assert wait_until(lambda: c.helps, 30), g.log('executive')
+    q = c.helps[0]
+    assert q.recipe_id == 'node-help' and q.step_index == 2 and 'chop walnuts' in q.question
+    assert c.answer('maybe').accepted is False
+    t_skip = time.monotonic()
+    r = c.answer('skip')
+    assert r.accepted, r.message
+    res = c.result(h, 30)
+    t_done = time.monotonic()
+    assert res is not None
+    result = res.result
+    assert result.success and result.outcome == 'done', result.message
+    assert [s.outcome for s in result.steps] == ['succeeded', 'succeeded', 'skipped', 'succeeded']
+    assert result.steps[1].attempts == 2  # the scripted pour failure -> replanned with the next grasp
+    assert result.bag_path.endswith(os.path.join('bags', 'node-help'))
+    states = c.states('node-help')
+    assert states[0] == 'parsing' and 'waiting_for_help' in states and states[-1] == 'done'
+    assert len(c.feedback) >= 4 and {f.step_total for f in c.feedback} == {4}
+    pours = [ln for ln in g.log('bridge').splitlines() if ln.startswith('GOAL pour')]
+    assert 'grasp_orientation=12' in pours[0] and 'grasp_orientation=3' in pours[1]
+    assert 'pouring_angle_max=0.7854' in pours[0]
+    print(f'MEASURED skip -> recipe done: {t_done - t_skip:.2f} s')
+
+
+def test_bridge_killed_mid_primitive_reports_within_10s_and_resumes(graph):
+    g, c = graph
+    g.start_bridge('--primitive-s', '4.0')
+    g.start_executive('unavailable_wait_s:=60.0', 'availability_poll_s:=0.2')
+    h = c.send('Add butter. Beat it.', 'node-kill')
+    assert h is not None and h.accepted
+    assert wait_until(lambda: 'GOAL pour' in g.log('bridge'), 30), g.log('executive')
+    time.sleep(0.5)
+    t_kill = time.monotonic()
+    g.kill('bridge', signal.SIGKILL)
+    hit = wait_until(lambda: c.find_status(lambda m: m.state == 'paused' and 'step failure' in m.message), 15)
+    assert hit, (c.states(), g.log('executive'))
+    detect_s = hit[0] - t_kill
+    assert detect_s < 10.0
+    g.start_bridge('--primitive-s', '0.05')
+    t_back = time.monotonic()
+    res = c.result(h, 60)
+    assert res is not None and res.result.success, (res and res.result.message, g.log('executive'))
+    resumed = c.find_status(lambda m: m.message.startswith('resumed'))
+    assert resumed
+    # the restarted bridge lost the bowls: the replanner restocked before pouring
+    assert 'GOAL mise_en_place' in g.log('bridge').split('READY')[-1]
+    print(f'MEASURED bridge SIGKILL -> failure reported on /bakebot/status: {detect_s:.2f} s; '
+          f'bridge back -> resumed: {resumed[0] - t_back:.2f} s')
+
+
+def test_cancel_mid_primitive_cancels_the_bridge_goal(graph):
+    g, c = graph
+    g.start_bridge('--primitive-s', '6.0')
+    g.start_executive()
+    h = c.send('Add butter. Beat it. Add sugar.', 'node-cancel')
+    assert h is not None and h.accepted
+    assert wait_until(lambda: 'GOAL mise_en_place' in g.log('bridge'), 30)
+    time.sleep(0.5)
+    t0 = time.monotonic()
+    h.cancel_goal_async()
+    res = c.result(h, 20)
+    t_res = time.monotonic() - t0
+    assert res is not None
+    from action_msgs.msg import GoalStatus
+    assert res.status == GoalStatus.STATUS_CANCELED and res.result.outcome == 'canceled'
+    assert all(s.outcome == 'canceled' for s in res.result.steps)
+    assert 'CANCELED mise_en_place' in g.log('bridge')
+    assert wait_until(lambda: c.states('node-cancel')[-1:] == ['canceled'], 5)
+    # the executive is free again: the next recipe runs
+    h2 = c.send('Add sugar.', 'node-after-cancel')
+    assert h2.accepted
+    print(f'MEASURED cancel -> canceled result: {t_res:.2f} s')
+    h2.cancel_goal_async()
+    c.result(h2, 20)
+
+
+def test_parsed_topic_queue_and_parse_errors(graph):
+    g, c = graph
+    g.start_bridge('--primitive-s', '0.5')
+    g.start_executive('queue_limit:=1')
+    assert wait_until(lambda: c.states(), 20)  # the executive is up ('idle')
+    bad = c.ParsedRecipe(recipe_id='bad-one', text='???', ok=False, error='no instruction sentences')
+    c.parsed_pub.publish(bad)
+    hit = wait_until(lambda: c.find_status(lambda m: m.state == 'error' and 'no instruction' in m.message), 10)
+    assert hit and hit[1].recipe_id == 'bad-one'
+    from fake_services_node import to_msg
+    from fake_inference import simple_parse
+    for i in range(3):
+        c.parsed_pub.publish(to_msg(simple_parse('Add butter. Beat it.', f'topic-{i}')))
+    assert wait_until(lambda: c.find_status(lambda m: m.state == 'error' and 'queue full' in m.message), 10)
+    assert wait_until(lambda: 'done' in c.states('topic-1'), 40), c.states()
+    assert 'done' in c.states('topic-0') and not c.states('topic-2')
