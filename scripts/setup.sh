@@ -39,7 +39,8 @@ fi
 REQ_SHA="$(cat "$ROOT/requirements.txt" | sha)"
 if [ "$(cat "$STAMPS/requirements" 2>/dev/null)" != "$REQ_SHA" ]; then
   step "installing pinned Python packages (requirements.txt)"
-  "$VENV/bin/python" -m pip install -q --disable-pip-version-check -r "$ROOT/requirements.txt" \
+  "$VENV/bin/python" -m pip install -q --disable-pip-version-check -r "$ROOT/requirements.txt" 2>&1 \
+    | { grep -v "^WARNING: Location 'file:" || true; } \
     || fail "pip install -r requirements.txt" "check PyPI access; the full pip output is above"
   echo "$REQ_SHA" > "$STAMPS/requirements"
   rm -f "$STAMPS/cmake-fix"
