@@ -240,6 +240,10 @@ def run_plan(args) -> dict:
             'median_simplify_s': float(np.median([r.simplify_time_s for r in solved]))
             if solved else float('nan'),
             'collisions_on_recheck': int(sum(bad for _, bad in rows)),
+            'median_total_s_not_straight': float(np.median(
+                [r.total_time_s for r in solved if r.method != 'straight line'] or [np.nan])),
+            'median_verify_s': float(np.median([r.verify_time_s for r in solved]))
+            if solved else float('nan'),
             'straight_line_fraction': float(np.mean([r.method == 'straight line'
                                                       for r in solved])) if solved else 0.0,
             'median_waypoints': float(np.median([len(r.path) for r in solved])) if solved
@@ -325,6 +329,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv=None) -> int:
     """Entry point of ``pr2-bench``."""
+    from_cli = argv is None
     argv = list(sys.argv[1:] if argv is None else argv)
     parser = build_parser()
     if argv and argv[0] == 'sim':
@@ -349,7 +354,7 @@ def main(argv=None) -> int:
         rc = 130
     sys.stdout.flush()
     sys.stderr.flush()
-    if args.cmd == 'plan':
+    if from_cli and args.cmd == 'plan':
         # OMPL's nanobind bindings report leaked objects at interpreter exit; skip that noise
         os._exit(rc)
     return rc

@@ -25,8 +25,9 @@ each with position / quat_xyzw in the world frame. Self-collision uses every lin
 the PR2 SRDF disables (adjacent links, and pairs that can never or always touch); only contacts that
 involve a link of the arm being checked (or the object it holds) count, so the static base,
 torso and head never make a configuration invalid on their own. A contact counts when the signed
-distance is below ``margin_m`` (0: touching/penetrating). Joint values outside the URDF limits are
-invalid.
+distance is below zero (penetration), or, for world obstacles only, below ``margin_m`` when a
+margin is asked for (measured with closest-point queries: slower, meant for clearance tests of
+single configurations). Joint values outside the URDF limits are invalid.
 """
 from __future__ import annotations
 
@@ -481,24 +482,39 @@ class CollisionChecker:
             self._place_attached(arm)
 
     def _contacts(self, arm: str, margin: float) -> list:
+        """Contact tuples (PyBullet layout) of the arm's links / held object: penetrations
+        (signed distance < 0) with anything, plus world obstacles closer than ``margin``."""
         c = self.client
         pb.performCollisionDetection(physicsClientId=c)
         mine = self._arm_links[arm]
         held = self._attached.get(arm)
         out = []
         for cp in pb.getContactPoints(physicsClientId=c):
-            if cp[8] >= margin:
+            if cp[8] >= 0.0:
                 continue
             a_body, b_body, la, lb = cp[1], cp[2], cp[3], cp[4]
-            involved = ((a_body == self.robot and la in mine)
-                        or (b_body == self.robot and lb in mine)
-                        or (held is not None and held in (a_body, b_body)))
-            if involved:
+            if ((a_body == self.robot and la in mine) or (b_body == self.robot and lb in mine)
+                    or (held is not None and held in (a_body, b_body))):
                 out.append(cp)
+        if out or margin <= 0.0:
+            return out
+        # clearance to the world (PyBullet's contact threshold scales with shape size, so
+        # margins are measured with explicit closest-point queries)
+        for body in self._obstacle_name:
+            for cp in pb.getClosestPoints(self.robot, body, margin, physicsClientId=c):
+                if cp[3] in mine and cp[8] < margin:
+                    out.append(cp)
+            if held is not None:
+                out.extend(cp for cp in pb.getClosestPoints(held, body, margin,
+                                                             physicsClientId=c)
+                           if cp[8] < margin)
+            if out:
+                return out
         return out
 
     def is_valid(self, arm: str, q, margin_m: float | None = None) -> bool:
-        """True when the arm at q is within limits and touches neither the world nor the robot."""
+        """True when the arm at q is within limits, penetrates neither the world nor the robot,
+        and (margin_m > 0) stays at least margin_m from every world obstacle."""
         arm = rm.arm_name(arm)
         q = np.asarray(q, dtype=float)
         lo, hi = self._limits[arm]
@@ -509,22 +525,13 @@ class CollisionChecker:
         self._n_checks += 1
         self._set_arm(arm, q)
         margin = self.margin_m if margin_m is None else float(margin_m)
-        self._set_threshold(margin)
         return not self._contacts(arm, margin)
-
-    def _set_threshold(self, margin: float) -> None:
-        want = max(0.001, margin + 0.001)
-        if getattr(self, '_threshold', None) != want:
-            pb.setPhysicsEngineParameter(contactBreakingThreshold=want,
-                                         physicsClientId=self.client)
-            self._threshold = want
 
     def collisions(self, arm: str, q, margin_m: float | None = None) -> list[Contact]:
         """Contacts of the arm at q (link names, other body/link, signed distance)."""
         arm = rm.arm_name(arm)
         self._set_arm(arm, np.asarray(q, dtype=float))
         margin = self.margin_m if margin_m is None else float(margin_m)
-        self._set_threshold(margin)
         out = []
         for cp in self._contacts(arm, margin):
             out.append(Contact(self._describe(cp[1], cp[3]), self._describe(cp[2], cp[4]),

@@ -16,18 +16,17 @@ The state space is the arm's 7 joints inside their URDF limits (continuous joint
    1 cm / 1 degree resolution), is the answer;
 2. otherwise OMPL (``planner``: RRTConnect, RRT, RRTstar, InformedRRTstar, AORRTC ...) plans with
    the checker as validity callback and a Python motion validator that samples each edge so no
-   arm point moves more than ``2 * margin_m`` between checks (bisection order, so collisions
-   are found early) while requiring ``margin_m`` clearance. Since clearance changes at most as
-   fast as the arm's points move, every point in between keeps >= 0 clearance: the coarse check
-   is as safe as the fine one and several times cheaper;
+   arm point moves more than ``edge_step_m`` (2 cm) and no joint more than ``edge_step_rad``
+   (3 degrees) between checks, in bisection order so collisions are found early;
 3. the path is shortcut within a time budget (greedy farthest-visible vertex, then random
-   shortcuts between points on the path, each kept only if collision free);
-4. the final path is re-checked at 1 cm / 1 degree with zero margin; if that ever fails, the
-   query is planned again with zero margin at the fine resolution.
-If the start or goal is closer than ``margin_m`` to an obstacle (a grasp pose), the query is
-planned with zero margin at the fine resolution. ``baseline=True`` gives the plain set-up (no
-straight-line shortcut, OMPL's default motion validator at 1 degree resolution, OMPL's own
-``simplifySolution``) for comparison.
+   shortcuts between points on the path, each kept only if collision free at the same
+   resolution);
+4. the final path is re-checked at 1 cm / 1 degree (``verify_step_m`` / ``verify_step_rad``);
+   only a verified path is returned as success. If the re-check fails, the query is planned
+   again with edges checked at the fine resolution (slower, but verified by construction).
+``baseline=True`` gives the plain set-up (no straight-line shortcut, OMPL's discrete motion
+validator at 1 degree of joint-space distance, OMPL's own ``simplifySolution``) for comparison;
+its paths are re-checked but returned even when the re-check fails (``verified`` tells).
 """
 from __future__ import annotations
 
@@ -59,6 +58,7 @@ class PlanResult:
     simplify_time_s: float
     status: str
     verified: bool = False
+    verify_time_s: float = 0.0
     n_checks: int = 0
     method: str = ''
     message: str = ''
@@ -96,19 +96,21 @@ class _Query:
 class ArmPlanner:
     """Joint-space planner for one PR2 arm at a time (OMPL + CollisionChecker)."""
 
-    def __init__(self, kin, checker, planner: str = 'RRTConnect', margin_m: float = 0.01,
-                 simplify_budget_s: float = 0.05, verify_step_m: float = 0.01,
+    def __init__(self, kin, checker, planner: str = 'RRTConnect', edge_step_m: float = 0.02,
+                 edge_step_rad: float = math.radians(3.0),
+                 simplify_budget_s: float = 0.03, verify_step_m: float = 0.01,
                  verify_step_rad: float = math.radians(1.0), planner_range: float = 0.0,
                  seed: int | None = None):
         """Configure the planner; nothing is allocated until the first query."""
         if planner not in _PLANNERS:
             raise ValueError(f'unknown planner {planner!r}; choose one of {_PLANNERS}')
-        if margin_m < 0:
-            raise ValueError('margin_m must be >= 0')
+        if edge_step_m <= 0 or edge_step_rad <= 0 or verify_step_m <= 0 or verify_step_rad <= 0:
+            raise ValueError('step sizes must be > 0')
         self.kin = kin
         self.checker = checker
         self.planner_name = planner
-        self.margin_m = float(margin_m)
+        self.edge_step_m = float(edge_step_m)
+        self.edge_step_rad = float(edge_step_rad)
         self.simplify_budget_s = float(simplify_budget_s)
         self.verify_step_m = float(verify_step_m)
         self.verify_step_rad = float(verify_step_rad)
@@ -116,7 +118,7 @@ class ArmPlanner:
         self._rng = np.random.default_rng(seed)
         if seed is not None and hasattr(ou, 'RNG') and hasattr(ou.RNG, 'setSeed'):
             try:
-                ou.RNG.setSeed(int(seed))
+                ou.RNG.setSeed(int(seed) + 1)  # OMPL rejects seed 0
             except Exception:  # noqa: BLE001 - seeding is best effort (only once per process)
                 pass
         self._q: _Query | None = None
@@ -193,20 +195,14 @@ class ArmPlanner:
                               verified=True, n_checks=self.checker.n_checks - n0,
                               method='straight line')
         t_line = time.perf_counter() - t0
-        margin = self.margin_m
-        q = _Query(arm, margin, max(2.0 * margin, self.verify_step_m),
-                   math.radians(5.0))
-        if margin > 0:
-            self._q = q
-            if not (self._valid(qs) and self._valid(qg)):
-                q = fine  # start or goal inside the margin: plan at the fine resolution
-        res = self._plan_ompl(arm, qs, qg, timeout_s, q, baseline=False, n0=n0)
+        coarse = _Query(arm, 0.0, self.edge_step_m, self.edge_step_rad)
+        res = self._plan_ompl(arm, qs, qg, timeout_s, coarse, baseline=False, n0=n0)
         res.plan_time_s += t_line
-        if res.success and not res.verified and q is not fine:
+        if res.status == 'Exact solution' and not res.verified:
             again = self._plan_ompl(arm, qs, qg, timeout_s, fine, baseline=False, n0=n0)
             again.plan_time_s += res.plan_time_s
             again.simplify_time_s += res.simplify_time_s
-            again.method += ' (replanned at fine resolution)'
+            again.method += ' (replanned at the fine resolution after a failed re-check)'
             return again
         return res
 
@@ -233,10 +229,12 @@ class ArmPlanner:
             path = self.shortcut(path, self.simplify_budget_s)
         simplify_time = time.perf_counter() - t1
         self._q = _Query(arm, 0.0, self.verify_step_m, self.verify_step_rad)
+        t2 = time.perf_counter()
         verified = self.checker.path_is_valid(arm, path, self.verify_step_m,
                                               self.verify_step_rad, 0.0)
         return PlanResult(verified or baseline, path, plan_time, simplify_time, status_s,
-                          verified=verified, n_checks=self.checker.n_checks - n0,
+                          verified=verified, verify_time_s=time.perf_counter() - t2,
+                          n_checks=self.checker.n_checks - n0,
                           method='baseline' if baseline else 'ompl',
                           message='' if verified else 'path failed the fine re-check')
 
@@ -267,7 +265,7 @@ class ArmPlanner:
         path = np.array(out)
         # random shortcuts between points anywhere on the path
         fails = 0
-        while time.perf_counter() < t_end and len(path) > 2 and fails < 30:
+        while time.perf_counter() < t_end and len(path) > 2 and fails < 12:
             seg_len = np.linalg.norm(np.diff(path, axis=0), axis=1)
             cum = np.concatenate([[0.0], np.cumsum(seg_len)])
             total = cum[-1]

@@ -1,0 +1,57 @@
+"""pr2-bench command line: output contract (last stdout line is one JSON object)."""
+import json
+
+import pytest
+
+from pr2_sim_bridge import bench
+
+
+def _last_json(capsys):
+    out = capsys.readouterr().out.strip().splitlines()
+    assert out, 'no output'
+    return json.loads(out[-1])
+
+
+def test_ik_json_contract(capsys):
+    assert bench.main(['ik', '--n', '20', '--seed', '3', '--json']) == 0
+    d = _last_json(capsys)
+    assert d['n'] == 20
+    assert 0.0 <= d['success_rate'] <= 1.0
+    assert d['median_ms'] > 0 and d['p95_ms'] >= d['median_ms']
+    assert 'baseline_median_ms' in d and d['median_speedup'] > 0
+
+
+def test_plan_json_contract(capsys):
+    assert bench.main(['plan', '--n', '3', '--seed', '1', '--json', '--no-baseline']) == 0
+    d = _last_json(capsys)
+    assert d['n'] == 3
+    for key in ('solved_rate', 'median_total_s', 'p95_total_s', 'collisions_on_recheck'):
+        assert key in d
+    assert d['solved_rate'] == 1.0
+    assert d['collisions_on_recheck'] == 0
+
+
+def test_table_without_json(capsys):
+    assert bench.main(['ik', '--n', '5', '--no-baseline']) == 0
+    out = capsys.readouterr().out
+    assert 'success' in out and not out.strip().splitlines()[-1].startswith('{')
+
+
+def test_sim_missing_module_is_reported(monkeypatch, capsys):
+    real = bench.importlib.import_module
+
+    def fake(name, *a, **k):
+        if name == 'pr2_sim_bridge.sim_bench':
+            raise ModuleNotFoundError(name=name)
+        return real(name, *a, **k)
+
+    monkeypatch.setattr(bench.importlib, 'import_module', fake)
+    assert bench.main(['sim', '--json']) == 2
+    assert 'sim_bench is not available' in capsys.readouterr().err
+
+
+def test_bad_arguments():
+    with pytest.raises(SystemExit):
+        bench.main(['ik', '--n', '0'])
+    with pytest.raises(SystemExit):
+        bench.main(['nonsense'])

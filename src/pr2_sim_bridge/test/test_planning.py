@@ -1,0 +1,187 @@
+"""Collision checking (PyBullet) and OMPL arm planning, no ROS."""
+import math
+
+import numpy as np
+import pybullet as pb
+import pytest
+
+from pr2_sim_bridge.bench import LEFT_ARM_TUCKED
+from pr2_sim_bridge.collision import Box, CollisionChecker, Cylinder, Sphere, _bisection_order
+from pr2_sim_bridge.kinematics import PR2Kinematics
+from pr2_sim_bridge.planning import ArmPlanner
+
+Q_RIGHT_SIDE = np.array([-1.3, 0.3, 0.0, -0.5, 0.0, -0.5, 0.0])
+Q_FRONT = np.array([0.1, 0.3, 0.0, -0.5, 0.0, -0.5, 0.0])
+
+
+@pytest.fixture(scope='module')
+def kin():
+    return PR2Kinematics(seed_table_size=2000)
+
+
+@pytest.fixture(scope='module')
+def box_scene(kin):
+    """A box right where the straight sweep from Q_RIGHT_SIDE to Q_FRONT passes."""
+    pts = kin.arm_points('right', 0.5 * (Q_RIGHT_SIDE + Q_FRONT))
+    centre = tuple(0.5 * (pts[1] + pts[2]))
+    cc = CollisionChecker(obstacles=[Box((0.08, 0.08, 0.08), centre)],
+                          joint_positions=LEFT_ARM_TUCKED)
+    yield cc, centre
+    cc.close()
+
+
+def test_bisection_order_covers_all():
+    for n in (1, 2, 3, 7, 16, 33):
+        order = _bisection_order(n)
+        assert sorted(order) == list(range(1, n + 1))
+        assert order[0] == n
+
+
+def test_checker_world_and_limits(box_scene):
+    cc, _ = box_scene
+    assert cc.is_valid('right', Q_RIGHT_SIDE)
+    assert cc.is_valid('right', Q_FRONT)
+    mid = 0.5 * (Q_RIGHT_SIDE + Q_FRONT)
+    assert not cc.is_valid('right', mid)
+    hits = cc.collisions('right', mid)
+    assert hits and all(h.distance_m < 0 for h in hits)
+    assert any(h.other.startswith('box') for h in hits)
+    assert not cc.path_is_valid('right', [Q_RIGHT_SIDE, Q_FRONT])
+    # outside joint limits is never valid (shoulder lift upper limit 1.3963)
+    q = Q_FRONT.copy()
+    q[1] = 1.5
+    assert not cc.is_valid('right', q)
+    assert not cc.is_valid('right', np.zeros(6))
+    # margin (world clearance), compared with PyBullet's own closest-point distance
+    cc._set_arm('right', Q_FRONT)
+    box = cc._obstacles[cc.obstacle_names[0]]
+    d = min(cp[8] for cp in pb.getClosestPoints(cc.robot, box, 2.0, physicsClientId=cc.client)
+            if cp[3] in cc._arm_links['right'])
+    assert 0.0 < d < 1.0
+    assert cc.is_valid('right', Q_FRONT, margin_m=0.0)
+    assert cc.is_valid('right', Q_FRONT, margin_m=d - 0.005)
+    assert not cc.is_valid('right', Q_FRONT, margin_m=d + 0.005)
+
+
+def test_self_collision_detected_without_obstacles():
+    cc = CollisionChecker()
+    try:
+        # right forearm folded into the base (found by random search, see report)
+        q = np.array([0.21, 0.99, -2.77, -0.29, -2.77, -1.39, -2.2])
+        hits = cc.collisions('right', q)
+        assert not cc.is_valid('right', q)
+        assert any(h.link == 'base_link' or h.other == 'base_link' for h in hits)
+        # the default pose of the arms (only SRDF-allowed contacts) is valid
+        assert cc.is_valid('right', np.zeros(7)) and cc.is_valid('left', np.zeros(7))
+    finally:
+        cc.close()
+
+
+def test_obstacle_management_and_attach(kin):
+    cc = CollisionChecker(joint_positions=LEFT_ARM_TUCKED)
+    try:
+        pos, _ = kin.fk('right', Q_FRONT)
+        T = kin.fk_matrix('right', Q_FRONT)
+        # a ball 0.3 m along the tool's -z axis, clear of the arm
+        ball = T[:3, 3] - 0.3 * T[:3, 2]
+        name = cc.add_obstacle(Sphere(0.05, tuple(ball)), 'ball')
+        assert cc.is_valid('right', Q_FRONT)
+        # a long held box hanging along the tool's -z axis reaches the ball
+        cc.attach('right', Box((0.02, 0.02, 0.15)), (0.0, 0.0, -0.17))
+        assert not cc.is_valid('right', Q_FRONT)
+        cc.detach('right')
+        assert cc.is_valid('right', Q_FRONT)
+        cc.set_obstacle_pose(name, pos)
+        assert not cc.is_valid('right', Q_FRONT)
+        cc.remove_obstacle(name)
+        assert cc.is_valid('right', Q_FRONT)
+        assert cc.obstacle_names == []
+        with pytest.raises(TypeError):
+            cc.add_obstacle('not a shape')
+    finally:
+        cc.close()
+
+
+def test_mirror_bodies_from_another_client(kin):
+    world = pb.connect(pb.DIRECT)
+    cc = CollisionChecker(joint_positions=LEFT_ARM_TUCKED)
+    try:
+        pos, _ = kin.fk('right', Q_FRONT)
+        col = pb.createCollisionShape(pb.GEOM_CYLINDER, radius=0.06, height=0.1,
+                                      physicsClientId=world)
+        body = pb.createMultiBody(0.5, col, basePosition=list(pos + [0, 0, 0.5]),
+                                  physicsClientId=world)
+        names = cc.mirror_bodies(world, [body], names=['bowl'])
+        assert names == ['bowl']
+        assert cc.is_valid('right', Q_FRONT)
+        pb.resetBasePositionAndOrientation(body, list(pos), [0, 0, 0, 1], physicsClientId=world)
+        cc.update_mirrored_poses(world)
+        assert not cc.is_valid('right', Q_FRONT)
+        assert any(h.other == 'bowl' for h in cc.collisions('right', Q_FRONT))
+    finally:
+        cc.close()
+        pb.disconnect(world)
+
+
+def test_plan_around_box_is_collision_free(kin, box_scene):
+    cc, centre = box_scene
+    planner = ArmPlanner(kin, cc, seed=3)
+    res = planner.plan('right', Q_RIGHT_SIDE, Q_FRONT, timeout_s=5.0)
+    assert res.success, res.message
+    assert res.status == 'Exact solution'
+    assert res.method != 'straight line'
+    assert res.path.shape[1] == 7 and len(res.path) >= 3
+    assert np.allclose(res.path[0], Q_RIGHT_SIDE) and np.allclose(res.path[-1], Q_FRONT)
+    assert res.verified
+    # independent re-check with a fresh checker at 1 cm / 1 degree, zero margin
+    fresh = CollisionChecker(obstacles=[Box((0.08, 0.08, 0.08), centre)],
+                             joint_positions=LEFT_ARM_TUCKED)
+    try:
+        assert fresh.path_is_valid('right', res.path, 0.01, math.radians(1.0), 0.0)
+    finally:
+        fresh.close()
+    for q in res.path:
+        assert kin.within_limits('right', q)
+
+
+def test_plan_straight_line_and_invalid_queries(kin, box_scene):
+    cc, _ = box_scene
+    planner = ArmPlanner(kin, cc, seed=4)
+    q2 = Q_RIGHT_SIDE + np.array([0.2, 0.1, 0.0, 0.0, 0.3, 0.0, 0.0])
+    res = planner.plan('right', Q_RIGHT_SIDE, q2)
+    assert res.success and res.method == 'straight line' and len(res.path) == 2
+    mid = 0.5 * (Q_RIGHT_SIDE + Q_FRONT)
+    res = planner.plan('right', mid, Q_FRONT)
+    assert not res.success and res.status == 'Invalid start state'
+    assert 'collision' in res.message
+    res = planner.plan('right', Q_FRONT, mid)
+    assert not res.success and res.status == 'Invalid goal state'
+    with pytest.raises(ValueError):
+        planner.plan('right', np.zeros(6), Q_FRONT)
+    with pytest.raises(ValueError):
+        ArmPlanner(kin, cc, planner='NoSuchPlanner')
+
+
+def test_plan_to_pose(kin):
+    cc = CollisionChecker(obstacles=[Box((0.3, 0.6, 0.02), (0.85, 0.0, 0.55))],
+                          joint_positions=LEFT_ARM_TUCKED)
+    try:
+        planner = ArmPlanner(kin, cc, seed=5)
+        target = np.array([0.7, -0.3, 0.75])
+        down = np.array([0.0, math.sin(math.pi / 4), 0.0, math.cos(math.pi / 4)])
+        res = planner.plan_to_pose('right', Q_RIGHT_SIDE, target, down, timeout_s=3.0)
+        assert res.success, res.message
+        pos, _ = kin.fk('right', res.path[-1])
+        assert np.linalg.norm(pos - target) <= 1e-3 + 1e-9
+    finally:
+        cc.close()
+
+
+def test_cylinder_obstacle_blocks(kin):
+    cc = CollisionChecker(joint_positions=LEFT_ARM_TUCKED)
+    try:
+        pos, _ = kin.fk('right', Q_FRONT)
+        cc.add_obstacle(Cylinder(0.05, 0.3, tuple(pos)))
+        assert not cc.is_valid('right', Q_FRONT)
+    finally:
+        cc.close()
