@@ -1,0 +1,16 @@
+# bakebot-web: the browser view of the graph (talks to it over ROS only).
+bakebot_web:
+  ros__parameters:
+    host: 127.0.0.1          # bind address; keep 127.0.0.1 unless you mean to expose the page
+    port: 8765               # TCP port (0 = any free port)
+    coverage_dir: ""         # output directory of `akg-coverage CORPUS --out DIR --json` (empty = none)
+    recipes_dir: ""          # example recipes (*.txt); empty = the project's recipes/
+    camera_topic: ""         # sensor_msgs/Image topic for the camera view; empty = robot drawn from /joint_states
+    parse_timeout_s: 30.0    # s, one /recipe/parse call
+    resolve_timeout_s: 5.0   # s, one /akg/resolve_action call
+    goal_timeout_s: 10.0     # s, until the ExecuteRecipe goal is accepted
+    help_timeout_s: 5.0      # s, one /bakebot/help_response call
+    sse_period_s: 0.2        # s, live-progress event period
+    robot_period_s: 0.2      # s, robot drawing update period
+    max_text_chars: 20000    # characters, longest recipe text accepted
+    max_body_bytes: 65536    # bytes, largest request body accepted

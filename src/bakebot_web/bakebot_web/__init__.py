@@ -1,0 +1,1 @@
+"""bakebot_web: the browser view of the BakeBot-AKG graph (over ROS only)."""

@@ -1,0 +1,281 @@
+"""The web view's ROS client: the graph through `BakebotCommander` plus the robot topics (the ROS shell).
+
+Everything the page learns comes from the graph's public interfaces: /recipe/parse, /akg/resolve_action,
+/bakebot/execute_recipe (goal, feedback, result), /bakebot/status, /bakebot/help_request, /bakebot/help_response,
+/joint_states, /robot_description and, when configured, a sensor_msgs/Image camera topic.
+"""
+from __future__ import annotations
+
+import io
+import threading
+import time
+import uuid
+from dataclasses import dataclass
+
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
+from sensor_msgs.msg import Image, JointState
+from std_msgs.msg import String
+
+from bakebot_web import convert, run_state
+from bakebot_web.robot_view import RobotModel
+from bakebot_web.run_state import RunMeta
+
+SERVICES = ('/recipe/parse', '/akg/resolve_action', '/bakebot/help_response')
+ACTION = '/bakebot/execute_recipe'
+
+
+@dataclass
+class GraphSettings:
+    """Time-outs and topics of the ROS client (parameters of the bakebot_web node)."""
+
+    parse_timeout_s: float = 30.0
+    resolve_timeout_s: float = 5.0
+    goal_timeout_s: float = 10.0
+    help_timeout_s: float = 5.0
+    camera_topic: str = ''
+    robot_period_s: float = 0.2
+    camera_period_s: float = 0.5
+    joint_states_stale_s: float = 2.0
+
+
+def _stamp_s(msg_dict: dict) -> float:
+    st = (msg_dict.get('header') or {}).get('stamp') or {}
+    return float(st.get('sec', 0)) + float(st.get('nanosec', 0)) * 1e-9
+
+
+def image_to_png(msg: Image) -> bytes:
+    """PNG bytes of a sensor_msgs/Image (rgb8, bgr8, rgba8, bgra8, mono8); ValueError otherwise."""
+    from PIL import Image as PILImage
+    modes = {'rgb8': ('RGB', 3), 'bgr8': ('RGB', 3), 'rgba8': ('RGBA', 4), 'bgra8': ('RGBA', 4), 'mono8': ('L', 1)}
+    if msg.encoding not in modes:
+        raise ValueError(f'unsupported image encoding {msg.encoding!r}')
+    mode, channels = modes[msg.encoding]
+    w, h, step = int(msg.width), int(msg.height), int(msg.step)
+    data = bytes(msg.data)
+    if w <= 0 or h <= 0 or step < w * channels or len(data) < step * h:
+        raise ValueError('image size does not match its data')
+    rows = b''.join(data[r * step:r * step + w * channels] for r in range(h))
+    img = PILImage.frombytes(mode, (w, h), rows)
+    if msg.encoding in ('bgr8', 'bgra8'):
+        bands = img.split()
+        img = PILImage.merge(mode, (bands[2], bands[1], bands[0]) + tuple(bands[3:]))
+    out = io.BytesIO()
+    img.save(out, format='PNG')
+    return out.getvalue()
+
+
+class RosGraphBackend:
+    """The backend of `WebApp`, over ROS. Thread-safe: called from the HTTP handler threads."""
+
+    def __init__(self, commander, settings: GraphSettings) -> None:
+        self.cmd = commander
+        self.node = commander.node
+        self.settings = settings
+        self._lock = threading.Lock()
+        self._calls = threading.Lock()
+        self._run: RunMeta | None = None
+        self._model: RobotModel | None = None
+        self._model_error = ''
+        self._joints: dict[str, float] = {}
+        self._joints_wall = 0.0
+        self._frame: dict | None = None
+        self._frame_wall = 0.0
+        self._image: Image | None = None
+        self._png: bytes | None = None
+        self._png_wall = 0.0
+        self._image_error = ''
+        latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                             durability=DurabilityPolicy.TRANSIENT_LOCAL)
+        self.node.create_subscription(String, '/robot_description', self._on_description, latched)
+        self.node.create_subscription(JointState, '/joint_states', self._on_joints, qos_profile_sensor_data)
+        if settings.camera_topic:
+            self.node.create_subscription(Image, settings.camera_topic, self._on_image, qos_profile_sensor_data)
+
+    # -- subscriptions ------------------------------------------------------------------------
+    def _on_description(self, msg: String) -> None:
+        try:
+            model = RobotModel.from_urdf(msg.data)
+            err = ''
+        except ValueError as exc:
+            model, err = None, str(exc)
+            self.node.get_logger().error(f'/robot_description unusable: {exc}')
+        with self._lock:
+            self._model, self._model_error, self._frame = model, err, None
+
+    def _on_joints(self, msg: JointState) -> None:
+        pos = dict(zip(msg.name, (float(p) for p in msg.position)))
+        with self._lock:
+            self._joints.update(pos)
+            self._joints_wall = time.monotonic()
+
+    def _on_image(self, msg: Image) -> None:
+        with self._lock:
+            self._image = msg
+
+    # -- status -------------------------------------------------------------------------------
+    def graph_status(self) -> dict:
+        """Which servers of the graph answer, and whether the robot topics arrive."""
+        missing = self.cmd.wait_for_graph(timeout_s=0.0)
+        with self._lock:
+            age = time.monotonic() - self._joints_wall if self._joints_wall else None
+            return {
+                'servers': {name: name not in missing for name in SERVICES + (ACTION,)},
+                'ready': not missing,
+                'robot_description': self._model is not None,
+                'robot_description_error': self._model_error,
+                'joint_states_age_s': None if age is None else round(age, 2),
+                'camera_topic': self.settings.camera_topic,
+                'camera': self._image is not None,
+                'camera_error': self._image_error,
+            }
+
+    # -- recipe analysis ----------------------------------------------------------------------
+    def _service_ready(self, name: str) -> bool:
+        return not self.cmd.wait_for_graph(timeout_s=0.0, services=[name], actions=False)
+
+    def analyze(self, text: str) -> dict:
+        """Parse the text (/recipe/parse) and resolve every verb (/akg/resolve_action)."""
+        with self._calls:
+            if not self._service_ready('/recipe/parse'):
+                return {'ok': False, 'error': '/recipe/parse is not available (is recipe_parser running?)'}
+            parsed_msg = self.cmd.parse(text, timeout_s=self.settings.parse_timeout_s)
+            if parsed_msg is None:
+                return {'ok': False, 'error': f'no answer from /recipe/parse within {self.settings.parse_timeout_s:g} s'}
+            parsed = convert.to_plain(parsed_msg)
+            out = {'ok': bool(parsed.get('ok')), 'error': parsed.get('error', ''), 'recipe': parsed,
+                   'sentences': convert.highlight_spans(parsed), 'verbs': [],
+                   'plan_note': 'The graph offers no plan service: the primitive plan per sentence appears as the '
+                                'executive runs it (Run).'}
+            if not out['ok']:
+                if not out['error']:
+                    out['error'] = 'the parser refused the recipe (no reason given)'
+                return out
+            resolver_up = self._service_ready('/akg/resolve_action')
+            for row in convert.verb_rows(parsed):
+                if not resolver_up:
+                    row['resolution'] = {'ok': False, 'error': '/akg/resolve_action is not available '
+                                         '(is akg_reasoner running?)', 'match_kind': 'none'}
+                else:
+                    resp = self.cmd.resolve(row['lemma'], row['object'], row['sentence'],
+                                            timeout_s=self.settings.resolve_timeout_s)
+                    if resp is None:
+                        row['resolution'] = {'ok': False, 'match_kind': 'none', 'error':
+                                             f'no answer from /akg/resolve_action within '
+                                             f'{self.settings.resolve_timeout_s:g} s'}
+                    else:
+                        row['resolution'] = convert.to_plain(resp)
+                out['verbs'].append(row)
+            return out
+
+    def resolve(self, verb: str, obj: str, context: str) -> dict:
+        """One verb through /akg/resolve_action."""
+        with self._calls:
+            if not self._service_ready('/akg/resolve_action'):
+                return {'ok': False, 'error': '/akg/resolve_action is not available (is akg_reasoner running?)'}
+            resp = self.cmd.resolve(verb, obj, context, timeout_s=self.settings.resolve_timeout_s)
+        if resp is None:
+            return {'ok': False, 'error': 'no answer from /akg/resolve_action'}
+        return convert.to_plain(resp)
+
+    # -- runs ---------------------------------------------------------------------------------
+    def start_run(self, text: str) -> dict:
+        """Send the ExecuteRecipe goal; one run at a time."""
+        with self._lock:
+            if self._run is not None and self._run.accepted and not self.cmd.is_task_complete():
+                return {'ok': False, 'error': 'a recipe is already running; cancel it first'}
+            meta = RunMeta(run_id=uuid.uuid4().hex[:12], recipe_id='web-' + uuid.uuid4().hex[:8], text=text,
+                           started_wall_s=time.time() - 0.5)
+            self._run = meta
+        accepted = self.cmd.execute(text, recipe_id=meta.recipe_id, timeout_s=self.settings.goal_timeout_s)
+        with self._lock:
+            meta.accepted = accepted
+            meta.error = '' if accepted else (self.cmd.error or 'goal not accepted')
+        self.node.get_logger().info(f'run {meta.recipe_id}: ' + ('accepted' if accepted else meta.error))
+        return {'ok': accepted, 'run_id': meta.run_id, 'recipe_id': meta.recipe_id, 'error': meta.error}
+
+    def cancel(self) -> dict:
+        """Cancel the running goal."""
+        with self._lock:
+            meta = self._run
+        if meta is None or not meta.accepted or self.cmd.is_task_complete():
+            return {'ok': False, 'error': 'nothing is running'}
+        meta.cancel_requested = True
+        ok = self.cmd.cancel()
+        return {'ok': bool(ok), 'error': '' if ok else 'no answer to the cancel request'}
+
+    def answer_help(self, answer: str, request_id: str, note: str) -> dict:
+        """Answer a help request through /bakebot/help_response."""
+        if not self._service_ready('/bakebot/help_response'):
+            return {'accepted': False, 'message': '/bakebot/help_response is not available'}
+        resp = self.cmd.answer_help(answer, request_id, note, timeout_s=self.settings.help_timeout_s)
+        if resp is None:
+            res = {'accepted': False, 'message': 'no answer from /bakebot/help_response'}
+        else:
+            res = {'accepted': bool(resp.accepted), 'message': resp.message}
+        with self._lock:
+            if self._run is not None and request_id:
+                self._run.answers[request_id] = dict(res, answer=answer)
+        return res
+
+    def _belongs(self, msg: dict, meta: RunMeta) -> bool:
+        rid = msg.get('recipe_id', '')
+        return rid == meta.recipe_id or (not rid.startswith('web-') and _stamp_s(msg) >= meta.started_wall_s)
+
+    def run_snapshot(self) -> dict:
+        """The current run as the page shows it."""
+        with self._lock:
+            meta = self._run
+        statuses_all = [convert.to_plain(s) for s in list(self.cmd.statuses)[-300:]]
+        if meta is None:
+            snap = run_state.snapshot(None, [], [], [], None, True)
+        else:
+            feedback = [convert.to_plain(f) for f in self.cmd.all_feedback()] if meta.accepted else []
+            statuses = [s for s in statuses_all if self._belongs(s, meta)]
+            helps = [convert.to_plain(h) for h in list(self.cmd.help_requests)]
+            helps = [h for h in helps if self._belongs(h, meta)]
+            done = self.cmd.is_task_complete() or not meta.accepted
+            result = self.cmd.get_result() if meta.accepted else None
+            snap = run_state.snapshot(meta, feedback, statuses, helps,
+                                      None if result is None else convert.to_plain(result), done)
+        mine = meta.recipe_id if meta else None
+        snap['graph_errors'] = [{'recipe_id': s.get('recipe_id', ''), 'state': s.get('state'),
+                                 'message': s.get('message', '')}
+                                for s in statuses_all[-50:]
+                                if s.get('state') in run_state.ERROR_STATES and s.get('recipe_id') != mine][-5:]
+        return snap
+
+    # -- the robot ----------------------------------------------------------------------------
+    def robot_frame(self) -> dict | None:
+        """Link positions (FK of /robot_description at /joint_states), recomputed at most every robot_period_s."""
+        now = time.monotonic()
+        with self._lock:
+            model, joints, jwall = self._model, dict(self._joints), self._joints_wall
+            if self._frame is not None and now - self._frame_wall < self.settings.robot_period_s:
+                return self._frame
+        if model is None:
+            return None
+        frame = model.frame(joints)
+        frame['joint_states'] = bool(jwall)
+        frame['stale'] = not jwall or now - jwall > self.settings.joint_states_stale_s
+        frame['joint_count'] = len(joints)
+        with self._lock:
+            self._frame, self._frame_wall = frame, now
+        return frame
+
+    def camera_png(self) -> bytes | None:
+        """The latest camera image as PNG (re-encoded at most every camera_period_s)."""
+        now = time.monotonic()
+        with self._lock:
+            img = self._image
+            if self._png is not None and now - self._png_wall < self.settings.camera_period_s:
+                return self._png
+        if img is None:
+            return None
+        try:
+            png = image_to_png(img)
+            err = ''
+        except ValueError as exc:
+            png, err = None, str(exc)
+        with self._lock:
+            self._png, self._png_wall, self._image_error = png, now, err
+        return png
