@@ -198,7 +198,8 @@ class Extractor:
                 first = next((x for x in toks[:j] if not x.is_space and not x.is_punct), None)
                 if first is not None and (first.pos_ in ('ADP', 'SCONJ') or first.lower_ in (
                         'meanwhile', 'when', 'once', 'after', 'while', 'using', 'if', 'for')) and \
-                        not any(x.text == ',' or (x.pos_ == 'VERB' and x.tag_ != 'VBN')
+                        not any(x.text == ',' or (x.pos_ == 'VERB' and x.tag_ != 'VBN'
+                                                  and x.dep_ not in ('amod', 'compound'))
                                 for x in toks[:j]):
                     return 'start'
             return 'conj'
@@ -552,6 +553,12 @@ class Extractor:
                     manner.append((k, k + 1))
                 elif low in ('occasionally', 'frequently', 'constantly', 'immediately'):
                     manner.append((k, k + 1))
+                k += 1
+                continue
+            if t.pos_ == 'VERB' and t.tag_ in ('VB', 'VBP') and k > lo and \
+                    toks[k - 1].lower_ in (',', 'and', 'or') and nps:
+                # a noun the tagger read as a verb inside a list: "sugar, vanilla, and syrup"
+                nps.append((nps[-1][0], k, k + 1))
                 k += 1
                 continue
             if t.pos_ in NP_POS or (t.pos_ == 'VERB' and t.tag_ in ('VBN', 'VBG')) or \
