@@ -218,7 +218,8 @@ def run_plan(args) -> dict:
     arm = 'right'
     queries = [(pregrasp_configuration(kin, checker, rng, arm),
                 pregrasp_configuration(kin, checker, rng, arm)) for _ in range(args.n)]
-    planner = ArmPlanner(kin, checker, planner=args.planner, seed=args.seed)
+    planner = ArmPlanner(kin, checker, planner=args.planner, seed=args.seed,
+                         margin_m=args.margin)
 
     def bench(baseline: bool, qs, label):
         rows = []
@@ -256,6 +257,7 @@ def run_plan(args) -> dict:
         }
     ours = bench(False, queries, 'plan')
     out = {'command': 'plan', 'planner': args.planner, 'seed': args.seed,
+           'margin_m': args.margin,
            'timeout_s': args.timeout, **ours}
     rows = [['ours', f"{ours['solved_rate'] * 100:.0f}%", f"{ours['median_total_s']:.3f}",
              f"{ours['p95_total_s']:.3f}", f"{ours['median_plan_s']:.3f}",
@@ -316,6 +318,8 @@ def build_parser() -> argparse.ArgumentParser:
     pl.add_argument('--n', type=int, default=50)
     pl.add_argument('--timeout', type=float, default=1.0, help='per-query planner timeout (s)')
     pl.add_argument('--planner', default='RRTConnect')
+    pl.add_argument('--margin', type=float, default=0.0,
+                    help='world clearance kept by planned configurations (m)')
     pl.add_argument('--baseline-n', type=int, default=None,
                     help='queries for the baseline (default: all)')
     sm = sub.add_parser('sim', help='world simulation benchmark (pr2_sim_bridge.sim_bench)')

@@ -214,6 +214,12 @@ class CollisionChecker:
         self._n_checks = 0
         self._counter = 0
         self._lever = ARM_LEVER_M.copy()
+        self._version = 0
+        self._aabb_cache = None
+        self._arm_geom_links = {
+            arm: sorted(link for link in self._arm_links[arm]
+                        if pb.getCollisionShapeData(self.robot, link, physicsClientId=self.client))
+            for arm in ('right', 'left')}
         if joint_positions:
             self.set_joint_positions(joint_positions)
         for spec in obstacles:
@@ -286,11 +292,13 @@ class CollisionChecker:
         pb.setCollisionFilterPair(body, self.robot, -1, -1, 1, physicsClientId=self.client)
         self._obstacles[name] = body
         self._obstacle_name[body] = name
+        self._version += 1
 
     def remove_obstacle(self, name: str) -> None:
         """Remove an obstacle by name (KeyError if unknown)."""
         body = self._obstacles.pop(name)
         self._obstacle_name.pop(body, None)
+        self._version += 1
         self._mirrors = [m for m in self._mirrors if m.body != body]
         pb.removeBody(body, physicsClientId=self.client)
 
@@ -402,11 +410,13 @@ class CollisionChecker:
         for m in self._mirrors:
             pos, orn = self._com_pose(source_client, m.source_body, m.source_link)
             pb.resetBasePositionAndOrientation(m.body, pos, orn, physicsClientId=self.client)
+        self._version += 1
 
     def set_obstacle_pose(self, name: str, position, quat_xyzw=(0.0, 0.0, 0.0, 1.0)) -> None:
         """Move one obstacle."""
         pb.resetBasePositionAndOrientation(self._obstacles[name], list(position),
                                            list(quat_xyzw), physicsClientId=self.client)
+        self._version += 1
 
     # ------------------------------------------------------------------ robot state
     def set_base_pose(self, position, quat_xyzw=(0.0, 0.0, 0.0, 1.0)) -> None:
@@ -498,19 +508,37 @@ class CollisionChecker:
                 out.append(cp)
         if out or margin <= 0.0:
             return out
-        # clearance to the world (PyBullet's contact threshold scales with shape size, so
-        # margins are measured with explicit closest-point queries)
-        for body in self._obstacle_name:
-            for cp in pb.getClosestPoints(self.robot, body, margin, physicsClientId=c):
-                if cp[3] in mine and cp[8] < margin:
-                    out.append(cp)
-            if held is not None:
-                out.extend(cp for cp in pb.getClosestPoints(held, body, margin,
-                                                             physicsClientId=c)
-                           if cp[8] < margin)
-            if out:
-                return out
+        # clearance to the world. PyBullet's contact threshold scales with shape size, so
+        # margins use closest-point queries, only for (arm link, obstacle) pairs whose AABBs,
+        # grown by the margin, overlap
+        bodies, olo, ohi = self._obstacle_aabbs()
+        if not bodies:
+            return out
+        movers = [(self.robot, link) for link in self._arm_geom_links[arm]]
+        if held is not None:
+            movers.append((held, -1))
+        for body_a, link in movers:
+            lo, hi = pb.getAABB(body_a, link, physicsClientId=c)
+            near = np.nonzero(np.all(olo <= np.add(hi, margin), axis=1)
+                              & np.all(ohi >= np.subtract(lo, margin), axis=1))[0]
+            for k in near:
+                cps = pb.getClosestPoints(body_a, bodies[k], margin, linkIndexA=link,
+                                          physicsClientId=c)
+                hits = [cp for cp in cps if cp[8] < margin]
+                if hits:
+                    return hits
         return out
+
+    def _obstacle_aabbs(self):
+        if self._aabb_cache is None or self._aabb_cache[0] != self._version:
+            bodies = list(self._obstacle_name)
+            lo = np.empty((len(bodies), 3))
+            hi = np.empty((len(bodies), 3))
+            for i, b in enumerate(bodies):
+                a0, a1 = pb.getAABB(b, -1, physicsClientId=self.client)
+                lo[i], hi[i] = a0, a1
+            self._aabb_cache = (self._version, bodies, lo, hi)
+        return self._aabb_cache[1:]
 
     def is_valid(self, arm: str, q, margin_m: float | None = None) -> bool:
         """True when the arm at q is within limits, penetrates neither the world nor the robot,

@@ -24,6 +24,9 @@ The state space is the arm's 7 joints inside their URDF limits (continuous joint
 4. the final path is re-checked at 1 cm / 1 degree (``verify_step_m`` / ``verify_step_rad``);
    only a verified path is returned as success. If the re-check fails, the query is planned
    again with edges checked at the fine resolution (slower, but verified by construction).
+``margin_m`` > 0 additionally keeps every planned configuration that far from world obstacles
+(closest-point queries for nearby link/obstacle pairs; slower), except for queries whose start or
+goal is already closer (grasps), which are planned with zero margin; re-checks use zero margin.
 ``baseline=True`` gives the plain set-up (no straight-line shortcut, OMPL's discrete motion
 validator at 1 degree of joint-space distance, OMPL's own ``simplifySolution``) for comparison;
 its paths are re-checked but returned even when the re-check fails (``verified`` tells).
@@ -100,7 +103,7 @@ class ArmPlanner:
                  edge_step_rad: float = math.radians(3.0),
                  simplify_budget_s: float = 0.03, verify_step_m: float = 0.01,
                  verify_step_rad: float = math.radians(1.0), planner_range: float = 0.0,
-                 seed: int | None = None):
+                 margin_m: float = 0.0, seed: int | None = None):
         """Configure the planner; nothing is allocated until the first query."""
         if planner not in _PLANNERS:
             raise ValueError(f'unknown planner {planner!r}; choose one of {_PLANNERS}')
@@ -109,6 +112,9 @@ class ArmPlanner:
         self.kin = kin
         self.checker = checker
         self.planner_name = planner
+        if margin_m < 0:
+            raise ValueError('margin_m must be >= 0')
+        self.margin_m = float(margin_m)
         self.edge_step_m = float(edge_step_m)
         self.edge_step_rad = float(edge_step_rad)
         self.simplify_budget_s = float(simplify_budget_s)
@@ -165,12 +171,32 @@ class ArmPlanner:
     # ------------------------------------------------------------------ main entry
     def plan(self, arm: str, q_start, q_goal, timeout_s: float = 1.0,
              baseline: bool = False) -> PlanResult:
-        """Collision-free path (N, 7) from q_start to q_goal for one arm."""
+        """Collision-free path (N, 7) from q_start to q_goal for one arm.
+
+        Continuous joints (forearm and wrist roll) may be given with any value: the query is
+        planned with them wrapped to [-pi, pi] and the path is shifted back so it starts exactly
+        at q_start; it then ends at q_goal modulo 2 pi for those joints (exactly when q_goal
+        and q_start are in the same turn).
+        """
         arm = rm.arm_name(arm)
         qs = np.asarray(q_start, dtype=float).reshape(-1)
         qg = np.asarray(q_goal, dtype=float).reshape(-1)
         if qs.shape != (7,) or qg.shape != (7,):
             raise ValueError('q_start and q_goal must have 7 values')
+        if not (np.all(np.isfinite(qs)) and np.all(np.isfinite(qg))):
+            raise ValueError('q_start and q_goal must be finite')
+        cont = self.kin.arm(arm).continuous
+        offs = np.where(cont, qs - _wrap(qs), 0.0)
+        if np.any(offs != 0.0) or np.any(cont & (np.abs(qg) > math.pi)):
+            res = self._plan(arm, qs - offs, np.where(cont, _wrap(qg - offs), qg), timeout_s,
+                             baseline)
+            if len(res.path):
+                res.path = res.path + offs
+            return res
+        return self._plan(arm, qs, qg, timeout_s, baseline)
+
+    def _plan(self, arm: str, qs: np.ndarray, qg: np.ndarray, timeout_s: float,
+              baseline: bool) -> PlanResult:
         if timeout_s <= 0:
             raise ValueError('timeout_s must be > 0')
         n0 = self.checker.n_checks
@@ -189,13 +215,20 @@ class ArmPlanner:
         if baseline:
             return self._plan_ompl(arm, qs, qg, timeout_s, fine, baseline=True, n0=n0)
         t0 = time.perf_counter()
+        margin = self.margin_m
+        if margin > 0:
+            self._q = _Query(arm, margin, self.edge_step_m, self.edge_step_rad)
+            if not (self._valid(qs) and self._valid(qg)):
+                margin = 0.0  # start or goal (e.g. a grasp) is closer than the margin
+        coarse = _Query(arm, margin, self.edge_step_m, self.edge_step_rad)
+        fine = _Query(arm, margin, self.verify_step_m, self.verify_step_rad)
+        self._q = fine
         if self._segment_ok(qs, qg):
             dt = time.perf_counter() - t0
             return PlanResult(True, np.vstack([qs, qg]), dt, 0.0, 'Exact solution',
                               verified=True, n_checks=self.checker.n_checks - n0,
                               method='straight line')
         t_line = time.perf_counter() - t0
-        coarse = _Query(arm, 0.0, self.edge_step_m, self.edge_step_rad)
         res = self._plan_ompl(arm, qs, qg, timeout_s, coarse, baseline=False, n0=n0)
         res.plan_time_s += t_line
         if res.status == 'Exact solution' and not res.verified:
@@ -312,6 +345,10 @@ class ArmPlanner:
             last = 'every IK solution found is in collision'
             seed = self.kin.random_configuration(arm, self._rng)
         return PlanResult(False, np.empty((0, 7)), 0.0, 0.0, 'Invalid goal state', message=last)
+
+
+def _wrap(q: np.ndarray) -> np.ndarray:
+    return (np.asarray(q, dtype=float) + math.pi) % (2.0 * math.pi) - math.pi
 
 
 def _dedupe(path: np.ndarray) -> np.ndarray:

@@ -185,3 +185,16 @@ def test_cylinder_obstacle_blocks(kin):
         assert not cc.is_valid('right', Q_FRONT)
     finally:
         cc.close()
+
+
+def test_continuous_joints_outside_pi_are_shifted_back(kin, box_scene):
+    cc, _ = box_scene
+    planner = ArmPlanner(kin, cc, seed=6)
+    qs = Q_RIGHT_SIDE.copy()
+    qs[4] += 2 * np.pi  # forearm roll one turn further: the same pose
+    qg = Q_FRONT.copy()
+    qg[4] += 2 * np.pi
+    res = planner.plan('right', qs, qg, timeout_s=5.0)
+    assert res.success
+    assert np.allclose(res.path[0], qs) and np.allclose(res.path[-1], qg)
+    assert cc.path_is_valid('right', res.path)
