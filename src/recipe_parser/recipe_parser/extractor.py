@@ -555,6 +555,11 @@ class Extractor:
                     manner.append((k, k + 1))
                 k += 1
                 continue
+            if t.pos_ in ('VERB', 'ADV') and (t.lower_ in CONTAINERS or t.lower_ in TOOLS):
+                # "Preheat oven": a container the tagger read as a verb or adverb
+                nps.append((prep, k, k + 1))
+                k += 1
+                continue
             if t.pos_ == 'VERB' and t.tag_ in ('VB', 'VBP') and k > lo and \
                     toks[k - 1].lower_ in (',', 'and', 'or') and nps:
                 # a noun the tagger read as a verb inside a list: "sugar, vanilla, and syrup"

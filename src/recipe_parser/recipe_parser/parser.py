@@ -33,10 +33,21 @@ def _register_component() -> None:
 
     @Language.component(_COMPONENT)
     def line_sentencizer(doc):
-        """Start a sentence after every line break (steps and lines never share a sentence)."""
-        for i, tok in enumerate(doc[:-1]):
-            if tok.is_space and '\n' in tok.text:
-                doc[i + 1].is_sent_start = True
+        """Sentence starts only after a line break or . ! ? (steps never share a sentence)."""
+        prev_final = True
+        for tok in doc:
+            if tok.is_space:
+                if '\n' in tok.text:
+                    prev_final = True
+                continue
+            # a sentence starts after a line break or after . ! ? (the parser decides there);
+            # everywhere else it may not ("Peel and chop" stays one sentence)
+            if prev_final:
+                if tok.i > 0 and '\n' in doc[tok.i - 1].text:
+                    tok.is_sent_start = True
+            else:
+                tok.is_sent_start = False
+            prev_final = tok.text in ('.', '!', '?') or tok.text.endswith('.')
         return doc
 
 
