@@ -27,6 +27,7 @@ setup(
             'recipe_parser = recipe_parser.node:main',
             'recipe-parse = recipe_parser.cli:main',
             'recipe-parse-eval = recipe_parser.evaluate:main',
+            'recipe-parse-bench = recipe_parser.bench:main',
         ],
     },
 )
