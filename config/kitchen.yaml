@@ -11,7 +11,7 @@ robot:
   head_pan_rad: 0.0
   head_tilt_rad: 0.75            # head camera looking down at the table
   table_base_xy: [-0.05, 0.0]     # nominal base pose in front of the preparation table
-  oven_base_xy: [-0.05, 2.2]     # open-loop drive goal in front of the oven (servoed on the handle)
+  oven_base_xy: [-0.12, 2.2]     # open-loop drive goal in front of the oven (servoed on the handle)
   base_speed_m_s: 0.6
   base_yaw_rad: 0.0
   arm_speed_rad_s: 1.5           # joint-space execution speed cap (below the URDF limits)
@@ -90,7 +90,7 @@ knife:
   handle_m: [0.02, 0.02, 0.10]
 
 spatula:
-  position_xy: [0.50, -0.12]
+  position_xy: [0.47, -0.19]
   blade_m: [0.045, 0.004, 0.06]
   handle_m: [0.02, 0.02, 0.16]
 
@@ -101,13 +101,13 @@ discard_bin:
   size_m: [0.25, 0.3, 0.35]
 
 oven:
-  front_x_m: 0.62                # x of the oven front face (door plane when closed)
+  front_x_m: 0.56                # x of the oven front face (door plane when closed), at the counter edge
   center_y_m: 2.2
   outer_m: [0.40, 0.50, 0.30]    # depth (x), width (y), height (z)
   wall_m: 0.02
   door_thickness_m: 0.02
   door_mass_kg: 0.8
-  door_friction_nm: 1.6          # holds the door where it is left
+  door_friction_nm: 0.6          # holds a nearly closed door; past ~30 deg it falls open
   door_open_min_rad: 1.2         # "open" when at least this angle
   door_closed_max_rad: 0.06      # "closed" when at most this angle
   door_max_rad: 1.62

@@ -101,6 +101,8 @@ class Motion:
         self.speed = float(world.cfg['robot']['arm_speed_rad_s'])
         self.step_cb: Callable[[], None] | None = None    # called every physics step (cancel checks)
         self.cancelled: Callable[[], bool] = lambda: False
+        self.tool_speed = 0.25              # m/s cap along Cartesian paths
+        self._min_times = None
         self.stats = {'ik_calls': 0, 'ik_failures': 0, 'plans': 0, 'plan_failures': 0}
 
     @staticmethod
@@ -181,12 +183,63 @@ class Motion:
             vmax = np.minimum(vmax, self.kin.velocity_limits[ARM_LONG[arm]])
         return float(np.max(np.abs(np.asarray(qb) - np.asarray(qa)) / vmax))
 
+    def _dense_samples(self, arm: str, path: list, min_times=None) -> list:
+        """Constant-speed samples (one per physics step) through dense joint waypoints."""
+        path = [np.asarray(q, float) for q in path]
+        times = [0.0]
+        for i, (a, b) in enumerate(zip(path[:-1], path[1:])):
+            tmin = min_times[i] if min_times is not None else 0.0
+            times.append(times[-1] + max(self._segment_time(arm, a, b), tmin, 1e-4))
+        total = times[-1]
+        n = max(1, int(math.ceil(total / self.world.dt)))
+        out = []
+        j = 0
+        for k in range(n + 1):
+            t = total * k / n
+            while j < len(path) - 2 and times[j + 1] < t:
+                j += 1
+            s = (t - times[j]) / max(times[j + 1] - times[j], 1e-9)
+            out.append(path[j] + (path[j + 1] - path[j]) * min(1.0, max(0.0, s)))
+        return out
+
+    def _time_parameterize(self, arm: str, path: list):
+        """Positions sampled every physics step (``trajectory.time_parameterize``), or None."""
+        if self.kin is None:
+            return None
+        try:
+            from .trajectory import time_parameterize
+        except Exception:  # noqa: BLE001 - trajectory half missing: linear segments below
+            return None
+        vel = np.minimum(self.kin.velocity_limits[ARM_LONG[arm]], self.speed)
+        traj = time_parameterize(np.asarray(path, float), vel, dt=self.world.dt)
+        return traj.positions
+
     def execute_path(self, arm: str, path: list, settle_tol: float = 0.02,
-                     max_settle_s: float = 0.6) -> MotionResult:
-        """Follow joint waypoints ``path`` with position control (linear in joint space per segment)."""
+                     max_settle_s: float = 0.4, dense: bool = False) -> MotionResult:
+        """Follow joint waypoints ``path`` with position control.
+
+        Sparse (planned) paths are timed by ``trajectory.time_parameterize`` (rest to rest per segment);
+        ``dense`` paths (Cartesian IK waypoints) are followed at constant joint speed without stopping.
+        """
         w = self.world
         names = w.arm_joint_names(arm)
         steps = 0
+        samples = None if dense else self._time_parameterize(arm, path)
+        if dense and len(path) > 2:
+            samples = self._dense_samples(arm, path, self._min_times)
+        if samples is not None:
+            for q in samples[1:]:
+                if self.cancelled():
+                    return MotionResult(False, 'cancelled', steps)
+                with w.lock:
+                    for nm, v in zip(names, q):
+                        w.targets[nm] = float(v)
+                    w.apply_targets(names)
+                w.step()
+                steps += 1
+                if self.step_cb:
+                    self.step_cb()
+            path = [path[-1]]
         q_prev = np.asarray(path[0], float)
         for q_next in path[1:]:
             q_next = np.asarray(q_next, float)
@@ -225,21 +278,99 @@ class Motion:
         q0 = self.arm_q(arm)
         path = self.plan(arm, q0, q_goal) if plan else [q0, np.asarray(q_goal, float)]
         if path is None:
-            return MotionResult(False, 'no collision-free path found')
+            why = getattr(getattr(self, 'last_plan', None), 'message', '') or 'planner failed'
+            return MotionResult(False, f'no collision-free path found ({why})')
         return self.execute_path(arm, path)
 
-    def plan(self, arm: str, q_start, q_goal) -> list | None:
-        """Joint path from q_start to q_goal (OMPL via ``planning`` when present, else straight)."""
+    # ------------------------------------------------------------------ planning (OMPL, collision.py)
+    def _ensure_planner(self) -> bool:
+        if self.planner is not None:
+            return True
+        if not self.use_planner or self.kin is None:
+            return False
+        try:
+            from .collision import CollisionChecker
+            from .planning import ArmPlanner
+        except Exception:  # noqa: BLE001 - planning half missing: straight joint segments
+            return False
+        self.checker = CollisionChecker()
+        self.planner = ArmPlanner(self.kin, self.checker, planner=self.planner_name)
+        self._mirror_key = None
+        return True
+
+    def _sync_checker(self, arm: str) -> None:
+        """Mirror the world (static scene, unheld objects, robot state, held objects) into the checker."""
+        w = self.world
+        held = {w.held(a) for a in ('r', 'l')}
+        key = (tuple(sorted(w.objects)), tuple(sorted(h for h in held if h)))
+        if key != self._mirror_key:
+            self.checker.clear_obstacles()
+            bodies, names = [], []
+            for name, obj in w.objects.items():
+                if name in held or obj.kind in ('solid_ingredient',):
+                    continue
+                bodies.append(obj.body)
+                names.append(name)
+            bodies.append(w.floor)
+            names.append('floor')
+            self.checker.mirror_bodies(w.client, bodies, names)
+            self._mirror_key = key
+        else:
+            self.checker.update_mirrored_poses(w.client)
+        bpos, born = w.base_pose()
+        self.checker.set_base_pose(bpos.tolist(), born.tolist())
+        others = {n: v for n, v in zip(w.joint_names, w.joint_positions(w.joint_names))
+                  if not n.startswith(f'{arm}_') or 'gripper' in n}
+        self.checker.set_joint_positions(others)
+        from .collision import Cylinder, Box
+        for a in ('r', 'l'):
+            name = w.held(a)
+            if not name:
+                self.checker.detach(ARM_LONG[a])
+                continue
+            obj = w.objects[name]
+            tpos, tq = w.tool_pose(a)
+            opos, oq = w.pose(name)
+            ip, io = p.invertTransform(tpos.tolist(), tq.tolist())
+            if obj.kind in ('ingredient_bowl', 'mixing_bowl'):
+                g = obj.geometry
+                centre, _ = p.multiplyTransforms(opos.tolist(), oq.tolist(), [0, 0, g['height'] / 2], [0, 0, 0, 1])
+                rel, relq = p.multiplyTransforms(ip, io, centre, oq.tolist())
+                spec = Cylinder(radius=g['outer_radius'] - 0.01, height=g['height'])
+            else:
+                lo, hi = p.getAABB(obj.body, physicsClientId=w.client)
+                half = [max(0.005, (b - a_) / 2 - 0.005) for a_, b in zip(lo, hi)]
+                centre = [(a_ + b) / 2 for a_, b in zip(lo, hi)]
+                rel, relq = p.multiplyTransforms(ip, io, centre, [0, 0, 0, 1])
+                spec = Box(half_extents=tuple(half))
+            self.checker.attach(ARM_LONG[a], spec, rel, relq)
+
+    def plan(self, arm: str, q_start, q_goal, timeout_s: float | None = None) -> list | None:
+        """Collision-free joint path from q_start to q_goal (OMPL ``planning.ArmPlanner``).
+
+        Continuous joints are planned in [-pi, pi] and shifted back to the actual joint values.
+        Returns None when no path is found.
+        """
         self.stats['plans'] += 1
-        if self.use_planner and self.planner is not None:
-            try:
-                path = self.planner(arm, np.asarray(q_start), np.asarray(q_goal))
-            except Exception:  # noqa: BLE001
-                path = None
-            if path is None:
-                self.stats['plan_failures'] += 1
-            return path
-        return [np.asarray(q_start, float), np.asarray(q_goal, float)]
+        qs = np.asarray(q_start, float)
+        qg = np.asarray(q_goal, float)
+        if not self._ensure_planner():
+            return [qs, qg]
+        self._sync_checker(arm)
+        offs = np.zeros(7)
+        for i in (4, 6):
+            wrapped = (qs[i] + math.pi) % (2 * math.pi) - math.pi
+            offs[i] = qs[i] - wrapped
+        gs = qg - offs
+        for i in (4, 6):   # goal: nearest equivalent to the wrapped start, inside [-pi, pi]
+            gs[i] = (gs[i] + math.pi) % (2 * math.pi) - math.pi
+        res = self.planner.plan(ARM_LONG[arm], qs - offs, gs, timeout_s=timeout_s or self.planning_time_s)
+        self.last_plan = res
+        if not res.success:
+            self.stats['plan_failures'] += 1
+            return None
+        path = [np.asarray(q) + offs for q in res.path]
+        return path
 
     def move_arm_to_pose(self, arm: str, pos, quat, plan: bool = True) -> MotionResult:
         """IK + path + execution: put ``arm``'s tool frame at the world pose (pos, quat)."""
@@ -260,10 +391,16 @@ class Motion:
         waypoints = [(p0 + (np.asarray(pos) - p0) * k / n, slerp(q0, quat, k / n)) for k in range(1, n + 1)]
         return self.follow_poses(arm, waypoints)
 
-    def follow_poses(self, arm: str, waypoints: list) -> MotionResult:
+    def follow_poses(self, arm: str, waypoints: list, tool_speed: float | None = None) -> MotionResult:
         """Track a list of world tool poses (IK per waypoint, each seeded by the previous)."""
         q = self.arm_q(arm)
         path = [q]
+        prev = self.world.tool_pose(arm)[0]
+        v = tool_speed or self.tool_speed
+        mins = []
+        for pos, _ in waypoints:
+            mins.append(float(np.linalg.norm(np.asarray(pos) - prev)) / v)
+            prev = np.asarray(pos)
         for pos, quat in waypoints:
             qn = self.ik(arm, pos, quat, seed=q)
             if qn is None:
@@ -273,7 +410,11 @@ class Motion:
                 return MotionResult(False, 'Cartesian path needs a configuration jump')
             path.append(qn)
             q = qn
-        return self.execute_path(arm, path)
+        self._min_times = mins
+        try:
+            return self.execute_path(arm, path, dense=True)
+        finally:
+            self._min_times = None
 
     # ------------------------------------------------------------------ grippers, head, torso, base
     def set_gripper(self, arm: str, opening: float, duration_s: float = 0.3) -> MotionResult:

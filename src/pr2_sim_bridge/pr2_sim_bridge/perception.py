@@ -238,6 +238,45 @@ def match_layout(clusters: list[Cluster], expected: dict[str, np.ndarray],
     return out
 
 
+def refine_round(points: np.ndarray, guess_xy, outer_radius: float, rim_z: float,
+                 band: float = 0.008) -> tuple[np.ndarray, float, int]:
+    """Bowl centre from its rim: circle fit on the points near the known rim height around a guess.
+
+    Returns (centre xy, fitted radius, points used). Raises ValueError with too few rim points.
+    """
+    pts = np.asarray(points, dtype=np.float64)
+    g = np.asarray(guess_xy, float)[:2]
+    near = np.hypot(pts[:, 0] - g[0], pts[:, 1] - g[1]) <= outer_radius + 0.025
+    rim = pts[near & (np.abs(pts[:, 2] - rim_z) <= band)]
+    if len(rim) < 12:
+        raise ValueError(f'only {len(rim)} rim points')
+    cx, cy, r = fit_circle(rim[:, :2])
+    # second pass: drop points far from the first circle (neighbours, handles, utensils)
+    resid = np.abs(np.hypot(rim[:, 0] - cx, rim[:, 1] - cy) - r)
+    keep = rim[resid < max(0.01, 2.5 * float(np.median(resid)))]
+    if len(keep) >= 12:
+        cx, cy, r = fit_circle(keep[:, :2])
+    return np.array([cx, cy]), r, len(rim)
+
+
+def refine_box(points: np.ndarray, guess_xy, size_xy, z_lo: float, z_hi: float,
+               anchor: str = 'far_x') -> tuple[np.ndarray, int]:
+    """Centre of a known-size tray from its points; 'far_x' anchors x on the far edge (the near edge
+    carries the lip the gripper holds). Raises ValueError with too few points."""
+    pts = np.asarray(points, dtype=np.float64)
+    g = np.asarray(guess_xy, float)[:2]
+    sx, sy = size_xy
+    m = (np.abs(pts[:, 0] - g[0]) <= sx / 2 + 0.05) & (np.abs(pts[:, 1] - g[1]) <= sy / 2 + 0.05) & \
+        (pts[:, 2] >= z_lo) & (pts[:, 2] <= z_hi)
+    q = pts[m]
+    if len(q) < 20:
+        raise ValueError(f'only {len(q)} tray points')
+    lo = np.percentile(q[:, :2], 0.5, axis=0)
+    hi = np.percentile(q[:, :2], 99.5, axis=0)
+    cx = hi[0] - sx / 2 if anchor == 'far_x' else (lo[0] + hi[0]) / 2
+    return np.array([cx, (lo[1] + hi[1]) / 2]), len(q)
+
+
 def locate_handle(points_world: np.ndarray, region_min, region_max, facing=np.array([-1.0, 0, 0]),
                   min_offset: float = 0.015, max_offset: float = 0.08, tolerance: float = 0.012,
                   min_cluster: int = 8, rng: np.random.Generator | None = None) -> tuple[np.ndarray, dict]:

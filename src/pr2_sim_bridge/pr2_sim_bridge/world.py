@@ -288,6 +288,11 @@ class World:
         # the robot does not collide with itself; turn off joint damping motors
         for j in self.joint_index.values():
             p.changeDynamics(self.robot, j, linearDamping=0, angularDamping=0, physicsClientId=self.client)
+        # grasps are fixed constraints made after a world check of the finger placement, so the
+        # (coarse convex-hull) finger links do not collide: they would shove bowls while closing
+        for name, j in self.link_index.items():
+            if 'finger' in name:
+                p.setCollisionFilterGroupMask(self.robot, j, 0, 0, physicsClientId=self.client)
         rc = self.cfg['robot']
         self.targets: dict[str, float] = {n: 0.0 for n in self.joint_names}
         self.targets['torso_lift_joint'] = rc['torso_lift_m']
@@ -663,6 +668,32 @@ class World:
         self.objects[name] = obj
         return obj
 
+    def pose_of_body(self, body: int) -> np.ndarray:
+        """World position of a PyBullet body."""
+        with self.lock:
+            return np.array(p.getBasePositionAndOrientation(body, physicsClientId=self.client)[0])
+
+    def split_solid(self, name: str, x: float) -> int:
+        """A knife went through solid ``name`` at world x: split the piece there. Returns 1 if cut."""
+        obj = self.objects[name]
+        with self.lock:
+            for b in list(obj.geometry['pieces']):
+                lo, hi = p.getAABB(b, physicsClientId=self.client)
+                if lo[0] + 0.004 < x < hi[0] - 0.004:
+                    pos, orn = p.getBasePositionAndOrientation(b, physicsClientId=self.client)
+                    half = [(hi[i] - lo[i]) / 2 - 0.0005 for i in range(3)]
+                    p.removeBody(b, physicsClientId=self.client)
+                    obj.geometry['pieces'].remove(b)
+                    for a0, a1 in ((lo[0], x - 0.001), (x + 0.001, hi[0])):
+                        hx = (a1 - a0) / 2
+                        nb = self._box([hx, half[1], half[2]], [(a0 + a1) / 2, pos[1], pos[2]],
+                                       self.cfg['solid_ingredient']['mass_kg'] * hx / half[0] / 2,
+                                       colour=(0.9, 0.2, 0.2, 1))
+                        obj.geometry['pieces'].append(nb)
+                    obj.body = obj.geometry['pieces'][0]
+                    return 1
+        return 0
+
     # ---------------------------------------------------------------- stepping
     def step(self, n: int = 1) -> None:
         """Advance the physics by ``n`` fixed steps (and the oven model with it)."""
@@ -776,21 +807,23 @@ class World:
             obj = self.objects[name]
             link = self.link_index[f'{arm}_wrist_roll_link']
             ls = p.getLinkState(self.robot, link, computeForwardKinematics=True, physicsClientId=self.client)
+            # constraint frames are relative to the centre-of-mass frames of parent and child
             if obj.kind == 'oven':
-                opos, oorn = p.getLinkState(obj.body, 0, physicsClientId=self.client)[4:6]
+                opos, oorn = p.getLinkState(obj.body, 0, computeForwardKinematics=True,
+                                            physicsClientId=self.client)[0:2]
                 child_link = 0
             else:
                 opos, oorn = p.getBasePositionAndOrientation(obj.body, physicsClientId=self.client)
                 child_link = -1
-            inv_pos, inv_orn = p.invertTransform(ls[4], ls[5])
-            # parent frame: the object's pose in the wrist link frame
+            inv_pos, inv_orn = p.invertTransform(ls[0], ls[1])
             rel_pos, rel_orn = p.multiplyTransforms(inv_pos, inv_orn, opos, oorn)
             if p2p:
                 tool, _ = self.tool_pose(arm)
+                parent_pivot, _ = p.multiplyTransforms(inv_pos, inv_orn, tool.tolist(), [0, 0, 0, 1])
                 ip, io = p.invertTransform(opos, oorn)
                 child_pivot, _ = p.multiplyTransforms(ip, io, tool.tolist(), [0, 0, 0, 1])
                 cid = p.createConstraint(self.robot, link, obj.body, child_link, p.JOINT_POINT2POINT, [0, 0, 0],
-                                         [TOOL_OFFSET_M, 0, 0], child_pivot, physicsClientId=self.client)
+                                         parent_pivot, child_pivot, physicsClientId=self.client)
             else:
                 cid = p.createConstraint(self.robot, link, obj.body, child_link, p.JOINT_FIXED, [0, 0, 0],
                                          rel_pos, [0, 0, 0], parentFrameOrientation=rel_orn,
