@@ -124,11 +124,52 @@ class Contact:
 
 
 @dataclass
-class _Mirror:
-    source_body: int
-    source_link: int
-    body: int
+class _Obstacle:
     name: str
+    parts: list          # (geom type, createCollisionShape kwargs, local pos, local quat)
+    position: tuple
+    quat: tuple
+    body: int
+    twin: int | None     # inflated copy (set_inflation_margin)
+    source: tuple | None  # (body, link) in the mirrored client
+
+
+_PARK = (1.0e3, 1.0e3, 1.0e3)  # where hidden obstacle copies wait
+
+
+def _part_from_spec(spec) -> tuple:
+    ident = (0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0)
+    if isinstance(spec, Box):
+        return (pb.GEOM_BOX, {'halfExtents': [float(h) for h in spec.half_extents]}, *ident)
+    if isinstance(spec, Sphere):
+        return (pb.GEOM_SPHERE, {'radius': float(spec.radius)}, *ident)
+    if isinstance(spec, Cylinder):
+        return (pb.GEOM_CYLINDER, {'radius': float(spec.radius), 'height': float(spec.height)},
+                *ident)
+    if isinstance(spec, Mesh):
+        if not Path(spec.path).is_file():
+            raise FileNotFoundError(f'mesh not found: {spec.path}')
+        return (pb.GEOM_MESH, {'fileName': str(spec.path),
+                               'meshScale': [float(x) for x in spec.scale]}, *ident)
+    raise TypeError(f'unsupported obstacle type {type(spec).__name__}: use Box, Sphere, '
+                    'Cylinder or Mesh')
+
+
+def _inflate_part(part: tuple, m: float) -> tuple:
+    gtype, kw, lpos, lorn = part
+    kw = dict(kw)
+    if gtype == pb.GEOM_BOX:
+        kw['halfExtents'] = [h + m for h in kw['halfExtents']]
+    elif gtype == pb.GEOM_SPHERE:
+        kw['radius'] = kw['radius'] + m
+    elif gtype in (pb.GEOM_CYLINDER, pb.GEOM_CAPSULE):
+        kw['radius'] = kw['radius'] + m
+        kw['height'] = kw['height'] + 2.0 * m
+    elif gtype == pb.GEOM_MESH:
+        # scale about the mesh origin so that a 5 cm feature grows by about m
+        f = 1.0 + m / 0.05
+        kw['meshScale'] = [s * f for s in kw['meshScale']]
+    return (gtype, kw, lpos, lorn)
 
 
 @contextlib.contextmanager
@@ -207,9 +248,10 @@ class CollisionChecker:
         self._limits = {'right': (np.where(cont, -np.inf, lo_r), np.where(cont, np.inf, hi_r)),
                         'left': (np.where(cont, -np.inf, lo_l), np.where(cont, np.inf, hi_l))}
         self._setup_filters()
-        self._obstacles: dict[str, int] = {}
+        self._obstacles: dict[str, _Obstacle] = {}
         self._obstacle_name: dict[int, str] = {}
-        self._mirrors: list[_Mirror] = []
+        self._inflation = 0.0
+        self._mode_inflated = False
         self._attached: dict[str, int] = {}
         self._n_checks = 0
         self._counter = 0
@@ -276,31 +318,61 @@ class CollisionChecker:
 
     def add_obstacle(self, spec, name: str | None = None) -> str:
         """Add a static obstacle (Box, Sphere, Cylinder, Mesh); returns its name."""
+        parts = [_part_from_spec(spec)]
         name = name or self._new_name(type(spec).__name__.lower())
-        if name in self._obstacles:
-            self.remove_obstacle(name)
-        shape = _shape_from_spec(self.client, spec)
-        body = pb.createMultiBody(0.0, shape, basePosition=list(spec.position),
-                                  baseOrientation=list(spec.quat_xyzw),
-                                  physicsClientId=self.client)
-        self._register_obstacle(body, name)
+        self._add(name, parts, tuple(spec.position), tuple(spec.quat_xyzw))
         return name
 
-    def _register_obstacle(self, body: int, name: str) -> None:
-        pb.setCollisionFilterGroupMask(body, -1, _G_OBSTACLE, _G_RIGHT | _G_LEFT,
-                                       physicsClientId=self.client)
-        pb.setCollisionFilterPair(body, self.robot, -1, -1, 1, physicsClientId=self.client)
-        self._obstacles[name] = body
+    def _add(self, name: str, parts: list, pos, orn, source=None) -> None:
+        if name in self._obstacles:
+            self.remove_obstacle(name)
+        body = self._build(parts, pos, orn, inflate=0.0)
+        ob_ = _Obstacle(name, parts, tuple(pos), tuple(orn), body, None, source)
+        self._obstacles[name] = ob_
         self._obstacle_name[body] = name
+        if self._inflation > 0:
+            self._make_twin(ob_)
         self._version += 1
+
+    def _build(self, parts: list, pos, orn, inflate: float) -> int:
+        c = self.client
+        if inflate > 0:
+            parts = [_inflate_part(pt, inflate) for pt in parts]
+        if len(parts) == 1:
+            gtype, kw, lpos, lorn = parts[0]
+            shape = pb.createCollisionShape(gtype, collisionFramePosition=list(lpos),
+                                            collisionFrameOrientation=list(lorn),
+                                            physicsClientId=c, **kw)
+        else:
+            shape = pb.createCollisionShapeArray(
+                shapeTypes=[pt[0] for pt in parts],
+                halfExtents=[pt[1].get('halfExtents', [0, 0, 0]) for pt in parts],
+                radii=[pt[1].get('radius', 0.0) for pt in parts],
+                lengths=[pt[1].get('height', 0.0) for pt in parts],
+                fileNames=[pt[1].get('fileName', '') for pt in parts],
+                meshScales=[pt[1].get('meshScale', [1, 1, 1]) for pt in parts],
+                collisionFramePositions=[list(pt[2]) for pt in parts],
+                collisionFrameOrientations=[list(pt[3]) for pt in parts],
+                physicsClientId=c)
+        shown = (inflate > 0) == self._mode_inflated
+        body = pb.createMultiBody(0.0, shape, basePosition=list(pos if shown else _PARK),
+                                  baseOrientation=list(orn), physicsClientId=c)
+        pb.setCollisionFilterGroupMask(body, -1, _G_OBSTACLE, _G_RIGHT | _G_LEFT,
+                                       physicsClientId=c)
+        return body
+
+    def _make_twin(self, ob_: '_Obstacle') -> None:
+        ob_.twin = self._build(ob_.parts, ob_.position, ob_.quat, inflate=self._inflation)
+        self._obstacle_name[ob_.twin] = ob_.name
 
     def remove_obstacle(self, name: str) -> None:
         """Remove an obstacle by name (KeyError if unknown)."""
-        body = self._obstacles.pop(name)
-        self._obstacle_name.pop(body, None)
+        ob_ = self._obstacles.pop(name)
+        for b in (ob_.body, ob_.twin):
+            if b is not None:
+                self._obstacle_name.pop(b, None)
+                pb.removeBody(b, physicsClientId=self.client)
         self._version += 1
-        self._mirrors = [m for m in self._mirrors if m.body != body]
-        pb.removeBody(body, physicsClientId=self.client)
 
     def clear_obstacles(self) -> None:
         """Remove every obstacle, including mirrored bodies."""
@@ -312,12 +384,68 @@ class CollisionChecker:
         """Names of the current obstacles."""
         return list(self._obstacles)
 
+    # -- inflated copies: fast clearance checks for one margin
+    @property
+    def inflation_margin_m(self) -> float:
+        """Margin of the inflated obstacle copies (0: none)."""
+        return self._inflation
+
+    def set_inflation_margin(self, margin_m: float) -> None:
+        """Keep a copy of every obstacle grown by margin_m, so is_valid(..., margin_m) costs
+        the same as a zero-margin check. Spheres grow exactly; boxes and cylinders grow by
+        margin_m along each axis, which contains their Minkowski sum with a ball (conservative:
+        box corners grow by up to sqrt(3) * margin_m); meshes are scaled about their origin
+        (approximate). Other margins still use exact closest-point queries."""
+        margin_m = float(margin_m)
+        if margin_m < 0:
+            raise ValueError('margin_m must be >= 0')
+        if margin_m == self._inflation:
+            return
+        self._set_mode(False)
+        for ob_ in self._obstacles.values():
+            if ob_.twin is not None:
+                self._obstacle_name.pop(ob_.twin, None)
+                pb.removeBody(ob_.twin, physicsClientId=self.client)
+                ob_.twin = None
+        self._inflation = margin_m
+        if margin_m > 0:
+            for ob_ in self._obstacles.values():
+                self._make_twin(ob_)
+        self._version += 1
+
+    def _set_mode(self, inflated: bool) -> None:
+        """Show the exact obstacles or their inflated copies (the others wait far away)."""
+        if inflated == self._mode_inflated:
+            return
+        c = self.client
+        for ob_ in self._obstacles.values():
+            shown, hidden = (ob_.twin, ob_.body) if inflated else (ob_.body, ob_.twin)
+            if hidden is not None:
+                pb.resetBasePositionAndOrientation(hidden, _PARK, ob_.quat, physicsClientId=c)
+            if shown is not None:
+                pb.resetBasePositionAndOrientation(shown, ob_.position, ob_.quat,
+                                                   physicsClientId=c)
+        self._mode_inflated = inflated
+        self._version += 1
+
+    def _move(self, ob_: '_Obstacle', pos, orn) -> None:
+        ob_.position, ob_.quat = tuple(pos), tuple(orn)
+        c = self.client
+        if self._mode_inflated and ob_.twin is not None:
+            pb.resetBasePositionAndOrientation(ob_.twin, ob_.position, ob_.quat,
+                                               physicsClientId=c)
+        else:
+            pb.resetBasePositionAndOrientation(ob_.body, ob_.position, ob_.quat,
+                                               physicsClientId=c)
+
+    # -- copies of another client's bodies
     def mirror_bodies(self, source_client: int, body_ids, names=None) -> list[str]:
         """Copy the collision shapes of bodies of another PyBullet client (e.g. the world).
 
         Every link with collision geometry becomes one static obstacle here, at its current pose;
         boxes, spheres, cylinders, capsules and file meshes are copied exactly, meshes made from
-        vertex data fall back to their bounding box. Returns the obstacle names created.
+        vertex data fall back to their bounding box, planes become a thin 100 m box. Returns
+        the obstacle names created (``name`` for the base, ``name/<link>`` for links).
         """
         created = []
         for k, bid in enumerate(body_ids):
@@ -327,14 +455,12 @@ class CollisionChecker:
                 shapes = pb.getCollisionShapeData(bid, link, physicsClientId=source_client)
                 if not shapes:
                     continue
-                body = self._copy_link(source_client, bid, link, shapes)
-                if body is None:
+                parts = self._parts_of_link(source_client, bid, link, shapes)
+                if not parts:
                     continue
                 name = base if link == -1 else f'{base}/{link}'
-                if name in self._obstacles:
-                    self.remove_obstacle(name)
-                self._register_obstacle(body, name)
-                self._mirrors.append(_Mirror(bid, link, body, name))
+                pos, orn = self._com_pose(source_client, bid, link)
+                self._add(name, parts, pos, orn, source=(bid, link))
                 created.append(name)
         return created
 
@@ -352,12 +478,10 @@ class CollisionChecker:
         st = pb.getLinkState(bid, link, computeForwardKinematics=True, physicsClientId=client)
         return st[0], st[1]
 
-    def _copy_link(self, src: int, bid: int, link: int, shapes) -> int | None:
-        c = self.client
-        types, kw_list, poss, orns = [], [], [], []
+    def _parts_of_link(self, src: int, bid: int, link: int, shapes) -> list:
+        parts = []
         for s in shapes:
             gtype, dims, fname, lpos, lorn = s[2], s[3], s[4], s[5], s[6]
-            kw: dict = {}
             if gtype == pb.GEOM_BOX:
                 kw = {'halfExtents': [0.5 * d for d in dims]}
             elif gtype == pb.GEOM_SPHERE:
@@ -371,51 +495,30 @@ class CollisionChecker:
                 else:
                     lo, hi = pb.getAABB(bid, link, physicsClientId=src)
                     pos, orn = self._com_pose(src, bid, link)
-                    he = [max(1e-3, 0.5 * (h - l)) for l, h in zip(lo, hi)]
-                    centre = [0.5 * (h + l) for l, h in zip(lo, hi)]
+                    he = [max(1e-3, 0.5 * (h - l_)) for l_, h in zip(lo, hi)]
+                    centre = [0.5 * (h + l_) for l_, h in zip(lo, hi)]
                     inv_p, inv_o = pb.invertTransform(pos, orn)
-                    lp, lo_ = pb.multiplyTransforms(inv_p, inv_o, centre, [0, 0, 0, 1])
-                    gtype, kw, lpos, lorn = pb.GEOM_BOX, {'halfExtents': he}, lp, lo_
+                    lpos, lorn = pb.multiplyTransforms(inv_p, inv_o, centre, [0, 0, 0, 1])
+                    gtype, kw = pb.GEOM_BOX, {'halfExtents': he}
             elif gtype == pb.GEOM_PLANE:
-                kw = {'halfExtents': [50.0, 50.0, 0.001]}
-                gtype = pb.GEOM_BOX
+                gtype, kw = pb.GEOM_BOX, {'halfExtents': [50.0, 50.0, 0.001]}
+                lpos = (lpos[0], lpos[1], lpos[2] - 0.001)
             else:
                 continue
-            types.append(gtype)
-            kw_list.append(kw)
-            poss.append(list(lpos))
-            orns.append(list(lorn))
-        if not types:
-            return None
-        if len(types) == 1:
-            shape = pb.createCollisionShape(types[0], collisionFramePosition=poss[0],
-                                            collisionFrameOrientation=orns[0],
-                                            physicsClientId=c, **kw_list[0])
-        else:
-            arr: dict = {'shapeTypes': types, 'collisionFramePositions': poss,
-                         'collisionFrameOrientations': orns}
-            # createCollisionShapeArray takes one list per keyword
-            arr['halfExtents'] = [k.get('halfExtents', [0, 0, 0]) for k in kw_list]
-            arr['radii'] = [k.get('radius', 0.0) for k in kw_list]
-            arr['lengths'] = [k.get('height', 0.0) for k in kw_list]
-            arr['fileNames'] = [k.get('fileName', '') for k in kw_list]
-            arr['meshScales'] = [k.get('meshScale', [1, 1, 1]) for k in kw_list]
-            shape = pb.createCollisionShapeArray(physicsClientId=c, **arr)
-        pos, orn = self._com_pose(src, bid, link)
-        return pb.createMultiBody(0.0, shape, basePosition=pos, baseOrientation=orn,
-                                  physicsClientId=c)
+            parts.append((gtype, kw, tuple(lpos), tuple(lorn)))
+        return parts
 
     def update_mirrored_poses(self, source_client: int) -> None:
         """Move mirrored obstacles to their bodies' current poses in the source client."""
-        for m in self._mirrors:
-            pos, orn = self._com_pose(source_client, m.source_body, m.source_link)
-            pb.resetBasePositionAndOrientation(m.body, pos, orn, physicsClientId=self.client)
+        for ob_ in self._obstacles.values():
+            if ob_.source is not None:
+                pos, orn = self._com_pose(source_client, *ob_.source)
+                self._move(ob_, pos, orn)
         self._version += 1
 
     def set_obstacle_pose(self, name: str, position, quat_xyzw=(0.0, 0.0, 0.0, 1.0)) -> None:
         """Move one obstacle."""
-        pb.resetBasePositionAndOrientation(self._obstacles[name], list(position),
-                                           list(quat_xyzw), physicsClientId=self.client)
+        self._move(self._obstacles[name], position, quat_xyzw)
         self._version += 1
 
     # ------------------------------------------------------------------ robot state
@@ -493,7 +596,12 @@ class CollisionChecker:
 
     def _contacts(self, arm: str, margin: float) -> list:
         """Contact tuples (PyBullet layout) of the arm's links / held object: penetrations
-        (signed distance < 0) with anything, plus world obstacles closer than ``margin``."""
+        (signed distance < 0) with anything, plus world obstacles closer than ``margin``
+        (inflated copies when margin is the inflation margin, else closest-point queries)."""
+        inflated = margin > 0.0 and abs(margin - self._inflation) < 1e-12
+        self._set_mode(inflated)
+        if inflated:
+            margin = 0.0
         c = self.client
         pb.performCollisionDetection(physicsClientId=c)
         mine = self._arm_links[arm]
@@ -531,7 +639,7 @@ class CollisionChecker:
 
     def _obstacle_aabbs(self):
         if self._aabb_cache is None or self._aabb_cache[0] != self._version:
-            bodies = list(self._obstacle_name)
+            bodies = [ob_.body for ob_ in self._obstacles.values()]
             lo = np.empty((len(bodies), 3))
             hi = np.empty((len(bodies), 3))
             for i, b in enumerate(bodies):

@@ -25,7 +25,8 @@ The state space is the arm's 7 joints inside their URDF limits (continuous joint
    only a verified path is returned as success. If the re-check fails, the query is planned
    again with edges checked at the fine resolution (slower, but verified by construction).
 ``margin_m`` > 0 additionally keeps every planned configuration that far from world obstacles
-(closest-point queries for nearby link/obstacle pairs; slower), except for queries whose start or
+(the planner asks the checker for obstacle copies grown by the margin, so this costs no more
+than a zero-margin check; grown meshes are approximate), except for queries whose start or
 goal is already closer (grasps), which are planned with zero margin; re-checks use zero margin.
 ``baseline=True`` gives the plain set-up (no straight-line shortcut, OMPL's discrete motion
 validator at 1 degree of joint-space distance, OMPL's own ``simplifySolution``) for comparison;
@@ -115,6 +116,8 @@ class ArmPlanner:
         if margin_m < 0:
             raise ValueError('margin_m must be >= 0')
         self.margin_m = float(margin_m)
+        if self.margin_m > 0 and hasattr(checker, 'set_inflation_margin'):
+            checker.set_inflation_margin(self.margin_m)  # margin checks at zero-margin cost
         self.edge_step_m = float(edge_step_m)
         self.edge_step_rad = float(edge_step_rad)
         self.simplify_budget_s = float(simplify_budget_s)

@@ -54,7 +54,7 @@ def test_checker_world_and_limits(box_scene):
     assert not cc.is_valid('right', np.zeros(6))
     # margin (world clearance), compared with PyBullet's own closest-point distance
     cc._set_arm('right', Q_FRONT)
-    box = cc._obstacles[cc.obstacle_names[0]]
+    box = cc._obstacles[cc.obstacle_names[0]].body
     d = min(cp[8] for cp in pb.getClosestPoints(cc.robot, box, 2.0, physicsClientId=cc.client)
             if cp[3] in cc._arm_links['right'])
     assert 0.0 < d < 1.0
@@ -198,3 +198,31 @@ def test_continuous_joints_outside_pi_are_shifted_back(kin, box_scene):
     assert res.success
     assert np.allclose(res.path[0], qs) and np.allclose(res.path[-1], qg)
     assert cc.path_is_valid('right', res.path)
+
+
+def test_inflation_margin_matches_closest_point_margin(kin):
+    """Inflated obstacle copies: conservative (grown boxes: corners grow by up to sqrt(3) m),
+    never optimistic, compared with exact clearance queries."""
+    cc = CollisionChecker(joint_positions=LEFT_ARM_TUCKED)
+    try:
+        T = kin.fk_matrix('right', Q_FRONT)
+        cc.add_obstacle(Box((0.05, 0.05, 0.05), tuple(T[:3, 3] - 0.2 * T[:3, 2])), 'b')
+        cc._set_arm('right', Q_FRONT)
+        body = cc._obstacles['b'].body
+        d = min(cp[8] for cp in pb.getClosestPoints(cc.robot, body, 2.0,
+                                                     physicsClientId=cc.client)
+                if cp[3] in cc._arm_links['right'])
+        assert 0.01 < d < 0.5
+        lo, hi = 0.5 * d, d + 0.004
+        assert cc.is_valid('right', Q_FRONT, lo) and not cc.is_valid('right', Q_FRONT, hi)
+        for m, expect in ((lo, True), (hi, False)):
+            cc.set_inflation_margin(m)
+            assert cc.inflation_margin_m == m
+            assert cc.is_valid('right', Q_FRONT, m) is expect
+            assert cc.is_valid('right', Q_FRONT, 0.0)  # exact copies are back for margin 0
+            assert cc.is_valid('right', Q_FRONT, m) is expect
+        # moving an obstacle moves its inflated copy too
+        cc.set_obstacle_pose('b', T[:3, 3] - 2.0 * T[:3, 2])
+        assert cc.is_valid('right', Q_FRONT, hi)
+    finally:
+        cc.close()
