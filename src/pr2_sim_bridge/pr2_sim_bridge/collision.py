@@ -15,9 +15,12 @@ Public API (stable, used by the world half)::
     checker.set_base_pose(position, quat_xyzw)     # where the PR2 base_footprint is in the world
     checker.set_joint_positions({'torso_lift_joint': 0.2, 'l_shoulder_pan_joint': 1.0, ...})
     checker.attach(arm, Box(...), position_in_tool, quat_in_tool) / checker.detach(arm)
-    checker.is_valid(arm, q7) -> bool
+    checker.is_valid(arm, q7, margin_m=None) -> bool
     checker.collisions(arm, q7) -> list[Contact]   # what touches what, for diagnostics
     checker.path_is_valid(arm, path, max_step_m=0.01, max_step_rad=np.deg2rad(1))
+    checker.segment_is_valid(arm, q_a, q_b, max_step_m, max_step_rad)
+    checker.set_inflation_margin(m)                # fast is_valid(..., margin_m=m)
+    checker.n_checks                                # configurations checked so far
     checker.close()
 
 Obstacle shapes: Box(half_extents), Sphere(radius), Cylinder(radius, height), Mesh(path, scale),
@@ -26,8 +29,15 @@ the PR2 SRDF disables (adjacent links, and pairs that can never or always touch)
 involve a link of the arm being checked (or the object it holds) count, so the static base,
 torso and head never make a configuration invalid on their own. A contact counts when the signed
 distance is below zero (penetration), or, for world obstacles only, below ``margin_m`` when a
-margin is asked for (measured with closest-point queries: slower, meant for clearance tests of
-single configurations). Joint values outside the URDF limits are invalid.
+margin is asked for: with the inflated obstacle copies of ``set_inflation_margin`` when the
+margin equals it (as fast as a zero-margin check, slightly conservative), otherwise with exact
+closest-point queries for nearby link/obstacle pairs (slower). Joint values outside the URDF
+limits are invalid. The other arm, torso, head and grippers stay where ``set_joint_positions``
+put them; a held object moves with its arm and collides with everything but its own gripper.
+
+Speed: one check is ~0.05-0.1 ms (joint reset + PyBullet broad/narrow phase, arm links only).
+Paths are checked by sampling straight joint-space segments so that no joint moves more than
+``max_step_rad`` and no arm point more than ``max_step_m`` (bound: sum |dq_i| * ARM_LEVER_M[i]).
 """
 from __future__ import annotations
 
@@ -35,7 +45,7 @@ import contextlib
 import math
 import os
 import sys
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np

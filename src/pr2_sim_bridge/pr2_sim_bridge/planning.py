@@ -36,7 +36,7 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 from ompl import base as ob
@@ -47,9 +47,8 @@ from . import robot_model as rm
 
 _PLANNERS = ('RRTConnect', 'RRT', 'RRTstar', 'InformedRRTstar', 'SORRTstar', 'AORRTC')
 
-with_log_level = getattr(ou, 'setLogLevel', None)
-if with_log_level is not None:  # OMPL prints an info line per solve otherwise
-    with_log_level(ou.LogLevel.LOG_WARN)
+if hasattr(ou, 'setLogLevel'):  # OMPL prints info lines per solve otherwise
+    ou.setLogLevel(ou.LogLevel.LOG_WARN)
 
 
 @dataclass
