@@ -6,6 +6,8 @@ bakebot_web:
     coverage_dir: ""         # output directory of `akg-coverage CORPUS --out DIR --json` (empty = none)
     recipes_dir: ""          # example recipes (*.txt); empty = the project's recipes/
     camera_topic: ""         # sensor_msgs/Image topic for the camera view; empty = robot drawn from /joint_states
+    plan_service: /bakebot/plan_recipe   # PlanRecipe of the executive (plan before running); "" = none
+    plan_timeout_s: 30.0     # s, one plan call
     parse_timeout_s: 30.0    # s, one /recipe/parse call
     resolve_timeout_s: 5.0   # s, one /akg/resolve_action call
     goal_timeout_s: 10.0     # s, until the ExecuteRecipe goal is accepted

@@ -16,6 +16,8 @@ from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy, qos_profi
 from sensor_msgs.msg import Image, JointState
 from std_msgs.msg import String
 
+from bakebot_interfaces.srv import PlanRecipe
+
 from bakebot_web import convert, run_state
 from bakebot_web.robot_view import RobotModel
 from bakebot_web.run_state import RunMeta
@@ -33,6 +35,8 @@ class GraphSettings:
     goal_timeout_s: float = 10.0
     help_timeout_s: float = 5.0
     camera_topic: str = ''
+    plan_service: str = '/bakebot/plan_recipe'
+    plan_timeout_s: float = 30.0
     robot_period_s: float = 0.2
     camera_period_s: float = 0.5
     joint_states_stale_s: float = 2.0
@@ -90,6 +94,7 @@ class RosGraphBackend:
         self.node.create_subscription(JointState, '/joint_states', self._on_joints, qos_profile_sensor_data)
         if settings.camera_topic:
             self.node.create_subscription(Image, settings.camera_topic, self._on_image, qos_profile_sensor_data)
+        self._plan = self.node.create_client(PlanRecipe, settings.plan_service) if settings.plan_service else None
 
     # -- subscriptions ------------------------------------------------------------------------
     def _on_description(self, msg: String) -> None:
@@ -118,8 +123,11 @@ class RosGraphBackend:
         missing = self.cmd.wait_for_graph(timeout_s=0.0)
         with self._lock:
             age = time.monotonic() - self._joints_wall if self._joints_wall else None
+            servers = {name: name not in missing for name in SERVICES + (ACTION,)}
+            if self._plan is not None:
+                servers[self.settings.plan_service] = self._plan.service_is_ready()
             return {
-                'servers': {name: name not in missing for name in SERVICES + (ACTION,)},
+                'servers': servers,
                 'ready': not missing,
                 'robot_description': self._model is not None,
                 'robot_description_error': self._model_error,
@@ -143,9 +151,7 @@ class RosGraphBackend:
                 return {'ok': False, 'error': f'no answer from /recipe/parse within {self.settings.parse_timeout_s:g} s'}
             parsed = convert.to_plain(parsed_msg)
             out = {'ok': bool(parsed.get('ok')), 'error': parsed.get('error', ''), 'recipe': parsed,
-                   'sentences': convert.highlight_spans(parsed), 'verbs': [],
-                   'plan_note': 'The graph offers no plan service: the primitive plan per sentence appears as the '
-                                'executive runs it (Run).'}
+                   'sentences': convert.highlight_spans(parsed), 'verbs': [], 'plan': None}
             if not out['ok']:
                 if not out['error']:
                     out['error'] = 'the parser refused the recipe (no reason given)'
@@ -165,7 +171,30 @@ class RosGraphBackend:
                     else:
                         row['resolution'] = convert.to_plain(resp)
                 out['verbs'].append(row)
+            out['plan'] = self._plan_of(text)
             return out
+
+    def _plan_of(self, text: str) -> dict:
+        """The executive's plan per sentence (/bakebot/plan_recipe), or why there is none."""
+        name = self.settings.plan_service
+        if self._plan is None:
+            return {'ok': False, 'error': 'no plan service configured (parameter plan_service)', 'sentences': []}
+        if not self._plan.service_is_ready():
+            return {'ok': False, 'error': f'{name} is not available: the plan appears as the executive runs it',
+                    'sentences': []}
+        future = self._plan.call_async(PlanRecipe.Request(recipe_text=text))
+        deadline = time.monotonic() + self.settings.plan_timeout_s
+        while not future.done() and time.monotonic() < deadline:
+            time.sleep(0.01)
+        if not future.done():
+            future.cancel()
+            return {'ok': False, 'error': f'no answer from {name} within {self.settings.plan_timeout_s:g} s',
+                    'sentences': []}
+        resp = convert.to_plain(future.result())
+        resp.pop('plan_json', None)
+        if not resp.get('ok') and not resp.get('error'):
+            resp['error'] = 'the executive could not plan the recipe (no reason given)'
+        return resp
 
     def resolve(self, verb: str, obj: str, context: str) -> dict:
         """One verb through /akg/resolve_action."""

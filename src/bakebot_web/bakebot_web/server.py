@@ -49,6 +49,10 @@ PARAMS = {
     'recipes_dir': ('', 'directory of the bundled example recipes (*.txt); empty = the project recipes/', None),
     'camera_topic': ('', 'sensor_msgs/Image topic shown as the live camera view; empty = none (robot drawn '
                          'from /joint_states + /robot_description)', None),
+    'plan_service': ('/bakebot/plan_recipe', 'PlanRecipe service of the executive (the plan per sentence before '
+                     'running); empty = none', None),
+    'plan_timeout_s': (30.0, 'time-out of a plan service call (s)', FloatingPointRange(
+        from_value=0.5, to_value=600.0, step=0.0)),
     'parse_timeout_s': (30.0, 'time-out of a /recipe/parse call (s)', FloatingPointRange(
         from_value=0.5, to_value=600.0, step=0.0)),
     'resolve_timeout_s': (5.0, 'time-out of one /akg/resolve_action call (s)', FloatingPointRange(
@@ -127,6 +131,7 @@ def main(argv: list[str] | None = None) -> int:
                                  resolve_timeout_s=float(p['resolve_timeout_s']),
                                  goal_timeout_s=float(p['goal_timeout_s']),
                                  help_timeout_s=float(p['help_timeout_s']), camera_topic=p['camera_topic'],
+                                 plan_service=p['plan_service'], plan_timeout_s=float(p['plan_timeout_s']),
                                  robot_period_s=float(p['robot_period_s']))
         backend = RosGraphBackend(commander, settings)
         try:

@@ -70,7 +70,32 @@ function renderAnalysis(data) {
       el('td', {}, (r.prior_tasks || []).join(', '))));
   }
   if (unresolved.length) showError('Not resolved by the AKG: ' + unresolved.join('; '));
-  $('plan-note').textContent = data.plan_note || '';
+  renderPlanned(data.plan);
+}
+
+function renderPlanned(plan) {
+  const table = $('plan-planned');
+  const tbody = clear(table.querySelector('tbody'));
+  const note = $('plan-note');
+  if (!plan || !plan.ok) {
+    table.hidden = true;
+    note.textContent = plan ? 'No plan: ' + (plan.error || 'unknown') : 'No plan.';
+    note.className = plan && plan.error && !/not available/.test(plan.error) ? 'error' : 'hint';
+    return;
+  }
+  note.textContent = '';
+  note.className = 'hint';
+  for (const s of plan.sentences || []) {
+    const ul = el('ul', {class: 'plist'});
+    for (const a of s.actions || []) {
+      const args = (a.args || []).map(paramText).join(', ');
+      ul.appendChild(el('li', {class: a.primitive === 'human' ? 'human' : ''},
+        el('code', {}, a.primitive), '(' + args + ')' + (a.akg_core ? ' · ' + a.akg_core : '')));
+    }
+    if (!(s.actions || []).length) ul.appendChild(el('li', {class: 'hint'}, 'no action'));
+    tbody.appendChild(el('tr', {}, el('td', {}, s.text), el('td', {}, ul)));
+  }
+  table.hidden = false;
 }
 
 async function analyze() {
@@ -131,6 +156,7 @@ function renderProgress(snap) {
 
 function renderPlan(snap) {
   const box = clear($('plan'));
+  if (!(snap.plan || []).length) box.appendChild(el('p', {class: 'hint'}, snap.accepted ? 'starting…' : 'not run yet'));
   for (const g of snap.plan || []) {
     const tbody = el('tbody');
     for (const s of g.steps) {
