@@ -141,6 +141,14 @@ def _table(title: str, header: list, rows: list) -> None:
             print('  '.join(str(x) for x in r))
 
 
+def _load() -> float:
+    """1-minute load average (the machine is shared: wall times suffer when it is high)."""
+    try:
+        return float(os.getloadavg()[0])
+    except OSError:  # pragma: no cover
+        return float('nan')
+
+
 def _pct(x, q):
     return float(np.percentile(x, q)) if len(x) else float('nan')
 
@@ -160,9 +168,11 @@ def run_ik(args) -> dict:
         torso = float(rng.uniform(kin.torso_limits[0][0], kin.torso_limits[1][0]))
         pos, quat = kin.fk(arm, q, torso)
         targets.append((pos, quat, torso))
-    times, ok, pe, re, iters = [], [], [], [], []
+    times, cpu, ok, pe, re, iters = [], [], [], [], [], []
     for pos, quat, torso in _progress(targets, len(targets), 'ik'):
+        c0 = time.thread_time()
         r = kin.solve_ik(arm, pos, quat, torso=torso)
+        cpu.append(time.thread_time() - c0)
         # independent verification of the returned configuration
         p2, q2 = kin.fk(arm, r.q, torso)
         dp = float(np.linalg.norm(p2 - pos))
@@ -179,7 +189,9 @@ def run_ik(args) -> dict:
            'success_rate': float(np.mean(ok)), 'median_ms': float(np.median(times_ms)),
            'p95_ms': _pct(times_ms, 95), 'max_ms': float(np.max(times_ms)),
            'mean_ms': float(np.mean(times_ms)), 'median_iterations': float(np.median(iters)),
-           'init_s': init_s}
+           'median_cpu_ms': float(np.median(cpu) * 1e3),
+           'p95_cpu_ms': _pct(np.array(cpu) * 1e3, 95),
+           'init_s': init_s, 'load_average_1min': _load()}
     rows = [['ours (LM + seed table)', f"{out['success_rate'] * 100:.1f}%",
              f"{out['median_ms']:.3f}", f"{out['p95_ms']:.3f}", f"{out['max_ms']:.2f}"]]
     if not args.no_baseline:
@@ -204,6 +216,8 @@ def run_ik(args) -> dict:
     if 'median_speedup' in out:
         print(f"speed-up vs baseline: median x{out['median_speedup']:.1f}, "
               f"p95 x{out['p95_speedup']:.1f}")
+    print(f"CPU time per solve: median {out['median_cpu_ms']:.3f} ms, p95 "
+          f"{out['p95_cpu_ms']:.3f} ms (load average {out['load_average_1min']:.1f})")
     return out
 
 
@@ -223,8 +237,11 @@ def run_plan(args) -> dict:
 
     def bench(baseline: bool, qs, label):
         rows = []
+        cpu = []
         for a, b in _progress(qs, len(qs), label):
+            c0 = time.thread_time()
             r = planner.plan(arm, a, b, timeout_s=args.timeout, baseline=baseline)
+            cpu.append(time.thread_time() - c0)
             bad = False
             if r.success:
                 bad = not rechecker.path_is_valid(arm, r.path, 0.01, math.radians(1.0), 0.0)
@@ -254,10 +271,11 @@ def run_plan(args) -> dict:
             if solved else float('nan'),
             'median_checks': float(np.median([r.n_checks for r in solved])) if solved
             else float('nan'),
+            'median_call_cpu_s': float(np.median(cpu)),
         }
     ours = bench(False, queries, 'plan')
     out = {'command': 'plan', 'planner': args.planner, 'seed': args.seed,
-           'margin_m': args.margin,
+           'margin_m': args.margin, 'load_average_1min': _load(),
            'timeout_s': args.timeout, **ours}
     rows = [['ours', f"{ours['solved_rate'] * 100:.0f}%", f"{ours['median_total_s']:.3f}",
              f"{ours['p95_total_s']:.3f}", f"{ours['median_plan_s']:.3f}",
@@ -282,10 +300,15 @@ def run_plan(args) -> dict:
             'straight', 'path rad'], rows)
     if 'median_speedup' in out:
         print(f"speed-up vs baseline (median plan + simplify): x{out['median_speedup']:.1f}")
+    print(f"median CPU time of a whole plan() call (with its own re-check): "
+          f"{ours['median_call_cpu_s']:.3f} s (load average {out['load_average_1min']:.1f})")
     return out
 
 
-def run_sim(args, rest: list) -> dict | None:
+_MISSING = object()
+
+
+def run_sim(args, rest: list):
     """Delegate to pr2_sim_bridge.sim_bench (written by the world half)."""
     try:
         mod = importlib.import_module('pr2_sim_bridge.sim_bench')
@@ -294,16 +317,20 @@ def run_sim(args, rest: list) -> dict | None:
             raise
         print('pr2-bench sim: pr2_sim_bridge.sim_bench is not available (the world '
               'simulation benchmark is not installed yet)', file=sys.stderr)
-        return None
+        return _MISSING
     parser = argparse.ArgumentParser(prog='pr2-bench sim')
     if hasattr(mod, 'add_arguments'):
         mod.add_arguments(parser)
+    for flag, kw in (('--json', {'action': 'store_true'}), ('--seed', {'type': int, 'default': 0})):
+        try:
+            parser.add_argument(flag, **kw)
+        except argparse.ArgumentError:
+            pass  # sim_bench defines it itself
+    if hasattr(mod, 'add_arguments'):
         sim_args = parser.parse_args(rest)
     else:
-        sim_args = argparse.Namespace(rest=rest)
-    for k in ('json', 'seed'):
-        if not hasattr(sim_args, k):
-            setattr(sim_args, k, getattr(args, k))
+        sim_args, extra = parser.parse_known_args(rest)
+        sim_args.rest = extra
     return mod.run(sim_args)
 
 
@@ -337,7 +364,7 @@ def main(argv=None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     parser = build_parser()
     if argv and argv[0] == 'sim':
-        args, rest = parser.parse_known_args(argv)
+        args, rest = argparse.Namespace(cmd='sim', json='--json' in argv), argv[1:]
     else:
         args, rest = parser.parse_args(argv), []
     if getattr(args, 'n', 1) is not None and getattr(args, 'n', 1) <= 0:
@@ -349,9 +376,10 @@ def main(argv=None) -> int:
         elif args.cmd == 'plan':
             out = run_plan(args)
         else:
-            out = run_sim(args, rest)
-            rc = 0 if out is not None else 2
-            out = None  # sim_bench prints its own output
+            res = run_sim(args, rest)
+            # sim_bench prints its own table/JSON; run() may return an exit code
+            rc = 2 if res is _MISSING else (res if isinstance(res, int) else 0)
+            out = None
         if out is not None and args.json:
             print(json.dumps(out, sort_keys=True))
     except KeyboardInterrupt:

@@ -55,3 +55,27 @@ def test_bad_arguments():
         bench.main(['ik', '--n', '0'])
     with pytest.raises(SystemExit):
         bench.main(['nonsense'])
+
+
+def test_sim_delegates_to_sim_bench(monkeypatch, capsys):
+    import argparse
+    import types
+    seen = {}
+
+    def add_arguments(parser):
+        parser.add_argument('--recipe', default='afghan')
+
+    def run(args):
+        seen['args'] = args
+        print('{"sim_s": 1.0, "wall_s": 0.1, "real_time_factor": 10.0}')
+        return 0
+
+    mod = types.SimpleNamespace(add_arguments=add_arguments, run=run)
+    real = bench.importlib.import_module
+    monkeypatch.setattr(bench.importlib, 'import_module',
+                        lambda name, *a, **k: mod if name == 'pr2_sim_bridge.sim_bench'
+                        else real(name, *a, **k))
+    assert bench.main(['sim', '--recipe', 'x', '--json']) == 0
+    assert isinstance(seen['args'], argparse.Namespace)
+    assert seen['args'].recipe == 'x' and seen['args'].json is True
+    assert _last_json(capsys)['real_time_factor'] == 10.0
