@@ -8,6 +8,8 @@ bakebot_web:
     camera_topic: ""         # sensor_msgs/Image topic for the camera view; empty = robot drawn from /joint_states
     plan_service: /bakebot/plan_recipe   # PlanRecipe of the executive (plan before running); "" = none
     plan_timeout_s: 30.0     # s, one plan call
+    world_state_service: /pr2/world_state   # WorldState of the bridge for the kitchen view; "" = none
+    world_state_period_s: 1.0  # s, kitchen view update period
     parse_timeout_s: 30.0    # s, one /recipe/parse call
     resolve_timeout_s: 5.0   # s, one /akg/resolve_action call
     goal_timeout_s: 10.0     # s, until the ExecuteRecipe goal is accepted

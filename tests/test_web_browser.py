@@ -76,7 +76,7 @@ class FakeGraph:
 
         from bakebot_interfaces.action import ExecuteRecipe
         from bakebot_interfaces.msg import ExecutionStatus, HelpRequest
-        from bakebot_interfaces.srv import HelpResponse, ParseRecipe, PlanRecipe, ResolveAction
+        from bakebot_interfaces.srv import HelpResponse, ParseRecipe, PlanRecipe, ResolveAction, WorldState
 
         self.node = Node('fake_graph', context=context)
         group = ReentrantCallbackGroup()
@@ -89,6 +89,8 @@ class FakeGraph:
         self.node.create_service(ResolveAction, '/akg/resolve_action', self._resolve, callback_group=group)
         self.node.create_service(PlanRecipe, '/bakebot/plan_recipe', self._plan, callback_group=group)
         self.node.create_service(HelpResponse, '/bakebot/help_response', self._help, callback_group=group)
+        self.node.create_service(WorldState, '/pr2/world_state', self._world, callback_group=group)
+        self.mixing_bowl: list[str] = []
         self._status = self.node.create_publisher(ExecutionStatus, '/bakebot/status', 50)
         self._help_pub = self.node.create_publisher(HelpRequest, '/bakebot/help_request', 10)
         latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
@@ -166,6 +168,21 @@ class FakeGraph:
         resp.accepted, resp.message = True, f'{req.answer} recorded'
         return resp
 
+    def _world(self, req, resp):
+        from bakebot_interfaces.msg import ObjectState
+        resp.ok, resp.sim_time_s, resp.base_location = True, time.monotonic() - self._t0, 'table'
+        for name, kind, x, y, contents in [('butter', 'ingredient_bowl', 0.6, 0.3, ['butter']),
+                                           ('sugar', 'ingredient_bowl', 0.6, 0.1, ['sugar']),
+                                           ('mixing_bowl', 'mixing_bowl', 0.55, -0.15, self.mixing_bowl),
+                                           ('cookie_sheet', 'cookie_sheet', 0.7, -0.4, []),
+                                           ('oven', 'oven', -1.5, 0.0, [])]:
+            obj = ObjectState(name=name, kind=kind, contents=list(contents), particle_count=10 * len(contents),
+                              holder='table')
+            obj.pose.position.x, obj.pose.position.y, obj.pose.position.z = x, y, 0.75
+            resp.objects.append(obj)
+        resp.oven_temperature_c = 20.0
+        return resp
+
     def _publish_joints(self):
         JointState = self._types[3]
         t = time.monotonic() - self._t0
@@ -226,6 +243,8 @@ class FakeGraph:
             else:
                 goal_handle.publish_feedback(fb)
                 self._status_msg(rid, 'running', i, total, stext, prim, message=f'{prim} running')
+                if prim == 'pour':
+                    self.mixing_bowl.append('sugar')
                 time.sleep(0.4)
             result.steps.append(StepOutcome(step_index=i, sentence=stext, primitive=prim, parameters=params,
                                             outcome=outcome, detail='ok', attempts=1))
@@ -370,6 +389,8 @@ def test_page_runs_a_recipe_with_help_in_headless_chromium(rclpy_context, proces
         plan_run = text_of('#plan')
         assert 'Add the sugar and mix.' in plan_run and 'temperature_c = 180 degC' in plan_run
         assert 'answered: done' in text_of('#help-list')
+        wait_until(lambda: 'mixing_bowl mixing_bowl table sugar 10' in text_of('#kitchen-objects'), 5,
+                   'kitchen view from /pr2/world_state')
         assert 'segments' not in text_of('#error')
         driver.save_screenshot(str(tmp_path / 'web_run.png'))
 

@@ -16,7 +16,7 @@ from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy, qos_profi
 from sensor_msgs.msg import Image, JointState
 from std_msgs.msg import String
 
-from bakebot_interfaces.srv import PlanRecipe
+from bakebot_interfaces.srv import PlanRecipe, WorldState
 
 from bakebot_web import convert, run_state
 from bakebot_web.robot_view import RobotModel
@@ -37,6 +37,8 @@ class GraphSettings:
     camera_topic: str = ''
     plan_service: str = '/bakebot/plan_recipe'
     plan_timeout_s: float = 30.0
+    world_state_service: str = '/pr2/world_state'
+    world_state_period_s: float = 1.0
     robot_period_s: float = 0.2
     camera_period_s: float = 0.5
     joint_states_stale_s: float = 2.0
@@ -95,6 +97,13 @@ class RosGraphBackend:
         if settings.camera_topic:
             self.node.create_subscription(Image, settings.camera_topic, self._on_image, qos_profile_sensor_data)
         self._plan = self.node.create_client(PlanRecipe, settings.plan_service) if settings.plan_service else None
+        self._world: dict | None = None
+        self._world_wall = 0.0
+        self._world_future = None
+        self._world_client = None
+        if settings.world_state_service and settings.world_state_period_s > 0:
+            self._world_client = self.node.create_client(WorldState, settings.world_state_service)
+            self.node.create_timer(settings.world_state_period_s, self._poll_world)
 
     # -- subscriptions ------------------------------------------------------------------------
     def _on_description(self, msg: String) -> None:
@@ -117,6 +126,35 @@ class RosGraphBackend:
         with self._lock:
             self._image = msg
 
+    def _poll_world(self) -> None:
+        """Timer: ask the bridge for the kitchen (non-blocking; the answer arrives in a done-callback)."""
+        if self._world_future is not None and not self._world_future.done():
+            return
+        if not self._world_client.service_is_ready():
+            return
+        self._world_future = self._world_client.call_async(WorldState.Request())
+        self._world_future.add_done_callback(self._on_world)
+
+    def _on_world(self, future) -> None:
+        try:
+            resp = future.result()
+        except Exception as exc:  # noqa: BLE001 - a failed call is shown, not raised
+            self.node.get_logger().warn(f'world state call failed: {exc}')
+            return
+        if resp is None:
+            return
+        world = convert.to_plain(resp)
+        world.pop('json', None)
+        with self._lock:
+            self._world, self._world_wall = world, time.monotonic()
+
+    def world_state(self) -> dict | None:
+        """The latest /pr2/world_state answer (objects, oven), with its age; None before the first."""
+        with self._lock:
+            if self._world is None:
+                return None
+            return dict(self._world, age_s=round(time.monotonic() - self._world_wall, 2))
+
     # -- status -------------------------------------------------------------------------------
     def graph_status(self) -> dict:
         """Which servers of the graph answer, and whether the robot topics arrive."""
@@ -126,6 +164,8 @@ class RosGraphBackend:
             servers = {name: name not in missing for name in SERVICES + (ACTION,)}
             if self._plan is not None:
                 servers[self.settings.plan_service] = self._plan.service_is_ready()
+            if self._world_client is not None:
+                servers[self.settings.world_state_service] = self._world_client.service_is_ready()
             return {
                 'servers': servers,
                 'ready': not missing,
@@ -281,12 +321,14 @@ class RosGraphBackend:
             model, joints, jwall = self._model, dict(self._joints), self._joints_wall
             if self._frame is not None and now - self._frame_wall < self.settings.robot_period_s:
                 return self._frame
-        if model is None:
+        world = self.world_state()
+        if model is None and world is None:
             return None
-        frame = model.frame(joints)
+        frame = model.frame(joints) if model is not None else {'robot': '', 'root': '', 'segments': [], 'links': {}}
         frame['joint_states'] = bool(jwall)
         frame['stale'] = not jwall or now - jwall > self.settings.joint_states_stale_s
         frame['joint_count'] = len(joints)
+        frame['world'] = world
         with self._lock:
             self._frame, self._frame_wall = frame, now
         return frame

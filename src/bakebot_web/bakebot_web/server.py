@@ -53,6 +53,10 @@ PARAMS = {
                      'running); empty = none', None),
     'plan_timeout_s': (30.0, 'time-out of a plan service call (s)', FloatingPointRange(
         from_value=0.5, to_value=600.0, step=0.0)),
+    'world_state_service': ('/pr2/world_state', 'WorldState service of the bridge for the kitchen view; empty = '
+                            'none', None),
+    'world_state_period_s': (1.0, 'period of the kitchen view updates (s)', FloatingPointRange(
+        from_value=0.1, to_value=60.0, step=0.0)),
     'parse_timeout_s': (30.0, 'time-out of a /recipe/parse call (s)', FloatingPointRange(
         from_value=0.5, to_value=600.0, step=0.0)),
     'resolve_timeout_s': (5.0, 'time-out of one /akg/resolve_action call (s)', FloatingPointRange(
@@ -132,6 +136,8 @@ def main(argv: list[str] | None = None) -> int:
                                  goal_timeout_s=float(p['goal_timeout_s']),
                                  help_timeout_s=float(p['help_timeout_s']), camera_topic=p['camera_topic'],
                                  plan_service=p['plan_service'], plan_timeout_s=float(p['plan_timeout_s']),
+                                 world_state_service=p['world_state_service'],
+                                 world_state_period_s=float(p['world_state_period_s']),
                                  robot_period_s=float(p['robot_period_s']))
         backend = RosGraphBackend(commander, settings)
         try:

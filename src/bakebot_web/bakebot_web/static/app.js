@@ -256,6 +256,7 @@ function renderGraph(g) {
 
 /* ---- the robot, drawn from the link origins (FK of /robot_description at /joint_states) ----- */
 function drawRobot(frame) {
+  if (!frame.segments.length) { if (frame.world) drawKitchen(frame.world); return; }
   const cv = $('robot-canvas');
   const ctx = cv.getContext('2d');
   ctx.clearRect(0, 0, cv.width, cv.height);
@@ -306,6 +307,44 @@ function drawRobot(frame) {
     frame.joint_count + ' joint positions' + (frame.stale ? ' (joint states stale)' : '') +
     (tool ? ' · right tool at (' + tool.map((x) => x.toFixed(3)).join(', ') + ') m' : '');
   cv.dataset.segments = String(frame.segments.length);
+  if (frame.world) drawKitchen(frame.world);
+}
+
+function drawKitchen(w) {
+  const objs = (w.objects || []).filter((o) => o.pose && o.pose.position);
+  const cv = $('kitchen-canvas');
+  const ctx = cv.getContext('2d');
+  ctx.clearRect(0, 0, cv.width, cv.height);
+  if (objs.length) {
+    const xs = objs.map((o) => o.pose.position.x);
+    const ys = objs.map((o) => o.pose.position.y);
+    const [minx, maxx, miny, maxy] = [Math.min(...xs), Math.max(...xs), Math.min(...ys), Math.max(...ys)];
+    const scale = Math.min((cv.width - 80) / Math.max(maxy - miny, 0.5), (cv.height - 50) / Math.max(maxx - minx, 0.5));
+    const to = (p) => [cv.width / 2 - scale * (p.y - (miny + maxy) / 2), cv.height / 2 - scale * (p.x - (minx + maxx) / 2)];
+    ctx.font = '11px sans-serif';
+    for (const o of objs) {
+      const [u, v] = to(o.pose.position);
+      const r = o.kind === 'oven' ? 14 : o.kind === 'cookie_sheet' ? 10 : 7;
+      ctx.fillStyle = o.kind === 'oven' ? '#8e2a2a' : o.kind === 'mixing_bowl' ? '#1f6feb' :
+        o.kind === 'ingredient_bowl' ? (o.particle_count ? '#e6a100' : '#ccc') : '#777';
+      ctx.beginPath(); ctx.arc(u, v, r, 0, 2 * Math.PI); ctx.fill();
+      ctx.fillStyle = '#222';
+      ctx.fillText(o.name, u + r + 2, v + 4);
+    }
+  }
+  ctx.fillStyle = '#555';
+  ctx.fillText('top view, world frame (x up, y left)', 6, 14);
+  $('kitchen-info').textContent = 'sim time ' + fmtNum(w.sim_time_s || 0) + ' s · base at ' + (w.base_location || '?') +
+    ' · oven ' + fmtNum(w.oven_temperature_c || 0) + ' degC (set ' + fmtNum(w.oven_setpoint_c || 0) + ' degC), door ' +
+    fmtNum(w.oven_door_angle_rad || 0) + ' rad' + ((w.oven_contents || []).length ? ', holds ' + w.oven_contents.join(', ') : '') +
+    (w.ok === false ? ' · error: ' + w.error : '');
+  const table = $('kitchen-objects');
+  const tbody = clear(table.querySelector('tbody'));
+  for (const o of w.objects || []) {
+    tbody.appendChild(el('tr', {}, el('td', {}, o.name), el('td', {}, o.kind), el('td', {}, o.holder),
+      el('td', {}, (o.contents || []).join(', ')), el('td', {}, String(o.particle_count))));
+  }
+  table.hidden = !(w.objects || []).length;
 }
 
 /* ---- live events ------------------------------------------------------------------------ */
