@@ -19,8 +19,9 @@ mid-range seed then random restarts), on the same targets in the same run.
 
 Planning queries ("tabletop"): a 1.4 m table in front of the robot with five bowls, a bottle and a
 tall box (``tabletop_obstacles``); the left arm tucked; torso 0.2 m; start and goal are IK
-solutions (random seeds) of pre-grasp poses 8-20 cm above random objects, gripper pointing down,
-random yaw, each with >= 1 cm clearance. Every final path is re-checked by an independent checker
+solutions (random seeds) of pre-grasp poses 8-20 cm above random bowls, gripper pointing down,
+random yaw, each with >= 1 cm clearance; every third query starts or ends at the arm-at-the-side
+pose instead (``tabletop_queries``). Every final path is re-checked by an independent checker
 at 1 cm / 1 degree with zero margin. Baseline: OMPL RRTConnect with the checker as a plain Python
 callback, OMPL's discrete motion validator at 1 degree, OMPL's simplifySolution.
 
@@ -85,6 +86,26 @@ def pregrasp_configuration(kin, checker, rng, arm: str = 'right', clearance_m: f
         if res.success and checker.is_valid(arm, res.q, clearance_m):
             return res.q
     raise RuntimeError('no collision-free pre-grasp configuration found')
+
+
+# a PR2 "arm at the side" pose (elbow bent, gripper beside the base), right arm
+RIGHT_ARM_SIDE = (-1.4, 0.9, -1.2, -2.1, 0.0, -1.0, 0.0)
+
+
+def tabletop_queries(kin, checker, rng, n: int, arm: str = 'right') -> list:
+    """n (start, goal) pairs: every third query goes between the arm-at-the-side pose and a
+    pre-grasp (either direction), the others between two pre-grasps over different bowls."""
+    out = []
+    side = np.array(RIGHT_ARM_SIDE)
+    if not checker.is_valid(arm, side):
+        raise RuntimeError('the arm-at-the-side pose collides in the tabletop scene')
+    for i in range(n):
+        a = pregrasp_configuration(kin, checker, rng, arm)
+        if i % 3 == 2:
+            out.append((side.copy(), a) if i % 2 else (a, side.copy()))
+        else:
+            out.append((a, pregrasp_configuration(kin, checker, rng, arm)))
+    return out
 
 
 # ---------------------------------------------------------------------- IK baseline
@@ -230,8 +251,7 @@ def run_plan(args) -> dict:
     rechecker = make_tabletop_checker()
     rng = np.random.default_rng(args.seed)
     arm = 'right'
-    queries = [(pregrasp_configuration(kin, checker, rng, arm),
-                pregrasp_configuration(kin, checker, rng, arm)) for _ in range(args.n)]
+    queries = tabletop_queries(kin, checker, rng, args.n, arm)
     planner = ArmPlanner(kin, checker, planner=args.planner, seed=args.seed,
                          margin_m=args.margin)
 
