@@ -99,6 +99,38 @@ RELEVANT_PARAMETERS: dict[str, frozenset] = {
 }
 
 
+#: The AKG action core each plan primitive belongs to (substring of ResolveAction.action_core, lowercase).
+PRIMITIVE_CORES: dict[str, tuple[str, ...]] = {
+    'pour': ('pour', 'prepar'), 'sprinkle': ('pour', 'prepar'), 'drain': ('pour', 'prepar'),
+    'mix': ('mix',), **{c: ('cut',) for c in CUT_FAMILY}, 'peel': ('cut', 'prepar'), 'core': ('cut', 'prepar'),
+    'preheat': ('cook',), 'bake': ('cook',), 'cool': ('cook',), 'refrigerate': ('cook',),
+    'place': ('pick', 'place'), 'scrape': ('pick', 'place', 'pour'), 'grease': ('prepar',),
+}
+
+
+def core_fits(primitive: str, res: Resolution | None) -> bool:
+    """True when res's action core is the one primitive belongs to."""
+    if res is None or not res.matched:
+        return False
+    core = res.action_core.lower().replace(' ', '')
+    return any(k in core for k in PRIMITIVE_CORES.get(primitive, ()))
+
+
+def pick_resolution(primitive: str, v_index: int | None, sentence_index: int,
+                    verbs: Mapping[int, Mapping[str, Any]], resolutions: Mapping[int, Resolution]
+                    ) -> tuple[int | None, Resolution | None]:
+    """The verb whose AKG resolution parametrises an action: its own verb, or when that verb's core does
+    not fit the primitive ("Add sugar and beat": mix attributed to "add"), a verb of the same sentence
+    whose core does."""
+    own = resolutions.get(v_index) if v_index is not None else None
+    if own is None or core_fits(primitive, own):
+        return v_index, own
+    for i, v in sorted(verbs.items()):
+        if int(v.get('sentence_index', -1)) == sentence_index and core_fits(primitive, resolutions.get(i)):
+            return i, resolutions[i]
+    return v_index, own
+
+
 def relevant_parameters(primitive: str, params: Iterable[Param]) -> tuple[Param, ...]:
     """The AKG parameters that apply to primitive (all of them for an unknown primitive)."""
     keep = RELEVANT_PARAMETERS.get(primitive)
@@ -165,8 +197,8 @@ def assemble(plan: Mapping[str, Any], parsed: Mapping[str, Any] | None = None,
             args = dict(act.get('args') or {})
             v_index = act.get('verb_index')
             v_index = int(v_index) if isinstance(v_index, (int, float)) and v_index >= 0 else None
+            v_index, res = pick_resolution(name, v_index, s_index, verbs, resolutions)
             verb = verbs.get(v_index) if v_index is not None else None
-            res = resolutions.get(v_index) if v_index is not None else None
             lemma = str((verb or {}).get('lemma') or args.get('verb') or (res.verb if res else ''))
             for k, v in _verb_numbers(verb).items():
                 args.setdefault(k, v)

@@ -107,3 +107,15 @@ def test_machine_of_human_only_plan_and_empty_plan():
     empty.send('start')
     empty.send('advance')
     assert empty.current_state_value == 'done'
+
+
+def test_mix_takes_the_parameters_of_the_mixing_verb_of_its_sentence():
+    # the inference attributes both actions of "Add sugar and beat to a cream" to "add"
+    plan = {'sentences': [{'index': 1, 'text': 'Add sugar and beat to a cream.', 'actions': [
+        {'primitive': 'pour', 'args': {'ingredient': 'sugar'}, 'verb_index': 1},
+        {'primitive': 'mix', 'args': {}, 'verb_index': 1}]}]}
+    a = assemble(plan, afghan_parsed(), afghan_resolutions())
+    pour, mix = a.steps[1], a.steps[2]
+    assert pour.verb == 'add' and {p.name for p in pour.parameters} == {'pouring_angle_max', 'pouring_duration'}
+    assert mix.verb == 'beat' and mix.verb_index == 2
+    assert {p.name: p.value for p in mix.parameters}['motion'] == 'beating'
