@@ -567,7 +567,8 @@ class Extractor:
                 k += 1
                 continue
             if t.pos_ in NP_POS or (t.pos_ == 'VERB' and t.tag_ in ('VBN', 'VBG')) or \
-                    (t.pos_ == 'X'):
+                    (t.pos_ == 'X') or (t.pos_ == 'VERB' and t.tag_ == 'VBD' and k + 1 < hi
+                                        and toks[k + 1].pos_ in ('NOUN', 'ADJ')):
                 e = self._np_end(toks, k, hi, paren)
                 if e > k and any(toks[j].pos_ in NP_HEAD_POS or toks[j].pos_ == 'X'
                                  for j in range(k, e)):
@@ -639,6 +640,13 @@ class Extractor:
     def _np_end(toks, k: int, hi: int, paren) -> int:
         j = k
         last_good = k
+
+        def nxt_pos(m):
+            m += 1
+            while m < hi and toks[m].is_space:
+                m += 1
+            return toks[m].pos_ if m < hi else ''
+
         while j < hi:
             t = toks[j]
             if j in paren:
@@ -646,24 +654,40 @@ class Extractor:
             if t.is_space:
                 j += 1
                 continue
-            if t.pos_ in NP_POS or t.pos_ == 'X' or (t.pos_ == 'VERB' and t.tag_ in ('VBN', 'VBG')
-                                                     and (t.dep_ in ('amod', 'compound') or j == k
-                                                          or toks[j - 1].pos_ in ('DET', 'ADJ'))):
-                if t.pos_ == 'PRON' and j > k:
+            after_of = j > k and toks[j - 1].lower_ == 'of'
+            if t.pos_ == 'NUM' and j > k and toks[j - 1].pos_ in ('NOUN', 'PROPN'):
+                break  # "cookies 2 inches apart"
+            if t.pos_ == 'VERB' and t.tag_ in ('VBZ', 'NNS') and j > k and \
+                    toks[j - 1].pos_ in ('NOUN', 'PROPN', 'ADJ') and nxt_pos(j) not in ('DET', 'PRON'):
+                j += 1  # "artichoke hearts", "swordfish steaks": a plural noun read as a verb
+                last_good = j
+                continue
+            participle = t.pos_ == 'VERB' and t.tag_ in ('VBN', 'VBG', 'VBD') and (
+                t.dep_ in ('amod', 'compound') or j == k or toks[j - 1].pos_ in ('DET', 'ADJ', 'NUM', 'ADV')
+                or nxt_pos(j) in ('NOUN', 'PROPN'))
+            if t.pos_ in NP_POS or t.pos_ == 'X' or participle or (
+                    t.lower_ in CONTAINERS and t.pos_ in ('VERB', 'ADV')):
+                if t.pos_ == 'PRON' and j > k and not after_of:
                     break
-                if t.lower_ in ('last', 'first', 'well', 'more', 'again', 'each', 'all') and j > k:
+                if t.lower_ in ('last', 'first', 'well', 'more', 'again', 'each', 'all') and j > k \
+                        and not after_of and not (t.lower_ == 'more' and toks[j - 1].pos_ == 'NUM'):
                     break
-                if t.pos_ == 'VERB' and j + 1 < hi and toks[j + 1].pos_ not in ('NOUN', 'PROPN', 'ADJ', 'VERB'):
+                if t.pos_ == 'VERB' and t.lower_ not in CONTAINERS and \
+                        nxt_pos(j) not in ('NOUN', 'PROPN', 'ADJ', 'VERB', 'NUM'):
                     if j == k:
                         return k
                     break
                 j += 1
                 last_good = j
                 continue
-            if t.text in ('-', '/') and j > k and j + 1 < hi and toks[j + 1].pos_ in NP_POS:
+            if t.pos_ == 'ADV' and t.lower_.endswith('ly') and nxt_pos(j) in ('ADJ', 'VERB', 'NOUN') \
+                    and j + 1 < hi and (j > k or nxt_pos(j) != 'NOUN'):
+                j += 1  # "a lightly floured surface"
+                continue
+            if t.text in ('-', '/', '"', "''", 'x') and j > k and nxt_pos(j) in NP_POS:
                 j += 1
                 continue
-            if t.lower_ == 'of' and j > k and j + 1 < hi and toks[j + 1].pos_ in NP_POS:
+            if t.lower_ == 'of' and j > k and nxt_pos(j) in NP_POS | {'VERB'}:
                 j += 1
                 continue
             if t.text == "'s" or t.tag_ == 'POS':
@@ -689,6 +713,8 @@ class Extractor:
     def _arg(self, role: str, toks, s: int, e: int) -> ArgumentData:
         ts = [t for t in toks[s:e] if not t.is_space]
         s0, e0 = ts[0].idx, ts[-1].idx + len(ts[-1].text)
+        while e0 > s0 + 1 and self._original[e0 - 1] in '.,;:!?':
+            e0 -= 1
         return ArgumentData(role=role, text=self._original[s0:e0], start=s0, end=e0)
 
     _original: str = ''
