@@ -90,6 +90,7 @@ class RosGraphBackend:
         self._png: bytes | None = None
         self._png_wall = 0.0
         self._image_error = ''
+        self._conv: dict[int, tuple[object, dict]] = {}
         latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
                              durability=DurabilityPolicy.TRANSIENT_LOCAL)
         self.node.create_subscription(String, '/robot_description', self._on_description, latched)
@@ -290,22 +291,33 @@ class RosGraphBackend:
         rid = msg.get('recipe_id', '')
         return rid == meta.recipe_id or (not rid.startswith('web-') and _stamp_s(msg) >= meta.started_wall_s)
 
+    def _plain(self, msg) -> dict:
+        """`convert.to_plain(msg)`, cached per message object (the SSE loop converts the same messages often)."""
+        hit = self._conv.get(id(msg))
+        if hit is not None and hit[0] is msg:
+            return hit[1]
+        plain = convert.to_plain(msg)
+        if len(self._conv) > 5000:
+            self._conv.clear()
+        self._conv[id(msg)] = (msg, plain)
+        return plain
+
     def run_snapshot(self) -> dict:
         """The current run as the page shows it."""
         with self._lock:
             meta = self._run
-        statuses_all = [convert.to_plain(s) for s in list(self.cmd.statuses)[-300:]]
+        statuses_all = [self._plain(s) for s in list(self.cmd.statuses)[-300:]]
         if meta is None:
             snap = run_state.snapshot(None, [], [], [], None, True)
         else:
-            feedback = [convert.to_plain(f) for f in self.cmd.all_feedback()] if meta.accepted else []
+            feedback = [self._plain(f) for f in self.cmd.all_feedback()] if meta.accepted else []
             statuses = [s for s in statuses_all if self._belongs(s, meta)]
-            helps = [convert.to_plain(h) for h in list(self.cmd.help_requests)]
+            helps = [self._plain(h) for h in list(self.cmd.help_requests)[-200:]]
             helps = [h for h in helps if self._belongs(h, meta)]
             done = self.cmd.is_task_complete() or not meta.accepted
             result = self.cmd.get_result() if meta.accepted else None
             snap = run_state.snapshot(meta, feedback, statuses, helps,
-                                      None if result is None else convert.to_plain(result), done)
+                                      None if result is None else self._plain(result), done)
         mine = meta.recipe_id if meta else None
         snap['graph_errors'] = [{'recipe_id': s.get('recipe_id', ''), 'state': s.get('state'),
                                  'message': s.get('message', '')}

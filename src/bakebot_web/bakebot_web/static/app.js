@@ -53,11 +53,15 @@ function renderAnalysis(data) {
     }
     list.appendChild(li);
   }
-  const unresolved = [];
+  const unresolved = new Map();  // error -> verbs
   for (const v of data.verbs || []) {
     const r = v.resolution || {};
     const none = r.ok === false || (r.match_kind || 'none') === 'none';
-    if (none) unresolved.push(v.lemma + (r.error ? ' (' + r.error + ')' : ''));
+    if (none) {
+      const why = r.error || 'no action core matched';
+      if (!unresolved.has(why)) unresolved.set(why, []);
+      unresolved.get(why).push(v.lemma);
+    }
     tbody.appendChild(el('tr', {class: none ? 'unresolved' : ''},
       el('td', {}, String((v.step_index || 0) + 1)),
       el('td', {}, v.surface + (v.particle ? ' ' + v.particle : '')),
@@ -69,7 +73,12 @@ function renderAnalysis(data) {
       el('td', {}, paramList(r.parameters)),
       el('td', {}, (r.prior_tasks || []).join(', '))));
   }
-  if (unresolved.length) showError('Not resolved by the AKG: ' + unresolved.join('; '));
+  if (unresolved.size) {
+    showError([...unresolved.entries()].map(([why, vs]) => 'Not resolved by the AKG: ' + vs.join(', ') +
+      ' (' + why + ')').join('\n'));
+  }
+  const ingr = (data.recipe && data.recipe.ingredients) || [];
+  $('ingredients').textContent = ingr.length ? 'Ingredients: ' + ingr.join('; ') : '';
   renderPlanned(data.plan);
 }
 
