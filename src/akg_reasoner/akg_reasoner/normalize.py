@@ -1,0 +1,108 @@
+"""Input checking and verb/object normalization (lowercase, accents, lemma, particles, prefixes)."""
+from __future__ import annotations
+
+import re
+import unicodedata
+from dataclasses import dataclass
+from typing import Callable, Iterable, Optional, Sequence, Tuple
+
+_WORD_RE = re.compile(r"^[a-z][a-z'\-]*$")
+_CONTROL_RE = re.compile(r'[\x00-\x08\x0b-\x1f\x7f-\x9f]')
+DEFAULT_PREFIXES = ('post', 'pre', 'un', 're')
+_OBJECT_STOP = frozenset(
+    'a an the some of to into in on onto with and or your its their this that these those all remaining '
+    'cup cups tablespoon tablespoons tbsp teaspoon teaspoons tsp gram grams g kg ml l oz ounce ounces pound '
+    'pounds lb lbs pinch dash handful piece pieces slice slices large small medium fresh chopped sliced diced '
+    'softened melted ground whole half'.split())
+
+
+class InputError(ValueError):
+    """A verb or object that cannot be a recipe verb; the message explains why."""
+
+
+@dataclass(frozen=True)
+class NormalizedVerb:
+    """A checked, normalized verb: its phrase, head lemma and particle tokens."""
+
+    raw: str
+    text: str          # cleaned, lowercase, accents removed
+    head: str          # lemma of the first token
+    rest: Tuple[str, ...]
+
+    @property
+    def phrase(self) -> str:
+        """Head lemma plus particles ('stir in')."""
+        return ' '.join((self.head,) + self.rest)
+
+
+def clean_text(value: object, what: str, max_chars: int) -> str:
+    """Check type, length and characters; return NFKD-folded lowercase ASCII text."""
+    if not isinstance(value, str):
+        raise InputError(f'{what} must be a string, got {type(value).__name__}')
+    if len(value) > max_chars:
+        raise InputError(f'{what} is too long ({len(value)} characters > {max_chars})')
+    if _CONTROL_RE.search(value):
+        raise InputError(f'{what} contains control characters')
+    folded = unicodedata.normalize('NFKD', value)
+    folded = ''.join(c for c in folded if not unicodedata.combining(c))
+    if any(ord(c) > 127 for c in folded):
+        raise InputError(f'{what} contains non-ASCII characters that are not accented Latin letters')
+    return ' '.join(folded.lower().split())
+
+
+def normalize_verb(value: object, lemmatize: Callable[[str], Sequence[str]], known: Callable[[str], bool],
+                   max_chars: int = 64, max_tokens: int = 4) -> NormalizedVerb:
+    """Normalize a verb or phrasal verb ('Stirring in' -> head 'stir', rest ('in',)).
+
+    lemmatize(word) returns candidate base forms; the first one known to the lexicon wins.
+    Raises InputError with a clear message for anything that is not a plausible verb.
+    """
+    text = clean_text(value, 'verb', max_chars)
+    text = text.strip(" .,;:!?\"'")
+    if not text:
+        raise InputError('verb is empty')
+    tokens = text.split(' ')
+    if len(tokens) > max_tokens:
+        raise InputError(f'verb has {len(tokens)} words (at most {max_tokens}): not a verb')
+    bad = [t for t in tokens if not _WORD_RE.match(t)]
+    if bad:
+        raise InputError(f'verb contains characters that no verb has: {bad[0]!r}')
+    first = tokens[0].strip("'-")
+    if not first:
+        raise InputError('verb is empty')
+    candidates = list(lemmatize(first)) or [first]
+    head = next((c for c in candidates if known(c)), candidates[0])
+    return NormalizedVerb(raw=str(value), text=text, head=head, rest=tuple(tokens[1:]))
+
+
+def trim_prefix(word: str, known: Callable[[str], bool], exceptions: Iterable[str],
+                prefixes: Sequence[str] = DEFAULT_PREFIXES) -> Optional[Tuple[str, str]]:
+    """Return (prefix, stem) if word is prefix + a known verb ('reheat' -> ('re', 'heat'))."""
+    if word in exceptions:
+        return None
+    for p in sorted(prefixes, key=len, reverse=True):
+        if word.startswith(p) and len(word) - len(p) >= 3:
+            stem = word[len(p):].lstrip('-')
+            if known(stem):
+                return p, stem
+    return None
+
+
+def object_candidates(text: str, singular: Callable[[str], str]) -> Tuple[str, ...]:
+    """Return candidate food names of an object phrase, longest first ('the brown sugar' -> ...)."""
+    tokens = [t for t in re.split(r"[^a-z\-]+", text) if t and t not in _OBJECT_STOP]
+    out = []
+    for n in range(min(3, len(tokens)), 0, -1):
+        for i in range(len(tokens) - n + 1):
+            words = tokens[i:i + n]
+            out.append(' '.join(words))
+            last = singular(words[-1])
+            if last != words[-1]:
+                out.append(' '.join(words[:-1] + [last]))
+    return tuple(out)
+
+
+def object_symbol(text: str) -> str:
+    """Return the world-object symbol of an object phrase ('the Brown Sugar' -> 'brown_sugar')."""
+    tokens = [t for t in re.split(r"[^a-z0-9]+", text.lower()) if t and t not in _OBJECT_STOP]
+    return '_'.join(tokens)

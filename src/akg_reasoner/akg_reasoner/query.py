@@ -1,0 +1,114 @@
+"""Read-only, bounded SPARQL SELECT over the AKG (row limit, time limit; no update/LOAD/SERVICE/FROM)."""
+from __future__ import annotations
+
+import threading
+import time
+from dataclasses import dataclass, field
+from typing import List
+
+import rdflib
+from rdflib.plugins.sparql import prepareQuery
+from rdflib.plugins.sparql.parserutils import CompValue
+
+MAX_QUERY_CHARS = 20000
+
+
+@dataclass
+class QueryResult:
+    """Result of a bounded SELECT: columns, rows of N3 strings, truncation flag, error."""
+
+    ok: bool
+    columns: List[str] = field(default_factory=list)
+    rows: List[List[str]] = field(default_factory=list)
+    truncated: bool = False
+    error: str = ''
+    elapsed_s: float = 0.0
+
+    def to_dict(self) -> dict:
+        """Return the JSON form."""
+        return {'ok': self.ok, 'error': self.error, 'columns': self.columns, 'rows': self.rows,
+                'truncated': self.truncated, 'elapsed_s': self.elapsed_s}
+
+
+def _contains(node, names) -> bool:
+    stack = [node]
+    while stack:
+        n = stack.pop()
+        if isinstance(n, CompValue):
+            if n.name in names:
+                return True
+            stack.extend(n.values())
+        elif isinstance(n, (list, tuple)):
+            stack.extend(n)
+        elif isinstance(n, dict):
+            stack.extend(n.values())
+    return False
+
+
+def check_select(text: str):
+    """Parse text as a SPARQL query; return the prepared query or raise ValueError why not allowed."""
+    if not isinstance(text, str) or not text.strip():
+        raise ValueError('query is empty')
+    if len(text) > MAX_QUERY_CHARS:
+        raise ValueError(f'query is too long ({len(text)} > {MAX_QUERY_CHARS} characters)')
+    try:
+        q = prepareQuery(text)
+    except Exception as exc:  # noqa: BLE001 - rdflib raises many parse error types
+        msg = str(exc).splitlines()[0][:200]
+        raise ValueError(f'not a read-only SPARQL query (updates, LOAD, CLEAR... are refused): {msg}') from exc
+    if q.algebra.name != 'SelectQuery':
+        raise ValueError(f'only SELECT is allowed, got {q.algebra.name}')
+    if _contains(q.algebra, {'ServiceGraphPattern'}):
+        raise ValueError('SERVICE (federated query) is refused')
+    if q.algebra.get('datasetClause') or _contains(q.algebra, {'datasetClause'}):
+        raise ValueError('FROM / FROM NAMED is refused (the query runs on the AKG only)')
+    return q
+
+
+class BoundedQueryRunner:
+    """Run one SELECT at a time in a worker thread, stop at max_rows or timeout_s."""
+
+    def __init__(self, graph: rdflib.Graph, lock: threading.RLock):
+        self.graph = graph
+        self.lock = lock
+        self._busy = threading.Lock()
+
+    def run(self, text: str, max_rows: int, timeout_s: float) -> QueryResult:
+        """Run a checked SELECT; never raises."""
+        t0 = time.perf_counter()
+        try:
+            q = check_select(text)
+        except ValueError as exc:
+            return QueryResult(False, error=str(exc))
+        if not self._busy.acquire(blocking=False):
+            return QueryResult(False, error='another query is still running (time limit exceeded earlier); retry later')
+        out = QueryResult(True)
+        stop = threading.Event()
+
+        def work() -> None:
+            try:
+                with self.lock:
+                    res = self.graph.query(q)
+                    out.columns = [str(v) for v in (res.vars or [])]
+                    for row in res:
+                        if stop.is_set():
+                            return
+                        if len(out.rows) >= max_rows:
+                            out.truncated = True
+                            return
+                        out.rows.append([v.n3() if v is not None else '' for v in row])
+            except Exception as exc:  # noqa: BLE001 - report evaluation errors to the caller
+                out.ok = False
+                out.error = f'query failed: {str(exc)[:200]}'
+            finally:
+                self._busy.release()
+
+        th = threading.Thread(target=work, daemon=True, name='akg-query')
+        th.start()
+        th.join(timeout_s)
+        out.elapsed_s = time.perf_counter() - t0
+        if th.is_alive():
+            stop.set()
+            return QueryResult(False, columns=list(out.columns), rows=[], error=f'query exceeded the time limit of {timeout_s:g} s',
+                               elapsed_s=out.elapsed_s)
+        return out
