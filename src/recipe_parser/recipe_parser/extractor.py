@@ -51,7 +51,7 @@ warm_up heat_up spoon_off drain_off burn_off strain_out tuck_in pinch_together c
 take_out pour_off skim_off cool_down break_up chop_up mash_up mix_together stir_together
 whisk_together fold_over top_off roll_down mix_up cut_up fill_up shake_off wipe_off cut_off
 pour_out scoop_out squeeze_out press_down pat_down beat_together blend_together toss_together
-stir_through boil_down cook_down thin_out spread_out even_out level_off trim_off peel_off
+stir_through roll_in dredge_in boil_down cook_down thin_out spread_out even_out level_off trim_off peel_off
 pull_apart break_apart cut_apart set_up whip_up
 '''.split())
 CONTAINERS = frozenset('''
@@ -83,6 +83,15 @@ CONDITION_MARKERS = ('until', 'till', 'til', 'or until', 'unless', 'if', 'when',
 MANNER_PHRASES = ('to taste', 'as needed', 'as desired', 'by hand', 'at once', 'in batches',
                   'in half', 'in thirds', 'in quarters', 'in a single layer', 'in one layer',
                   'at a time', 'a little at a time')
+MANNER_WORDS = frozenset('''
+well together again aside apart back smooth soft hot warm cold thick thin tender golden
+lengthwise crosswise halfway overnight more less firm fluffy light creamy evenly through
+'''.split())
+# Food words that are verbs in the lexicon but nouns when not at the start of a clause.
+FOOD_NOUNS = frozenset('''
+squash pepper salt oil butter flour sugar water milk cream ginger corn sour juice zest
+dressing filling shortening frosting topping icing seasoning stuffing coating batter
+'''.split())
 _FIRST_WORDS: Dict[tuple, Dict[str, List[List[str]]]] = {}
 NP_POS = frozenset({'DET', 'NUM', 'ADJ', 'NOUN', 'PROPN', 'PRON'})
 NP_HEAD_POS = frozenset({'NOUN', 'PROPN', 'PRON', 'NUM'})
@@ -237,6 +246,8 @@ class Extractor:
         nxt = toks[i + 1] if i + 1 < len(toks) else None
         prev = toks[i - 1] if i > 0 else None
         pos = self._clause_position(toks, i)
+        if low in FOOD_NOUNS and pos != 'start':
+            return False
         if lemma == 'make' and nxt is not None and nxt.lower_ == 'sure':
             return False
         if prev is not None and prev.lower_ == 'to' and any(
@@ -460,6 +471,8 @@ class Extractor:
                             'apart', 'through', 'back'):
             return False
         nxt = [x for x in toks[k + 2:k + 6] if not x.is_space]
+        if key in PHRASAL and nxt and nxt[0].pos_ == 'NUM':
+            return True  # "Stir in 1/2 cup cheese"
         if p.lower_ in ('in', 'over', 'through', 'off') and nxt:
             # "stir in a bowl" / "Bake in the oven": a preposition before a container
             np_heads = []
@@ -545,6 +558,18 @@ class Extractor:
                 prep = low
                 k += 1
                 continue
+            if t.pos_ in ('ADV', 'ADJ') and not self._np_follows(toks, k, hi) and \
+                    not low.endswith('ly') and low not in MANNER_WORDS:
+                nx = toks[k + 1].lower_ if k + 1 < hi else ''
+                in_list = (k > lo and toks[k - 1].lower_ in (',', 'and', 'or') and nps) or \
+                    nx in (',', 'and', 'or')
+                direct = prep is None and not nps and t.pos_ == 'ADV' and k == lo
+                if in_list or direct:
+                    # a noun the tagger read as adverb/adjective: "parsley, cilantro, salt",
+                    # "Turn off oven", "spoon off fat"
+                    nps.append((prep, k, k + 1))
+                    k += 1
+                    continue
             if t.pos_ == 'ADV' or (t.pos_ == 'ADJ' and not self._np_follows(toks, k, hi)):
                 if low not in ('then', 'also', 'again', 'together', 'now', 'first', 'next', 'just',
                                'meanwhile', 'finally', 'about', 'approximately', 'not', 'only',
@@ -567,7 +592,7 @@ class Extractor:
                 k += 1
                 continue
             if t.pos_ in NP_POS or (t.pos_ == 'VERB' and t.tag_ in ('VBN', 'VBG')) or \
-                    (t.pos_ == 'X') or (t.pos_ == 'VERB' and t.tag_ == 'VBD' and k + 1 < hi
+                    (t.pos_ == 'X') or (t.pos_ == 'VERB' and t.lower_ in FOOD_NOUNS) or (t.pos_ == 'VERB' and t.tag_ == 'VBD' and k + 1 < hi
                                         and toks[k + 1].pos_ in ('NOUN', 'ADJ')):
                 e = self._np_end(toks, k, hi, paren)
                 if e > k and any(toks[j].pos_ in NP_HEAD_POS or toks[j].pos_ == 'X'
@@ -655,6 +680,10 @@ class Extractor:
                 j += 1
                 continue
             after_of = j > k and toks[j - 1].lower_ == 'of'
+            if t.lower_ in FOOD_NOUNS and t.pos_ == 'VERB':
+                j += 1  # "Pour dressing over", "butter and shortening"
+                last_good = j
+                continue
             if t.pos_ == 'NUM' and j > k and toks[j - 1].pos_ in ('NOUN', 'PROPN'):
                 break  # "cookies 2 inches apart"
             if t.pos_ == 'VERB' and t.tag_ in ('VBZ', 'NNS') and j > k and \
