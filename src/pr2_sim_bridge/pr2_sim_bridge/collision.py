@@ -225,15 +225,22 @@ class CollisionChecker:
 
     def __init__(self, obstacles=(), urdf_path: str | Path | None = None,
                  margin_m: float = 0.0, base_position=(0.0, 0.0, 0.0),
-                 base_quat_xyzw=(0.0, 0.0, 0.0, 1.0), joint_positions: dict | None = None):
-        """Start the private client, load the PR2 and add the given obstacles."""
+                 base_quat_xyzw=(0.0, 0.0, 0.0, 1.0), joint_positions: dict | None = None,
+                 merge_fixed_links: bool = True):
+        """Start the private client, load the PR2 and add the given obstacles.
+
+        ``merge_fixed_links`` loads the PR2 with links on fixed joints merged into their
+        parents (30 instead of 81 links: about twice as fast per check, same geometry); contact
+        names then use the parent link (``r_wrist_roll_link`` for the palm)."""
         self.client = pb.connect(pb.DIRECT)
         self.margin_m = float(margin_m)
         path = Path(urdf_path) if urdf_path is not None else rm.pr2_urdf_resolved_path()
         with _quiet_c_stdout():
             self.robot = pb.loadURDF(str(path), basePosition=list(base_position),
                                      baseOrientation=list(base_quat_xyzw), useFixedBase=True,
-                                     flags=pb.URDF_USE_SELF_COLLISION,
+                                     flags=pb.URDF_USE_SELF_COLLISION | (
+                                         pb.URDF_MERGE_FIXED_LINKS if merge_fixed_links
+                                         else 0),
                                      physicsClientId=self.client)
         c = self.client
         self._joint_index: dict[str, int] = {}
@@ -248,6 +255,16 @@ class CollisionChecker:
             self._link_name[j] = info[12].decode()
             self._parent[j] = info[16]
         self._link_index[self._link_name[-1]] = -1
+        # every URDF link -> the link that carries its geometry here (itself unless merged)
+        self._merged_into: dict[str, str] = {}
+        for link in set(rm.joint_child_links().values()) | {self._link_name[-1]}:
+            cur = link
+            for parent, _, _ in rm.fixed_parent_chain(link):
+                if cur in self._link_index:
+                    break
+                cur = parent
+            self._merged_into[link] = cur
+        self._tool = {arm: self._frame_offset(rm.TOOL_LINKS[arm]) for arm in ('right', 'left')}
         self._arm_joint_idx = {arm: [self._joint_index[n] for n in rm.ARM_JOINTS[arm]]
                                for arm in ('right', 'left')}
         self._arm_links = {arm: self._descendants(self._arm_joint_idx[arm][0])
@@ -289,6 +306,19 @@ class CollisionChecker:
                     changed = True
         return out
 
+    def _frame_offset(self, frame: str):
+        """(link index here, position, quaternion) of a URDF frame relative to the link that
+        carries it after merging."""
+        pos, orn = (0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0)
+        cur = frame
+        for parent, xyz, rpy in rm.fixed_parent_chain(frame):
+            if cur in self._link_index:
+                break
+            q = pb.getQuaternionFromEuler(rpy)
+            pos, orn = pb.multiplyTransforms(xyz, q, pos, orn)
+            cur = parent
+        return self._link_index[cur], pos, orn
+
     def _group_of(self, link: int) -> int:
         if link in self._arm_links['right']:
             return _G_RIGHT
@@ -306,15 +336,20 @@ class CollisionChecker:
             else:
                 mask = _G_ALL
             pb.setCollisionFilterGroupMask(r, link, g, mask, physicsClientId=c)
+        # a pair of (possibly merged) links is skipped only if the SRDF disables every pair of
+        # original links with geometry inside them
         disabled = rm.srdf_disabled_collision_pairs()
-        for pair in disabled:
-            names = list(pair)
-            if len(names) != 2:
-                continue
-            a, b = names
-            if a in self._link_index and b in self._link_index:
-                pb.setCollisionFilterPair(r, r, self._link_index[a], self._link_index[b], 0,
-                                          physicsClientId=c)
+        geom = rm.links_with_collision_geometry()
+        members: dict[str, list[str]] = {}
+        for link, into in self._merged_into.items():
+            if link in geom:
+                members.setdefault(into, []).append(link)
+        present = sorted(members)
+        for i, a in enumerate(present):
+            for b in present[i + 1:]:
+                if all(frozenset((x, y)) in disabled for x in members[a] for y in members[b]):
+                    pb.setCollisionFilterPair(r, r, self._link_index[a], self._link_index[b], 0,
+                                              physicsClientId=c)
         # a link and its direct parent always touch through the joint
         for j, par in self._parent.items():
             pb.setCollisionFilterPair(r, r, j, par, 0, physicsClientId=c)
@@ -557,7 +592,7 @@ class CollisionChecker:
         self.detach(arm)
         shape = _shape_from_spec(self.client, spec)
         c = self.client
-        tool = self._link_index[rm.TOOL_LINKS[arm]]
+        tool_link, tool_pos, tool_orn = self._tool[arm]
         body = pb.createMultiBody(0.0, shape, physicsClientId=c)
         g = _G_RIGHT if arm == 'right' else _G_LEFT
         pb.setCollisionFilterGroupMask(body, -1, g, _G_ALL, physicsClientId=c)
@@ -567,7 +602,10 @@ class CollisionChecker:
                 pb.setCollisionFilterPair(body, self.robot, -1, link, 0, physicsClientId=c)
         self._attached[arm] = body
         self._attach_pose = getattr(self, '_attach_pose', {})
-        self._attach_pose[arm] = (list(position_in_tool), list(quat_in_tool), tool)
+        # object pose relative to the link carrying the tool frame
+        rel_p, rel_o = pb.multiplyTransforms(tool_pos, tool_orn, list(position_in_tool),
+                                             list(quat_in_tool))
+        self._attach_pose[arm] = (rel_p, rel_o, tool_link)
         lo, hi = pb.getAABB(body, -1, physicsClientId=c)
         size = 0.5 * float(np.linalg.norm(np.subtract(hi, lo)))
         self._lever = ARM_LEVER_M + size + float(np.linalg.norm(position_in_tool))

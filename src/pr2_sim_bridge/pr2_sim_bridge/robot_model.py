@@ -154,7 +154,12 @@ def _urdf_joints() -> dict[str, dict]:
     for j in root.findall('joint'):
         lim = j.find('limit')
         info = {'type': j.get('type'), 'parent': j.find('parent').get('link'),
-                'child': j.find('child').get('link')}
+                'child': j.find('child').get('link'), 'xyz': (0.0, 0.0, 0.0),
+                'rpy': (0.0, 0.0, 0.0)}
+        origin = j.find('origin')
+        if origin is not None:
+            info['xyz'] = tuple(float(v) for v in origin.get('xyz', '0 0 0').split())
+            info['rpy'] = tuple(float(v) for v in origin.get('rpy', '0 0 0').split())
         if lim is not None:
             for key in ('lower', 'upper', 'velocity', 'effort'):
                 if lim.get(key) is not None:
@@ -189,6 +194,26 @@ def velocity_limits(names) -> np.ndarray:
             raise ValueError(f'joint {n!r} has no velocity limit in the URDF')
         out.append(joints[n]['velocity'])
     return np.array(out)
+
+
+@functools.lru_cache(maxsize=1)
+def links_with_collision_geometry() -> frozenset:
+    """Names of the URDF links that have at least one <collision> element."""
+    root = ET.parse(pr2_urdf_path()).getroot()
+    return frozenset(link.get('name') for link in root.findall('link')
+                     if link.find('collision') is not None)
+
+
+def fixed_parent_chain(link: str) -> list[tuple[str, tuple, tuple]]:
+    """From ``link`` up through fixed joints: [(parent link, xyz, rpy) of each fixed joint]."""
+    by_child = {j['child']: j for j in _urdf_joints().values()}
+    out = []
+    cur = link
+    while cur in by_child and by_child[cur]['type'] == 'fixed':
+        j = by_child[cur]
+        out.append((j['parent'], j['xyz'], j['rpy']))
+        cur = j['parent']
+    return out
 
 
 def joint_child_links() -> dict[str, str]:

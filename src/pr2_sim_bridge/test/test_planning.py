@@ -70,7 +70,8 @@ def test_self_collision_detected_without_obstacles():
         q = np.array([0.21, 0.99, -2.77, -0.29, -2.77, -1.39, -2.2])
         hits = cc.collisions('right', q)
         assert not cc.is_valid('right', q)
-        assert any(h.link == 'base_link' or h.other == 'base_link' for h in hits)
+        # base_link is merged into base_footprint (fixed joint)
+        assert any({h.link, h.other} & {'base_link', 'base_footprint'} for h in hits)
         # the default pose of the arms (only SRDF-allowed contacts) is valid
         assert cc.is_valid('right', np.zeros(7)) and cc.is_valid('left', np.zeros(7))
     finally:
@@ -226,3 +227,27 @@ def test_inflation_margin_matches_closest_point_margin(kin):
         assert cc.is_valid('right', Q_FRONT, hi)
     finally:
         cc.close()
+
+
+def test_merged_fixed_links_give_the_same_answers(kin):
+    """The merged-link robot (the fast default) agrees with the full 81-link robot."""
+    from pr2_sim_bridge.bench import tabletop_obstacles
+    full = CollisionChecker(joint_positions=LEFT_ARM_TUCKED, merge_fixed_links=False)
+    merged = CollisionChecker(joint_positions=LEFT_ARM_TUCKED)
+    try:
+        for name, spec in tabletop_obstacles().items():
+            full.add_obstacle(spec, name)
+            merged.add_obstacle(spec, name)
+        rng = np.random.default_rng(11)
+        n_valid = 0
+        for _ in range(300):
+            q = kin.random_configuration('right', rng)
+            v = full.is_valid('right', q)
+            assert merged.is_valid('right', q) == v
+            n_valid += v
+        assert 30 < n_valid < 290  # both outcomes were exercised
+        # the tool frame sits 0.18 m in front of the wrist roll link in both
+        assert merged._tool['right'][1] == pytest.approx((0.18, 0.0, 0.0), abs=1e-6)
+    finally:
+        full.close()
+        merged.close()
