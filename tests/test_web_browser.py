@@ -121,7 +121,8 @@ class FakeGraph:
             r.sentences.append(RecipeSentence(index=i, step_index=i, text=stext.strip(), start=s0 + lead, end=s1))
             for m in re.finditer(r'\b(Soften|Add|mix|Bake)\b', stext):
                 obj = stext[m.end():].strip(' .').split(' and ')[0]
-                args = [ActionArgument(role='object', text=obj, start=-1, end=-1)] if obj and m.group(1) != 'mix' else []
+                args = ([ActionArgument(role='object', text=obj, start=-1, end=-1)]
+                        if obj and m.group(1) != 'mix' else [])
                 r.verbs.append(ActionVerb(recipe_id=r.recipe_id, index=len(r.verbs), sentence_index=i, step_index=i,
                                           surface=m.group(1), lemma=m.group(1).lower(), start=s0 + m.start(),
                                           end=s0 + m.end(), arguments=args))

@@ -189,7 +189,8 @@ class RosGraphBackend:
                 return {'ok': False, 'error': '/recipe/parse is not available (is recipe_parser running?)'}
             parsed_msg = self.cmd.parse(text, timeout_s=self.settings.parse_timeout_s)
             if parsed_msg is None:
-                return {'ok': False, 'error': f'no answer from /recipe/parse within {self.settings.parse_timeout_s:g} s'}
+                return {'ok': False,
+                        'error': f'no answer from /recipe/parse within {self.settings.parse_timeout_s:g} s'}
             parsed = convert.to_plain(parsed_msg)
             out = {'ok': bool(parsed.get('ok')), 'error': parsed.get('error', ''), 'recipe': parsed,
                    'sentences': convert.highlight_spans(parsed), 'verbs': [], 'plan': None}

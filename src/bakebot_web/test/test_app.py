@@ -170,7 +170,8 @@ def test_coverage_table1_and_plots(server, tmp_path):
     code, _, body = request(srv, 'GET', '/api/coverage')
     data = json.loads(body)
     assert code == 200 and data['ok']
-    assert data['table1']['columns'] == ['stage', 'tokens', 'share'] and data['table1']['rows'][1] == ['similarity', 8, 0.8]
+    assert data['table1']['columns'] == ['stage', 'tokens', 'share']
+    assert data['table1']['rows'][1] == ['similarity', 8, 0.8]
     assert data['plots'] == ['coverage_by_stage.png']
     assert any(t['title'] == 'coverage: verbs' for t in data['tables'])
     code, ctype, body = request(srv, 'GET', '/coverage/plots/coverage_by_stage.png')

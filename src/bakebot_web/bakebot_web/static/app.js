@@ -77,6 +77,7 @@ function renderAnalysis(data) {
     showError([...unresolved.entries()].map(([why, vs]) => 'Not resolved by the AKG: ' + vs.join(', ') +
       ' (' + why + ')').join('\n'));
   }
+  if (!(data.verbs || []).length) showError('No instruction verbs found in the text.');
   const ingr = (data.recipe && data.recipe.ingredients) || [];
   $('ingredients').textContent = ingr.length ? 'Ingredients: ' + ingr.join('; ') : '';
   renderPlanned(data.plan);
