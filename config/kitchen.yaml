@@ -11,15 +11,16 @@ robot:
   head_pan_rad: 0.0
   head_tilt_rad: 0.75            # head camera looking down at the table
   table_base_xy: [-0.05, 0.0]     # nominal base pose in front of the preparation table
-  oven_base_xy: [-0.12, 2.2]     # open-loop drive goal in front of the oven (servoed on the handle)
+  oven_base_xy: [-0.25, 2.2]     # open-loop drive goal in front of the oven (servoed on the handle)
+  oven_insert_base_x: -0.05      # closer in to slide the sheet in / out
   base_speed_m_s: 0.6
   base_yaw_rad: 0.0
   arm_speed_rad_s: 1.5           # joint-space execution speed cap (below the URDF limits)
   gripper_open: 0.45             # finger joint angle when open
   gripper_closed: 0.02
   # tucked-ish arm configurations used as "home" (r_shoulder_pan ... r_wrist_roll; left mirrored)
-  r_arm_home: [-0.6, 0.9, -1.2, -1.9, 0.0, -0.8, 0.0]
-  l_arm_home: [0.6, 0.9, 1.2, -1.9, 0.0, -0.8, 0.0]
+  r_arm_home: [-1.4, 0.9, -1.2, -2.1, 0.0, -1.0, 0.0]
+  l_arm_home: [1.4, 0.9, 1.2, -2.1, 0.0, -1.0, 0.0]
 
 camera:
   width_px: 320
@@ -85,7 +86,7 @@ cutting_board:
   size_m: [0.2, 0.28, 0.02]
 
 knife:
-  position_xy: [0.50, 0.66]
+  position_xy: [0.60, 1.07]
   blade_m: [0.012, 0.002, 0.10]
   handle_m: [0.02, 0.02, 0.10]
 
@@ -104,6 +105,7 @@ oven:
   front_x_m: 0.56                # x of the oven front face (door plane when closed), at the counter edge
   center_y_m: 2.2
   outer_m: [0.40, 0.50, 0.30]    # depth (x), width (y), height (z)
+  feet_m: 0.03                   # the oven stands on feet: the open door clears the counter
   wall_m: 0.02
   door_thickness_m: 0.02
   door_mass_kg: 0.8

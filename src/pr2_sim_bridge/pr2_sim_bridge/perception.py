@@ -279,7 +279,9 @@ def refine_box(points: np.ndarray, guess_xy, size_xy, z_lo: float, z_hi: float,
 
 def locate_handle(points_world: np.ndarray, region_min, region_max, facing=np.array([-1.0, 0, 0]),
                   min_offset: float = 0.015, max_offset: float = 0.08, tolerance: float = 0.012,
-                  min_cluster: int = 8, rng: np.random.Generator | None = None) -> tuple[np.ndarray, dict]:
+                  min_cluster: int = 8, min_width: float = 0.1, max_height: float = 0.06,
+                  bar_half_depth: float = 0.01,
+                  rng: np.random.Generator | None = None) -> tuple[np.ndarray, dict]:
     """Locate the oven handle: fit the (vertical) front plane, keep what stands out in front of it.
 
     ``facing`` is the direction the oven front faces (towards the robot). Returns (handle centre, info).
@@ -301,16 +303,23 @@ def locate_handle(points_world: np.ndarray, region_min, region_max, facing=np.ar
         raise ValueError('no handle in front of the oven door')
     front = pts[inl]
     best = None
+    side = np.cross(facing, [0.0, 0.0, 1.0])
     for idx in clusters:
         c = cand[idx]
-        span = c.max(axis=0) - c.min(axis=0)
-        # a handle is a horizontal bar: wide across, thin vertically
-        score = span[1] - span[2]
+        across = float(np.ptp(c @ side))
+        height = float(np.ptp(c[:, 2]))
+        # a handle is a horizontal bar: wide across, thin vertically (an arm in view is neither)
+        if across < min_width or height > max_height:
+            continue
+        score = across - height
         if best is None or score > best[0]:
             best = (score, c)
+    if best is None:
+        raise ValueError('nothing bar-shaped in front of the oven door')
     c = best[1]
     lo, hi = c.min(axis=0), c.max(axis=0)
-    centre = np.array([np.median(c[:, 0]), (lo[1] + hi[1]) / 2, np.median(c[:, 2])])
+    # the camera sees the bar's front face: its centre line is half a bar depth behind it
+    centre = np.array([np.median(c[:, 0]), (lo[1] + hi[1]) / 2, np.median(c[:, 2])]) - facing * bar_half_depth
     return centre, {'plane_normal': n, 'plane_d': d, 'n_points': len(c), 'front_points': len(front),
                     'width_m': float(hi[1] - lo[1])}
 

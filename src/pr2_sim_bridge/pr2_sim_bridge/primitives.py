@@ -115,6 +115,7 @@ class Primitives:
         self.m.cancelled = self.cancelled
         self._step_i = 0
         t0 = self.w.sim_time
+        ok, reason, detail, data = False, '', '', {}
         if name not in SUPPORTED:
             return PrimitiveResult(False, f"unsupported primitive '{primitive}'")
         fn = getattr(self, '_p_' + ('cut' if name in CUT_PRIMITIVES else name))
@@ -129,12 +130,27 @@ class Primitives:
             ok, reason, detail, data = False, f'{type(exc).__name__}: {exc}', '', {}
             self._release_all()
         finally:
+            self.m.cancelled = lambda: False
+            if not ok:
+                self._release_all()
             self._tidy()
         return PrimitiveResult(ok, reason, detail, self.w.sim_time - t0, self._step_i, data)
 
     def _release_all(self) -> None:
+        """After a failure: let go of whatever is held (it drops where it is) and tuck the arms."""
+        held = False
         for arm in ('r', 'l'):
-            self.w.detach(arm)
+            if self.w.held(arm):
+                held = True
+                self.m.set_gripper(arm, self.w.cfg['robot']['gripper_open'])
+                self.w.detach(arm)
+        if held:
+            self.w.step(int(0.5 / self.w.dt))
+        for arm in ('r', 'l'):
+            try:
+                self._home_arm(arm)
+            except (StepFailed, Cancelled):
+                pass
 
     def _tidy(self) -> None:
         """After a primitive: dormant particles (cheap stepping)."""
@@ -177,6 +193,13 @@ class Primitives:
         by = y + (0.19 if arm == 'r' else -0.19)
         if abs(by - self.w.base_xy[1]) > 0.03 or self.w.base_location != 'table':
             self._drive(self._table_x(), by, 'table')
+
+    def _carry_base(self, arm: str, target_y: float) -> None:
+        """Shift the base sideways so ``arm``'s tool can reach world ``target_y`` without reaching across."""
+        tp, _ = self.w.tool_pose(arm)
+        dy = target_y - tp[1]
+        if abs(dy) > 0.03:
+            self._drive(self.w.base_xy[0], self.w.base_xy[1] + dy, 'table')
 
     def _home_base(self) -> None:
         tx, ty = self.w.cfg['robot']['table_base_xy']
@@ -640,6 +663,7 @@ class Primitives:
         u = np.array([*CLOCK_DIR[clock], 0.0])
         over = np.array([sc[0], sc[1], sc[2] + 0.06 + g['height']]) + u * rg
         self._step('move_upright', f'over {destination}')
+        self._carry_base(arm, over[1])
         tp, tq = self.w.tool_pose(arm)
         up = tp.copy()
         up[2] = max(up[2], over[2])
@@ -654,12 +678,16 @@ class Primitives:
         self._step('set_bowl_down', '')
         home = np.array(g['home_xy'] + [self.w.cfg['table']['height_m'] + g['height'] + 0.03]) + u * rg
         tp, tq = self.w.tool_pose(arm)
+        self._ok(self.m.move_cartesian(arm, [tp[0], tp[1], home[2] + 0.08], tq), 'rise')
+        self._carry_base(arm, home[1])
         self._ok(self.m.move_cartesian(arm, home + [0, 0, 0.05], tq), 'bowl back over its place')
         self._ok(self.m.move_cartesian(arm, home, tq, step_m=0.01), 'bowl down')
         self.release(arm, retreat=u * 0.06)
         self._home_arm(arm)
+        self._home_base()
         # press the batter flat with the spatula (one large flat cookie)
         self.grasp_utensil('r', 'spatula')
+        self._drive_for_arm('r', sc[1])
         self._step('press_flat', 'spatula passes over the sheet')
         sp = self.w.objects['spatula'].geometry
         hang = sp['length'] - 0.04
@@ -675,6 +703,7 @@ class Primitives:
             way += [(np.array([a, y, z]), quat), (np.array([b, y, z]), quat)]
         r = self.m.follow_poses('r', way)
         self._ok(self.m.move_cartesian('r', self.w.tool_pose('r')[0] + [0, 0, 0.08], quat), 'lift spatula')
+        self._home_base()
         self.return_utensil('r', 'spatula')
         self._home_arm('r')
         self.w.step(int(0.3 / self.w.dt))
@@ -793,29 +822,43 @@ class Primitives:
                              ('' if r.ok else f' ({r.reason})'))
 
     def close_door(self, arm: str = 'r') -> None:
-        """Push the open door up from below until it is shut."""
+        """Take the handle of the open door again and lift it along the arc until the door is shut."""
         oc = self.w.objects['oven'].geometry
-        self._step('close_door', 'push the door up')
-        bx, by = self.w.base_xy
-        y = by - 0.19 if arm == 'r' else by + 0.19
-        hinge = np.array([oc['front_x'], y, oc['hinge_z']])
-        radius = 0.17
+        self._step('close_door', 'lift the door by its handle')
+        if self.w.door_angle() <= self.w.cfg['oven']['door_closed_max_rad']:
+            return
+        bx, by = self._oven_base()
+        self._drive(bx, oc['center_y'] + 0.19, 'oven')
         ang = self.w.door_angle()
+        # the handle of the open door, from the perceived closed-door handle and the hinge model
+        hc = np.array(self.w.objects['oven'].perceived_pose[0]) if self.w.objects['oven'].perceived_pose \
+            else np.array([oc['front_x'] - 0.05, oc['center_y'], oc['hinge_z'] + oc['handle_height']])
+        hinge = np.array([oc['front_x'], hc[1], oc['hinge_z']])
+        rel = hc - hinge
+        radius = math.hypot(rel[0], rel[2])
+        a0 = math.atan2(-rel[0], rel[2])
+
+        def handle_at(theta):
+            a = a0 + theta
+            return hinge + np.array([-radius * math.sin(a), 0, radius * math.cos(a)])
         quat = quat_from_axes([1, 0, 0], [0, 0, 1])
-        start = hinge + np.array([-radius * math.sin(ang), 0, radius * math.cos(ang) - 0.045])
+        h = handle_at(ang)
+        self._ok(self.m.move_arm_to_pose(arm, h + [-0.08, 0, 0], quat), 'reach the open door handle')
+        self.m.set_gripper(arm, self.w.cfg['robot']['gripper_open'])
+        self._ok(self.m.move_cartesian(arm, h + [0.005, 0, 0], quat, step_m=0.01), 'approach the handle')
         self.m.set_gripper(arm, self.w.cfg['robot']['gripper_closed'])
-        self._ok(self.m.move_arm_to_pose(arm, start + [-0.04, 0, -0.05], quat), 'reach under the door')
-        way = [(start, quat)]
-        n = 14
-        for k in range(1, n + 1):
-            a = ang * (1 - k / n) - 0.06 * (k / n)
-            r_ = radius
-            way.append((hinge + np.array([-r_ * math.sin(a) - 0.03 * math.cos(a), 0,
-                                          r_ * math.cos(a) - 0.03 * math.sin(a) * 0]), quat))
+        tool, _ = self.w.tool_pose(arm)
+        if np.linalg.norm(tool - self.w.handle_position()) > 0.03:
+            raise StepFailed(f'missed the open door handle by {np.linalg.norm(tool - self.w.handle_position()):.3f} m')
+        self.w.attach(arm, 'oven', p2p=True)
+        n = 16
+        way = [(handle_at(ang * (1 - k / n)), quat) for k in range(1, n + 1)]
         r = self.m.follow_poses(arm, way)
-        self.w.step(int(0.3 / self.w.dt))
+        self.w.detach(arm)
+        self.m.set_gripper(arm, self.w.cfg['robot']['gripper_open'])
         tp, tq = self.w.tool_pose(arm)
         self.m.move_cartesian(arm, tp + [-0.08, 0, 0], tq)
+        self.w.step(int(0.3 / self.w.dt))
         self._home_arm(arm)
         ang = self.w.door_angle()
         if ang > self.w.cfg['oven']['door_closed_max_rad']:
@@ -882,7 +925,8 @@ class Primitives:
         self._step('carry_to_oven', '')
         bx, by = self.w.base_xy
         obx, oby = self._oven_base()
-        self._drive(obx, oc['center_y'] - 0.19, 'oven')
+        ix = float(self.w.cfg['robot']['oven_insert_base_x'])
+        self._drive(ix, oc['center_y'] - 0.19, 'oven')
         # 3. insert: sheet bottom just above the oven floor, centre in the cavity
         self._step('insert_sheet', '')
         sg = sheet.geometry
@@ -918,7 +962,7 @@ class Primitives:
                 self.w.set_particle_colour(pt, BAKED_COLOUR)
         # 5. take it out
         self.open_door()
-        self._drive(obx, oc['center_y'] - 0.19, 'oven')
+        self._drive(ix, oc['center_y'] - 0.19, 'oven')
         self._step('take_out', '')
         spos, _ = self.w.pose(target)   # the sheet sits where the robot put it (checked above)
         self.w.wake(target)

@@ -376,7 +376,7 @@ class World:
 
     def _build_oven(self) -> None:
         o = self.cfg['oven']
-        top = self.cfg['counter']['height_m']
+        top = self.cfg['counter']['height_m'] + float(o.get('feet_m', 0.0))
         dx, dy, dz = o['outer_m']
         w = o['wall_m']
         fx = o['front_x_m']
@@ -503,7 +503,8 @@ class World:
         parts = [([hx / 2, hy / 2, hz / 2], [0, 0, -hz / 2], (0, 0, 0, 1)),
                  ([bx / 2, by / 2, bz / 2], [0, 0, -hz - bz / 2], (0, 0, 0, 1))]
         length = hz + bz
-        b = self._compound(parts, [x, y, top + 0.004 + length], 0.08, colour)
+        # static while it stands in the stand; dynamic (0.08 kg) while held
+        b = self._compound(parts, [x, y, top + 0.004 + length], 0.0, colour)
         p.changeDynamics(b, -1, lateralFriction=0.8, physicsClientId=self.client)
         self.objects[tool] = WorldObject(tool, tool, b, {'length': length, 'handle': hz, 'blade': list(u['blade_m']),
                                                          'home_xy': [x, y], 'stand_body': stand})
@@ -829,6 +830,8 @@ class World:
                                          rel_pos, [0, 0, 0], parentFrameOrientation=rel_orn,
                                          childFrameOrientation=[0, 0, 0, 1], physicsClientId=self.client)
             p.changeConstraint(cid, maxForce=2000, physicsClientId=self.client)
+            if obj.kind in ('spatula', 'knife'):
+                p.changeDynamics(obj.body, -1, mass=0.08, physicsClientId=self.client)
             self.constraints[arm] = (cid, name)
             if obj.kind != 'oven':
                 obj.holder = f'{arm}_gripper'
@@ -841,7 +844,18 @@ class World:
             cid, name = self.constraints.pop(arm)
             p.removeConstraint(cid, physicsClientId=self.client)
             obj = self.objects.get(name)
-            if obj is not None and obj.kind != 'oven':
+            if obj is not None and obj.kind in ('spatula', 'knife'):
+                pos, _ = p.getBasePositionAndOrientation(obj.body, physicsClientId=self.client)
+                hx, hy = obj.geometry['home_xy']
+                if math.hypot(pos[0] - hx, pos[1] - hy) < 0.03:   # back in its stand: it stands there
+                    top = self.cfg['table']['height_m']
+                    p.changeDynamics(obj.body, -1, mass=0.0, physicsClientId=self.client)
+                    p.resetBasePositionAndOrientation(obj.body, [hx, hy, top + 0.004 + obj.geometry['length']],
+                                                      [0, 0, 0, 1], physicsClientId=self.client)
+                    obj.holder = 'stand'
+                else:
+                    obj.holder = self.support_of(name)
+            elif obj is not None and obj.kind != 'oven':
                 obj.holder = self.support_of(name)
             return name
 
