@@ -37,6 +37,7 @@ freeze fry boil drain whisk beat fold blend knead toss bring reduce let sprinkle
 wrap cover uncover seal shake sift combine add melt saute brown roast grill broil steam poach
 return repeat continue discard reserve slice chop dice mince peel rinse wash dry pat marinate
 soak rest stand sit shape form press flatten spoon scoop top garnish store keep turn flip
+pulse process puree blend grate
 '''.split())
 CONJ_NOUNISH = frozenset('top brown dry steam form rest stand sit turn keep store press spoon '
                          'scoop return set continue add'.split())
@@ -195,7 +196,8 @@ class Extractor:
         if j < 0:
             return 'start'
         p = toks[j]
-        if p.text in (';', ':', '.', '!', '?') or p.lower_ == 'then':
+        if p.text in (';', ':', '.', '!', '?') or p.lower_ == 'then' or \
+                (len(p.text) > 1 and p.text.endswith('.') and p.text[0].isupper()):
             return 'start'
         if p.lower_ in ('let', 'allow', 'leave') or (
                 p.lower_ == 'to' and j > 0 and toks[j - 1].lower_ in ('allow', 'allowed', 'leave')):
@@ -205,9 +207,11 @@ class Extractor:
                 return 'start'
             if p.text == ',':
                 first = next((x for x in toks[:j] if not x.is_space and not x.is_punct), None)
+                subord = first is not None and first.lower_ in (
+                    'when', 'once', 'after', 'while', 'using', 'if', 'as', 'before', 'working')
                 if first is not None and (first.pos_ in ('ADP', 'SCONJ') or first.lower_ in (
                         'meanwhile', 'when', 'once', 'after', 'while', 'using', 'if', 'for')) and \
-                        not any(x.text == ',' or (x.pos_ == 'VERB' and x.tag_ != 'VBN'
+                        not any(x.text == ',' or (x.pos_ == 'VERB' and x.tag_ != 'VBN' and not subord
                                                   and x.dep_ not in ('amod', 'compound'))
                                 for x in toks[:j]):
                     return 'start'
@@ -270,6 +274,11 @@ class Extractor:
         if t.pos_ == 'VERB' and low == lemma and t.tag_ in ('VBN', 'VBD') and pos == 'start' \
                 and t.dep_ not in ('amod', 'compound'):
             return True  # "Set aside", "Put into": base form read as a past tense
+        if t.pos_ == 'VERB' and low == lemma and t.tag_ in ('VBN', 'VBD') and pos == 'conj' \
+                and lemma in CONJ_SAFE_VERBS and nxt is not None and \
+                nxt.pos_ in ('ADP', 'DET', 'PRON', 'PART', 'ADV'):
+            return True  # "..., put into freezer"
+
         if t.pos_ == 'VERB':
             if t.tag_ == 'VBZ' or (t.tag_ == 'VBD' and low != lemma):
                 return False
@@ -304,8 +313,8 @@ class Extractor:
         if t.pos_ in ('NOUN', 'PROPN', 'ADJ', 'ADV', 'X', 'INTJ', 'ADP', 'SCONJ', 'NUM'):
             if not pos or low in NOT_INITIAL_VERB:
                 return False
-            if low != lemma and t.tag_ not in ('NN', 'NNP', 'JJ', 'VB', 'VBP'):
-                return False
+            if low != lemma:
+                return False  # "uncovered", "chopped": not a base-form imperative
             if t.tag_ in ('NNS', 'NNPS') or (low.endswith('s') and lemma != low):
                 return False
             if nxt is None:
@@ -319,7 +328,7 @@ class Extractor:
                 # "and core the apple" yes; "salt and pepper", "and brown sugar" no
                 if nxt.pos_ in ('DET', 'PRON') or nxt.lower_ in ('until', 'till', 'well'):
                     return lemma in COOKING_VERBS
-                if lemma in CONJ_SAFE_VERBS and (nxt.pos_ in ('ADP', 'ADV', 'PUNCT', 'PART')
+                if lemma in CONJ_SAFE_VERBS and (nxt.pos_ in ('ADP', 'ADV', 'PUNCT', 'PART', 'NUM')
                                                  or nxt.is_punct):
                     return True
                 if lemma in COOKING_VERBS and nxt.lower_ == 'with':
@@ -328,6 +337,8 @@ class Extractor:
                         nxt.pos_ in ('NOUN', 'PROPN', 'ADJ'):
                     return True
                 return False
+            if nxt.text == ',' and pos == 'start':
+                return True  # "Cover, and reduce heat"; "simmer, uncovered, for 10 minutes"
             if nxt.lower_ in ('and', 'or', ','):
                 n2 = self._next_content(toks, i)
                 if n2 is None:
