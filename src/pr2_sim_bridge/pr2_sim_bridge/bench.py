@@ -23,7 +23,8 @@ solutions (random seeds) of pre-grasp poses 8-20 cm above random bowls, gripper 
 random yaw, each with >= 1 cm clearance; every third query starts or ends at the arm-at-the-side
 pose instead (``tabletop_queries``). Every final path is re-checked by an independent checker
 at 1 cm / 1 degree with zero margin. Baseline: OMPL RRTConnect with the checker as a plain Python
-callback, OMPL's discrete motion validator at 1 degree, OMPL's simplifySolution.
+callback on a checker with the full 81-link PR2 (no fixed-link merging), OMPL's discrete motion
+validator at 1 degree, OMPL's simplifySolution.
 
 ``pr2-bench sim`` imports ``pr2_sim_bridge.sim_bench`` only when asked; if the module has
 ``add_arguments(parser)`` it defines the options, and ``run(args)`` does the work.
@@ -59,12 +60,13 @@ def tabletop_obstacles() -> dict:
     return obs
 
 
-def make_tabletop_checker(margin_m: float = 0.0):
+def make_tabletop_checker(margin_m: float = 0.0, merge_fixed_links: bool = True):
     """A CollisionChecker holding the tabletop scene, torso up and left arm tucked."""
     from .collision import CollisionChecker
     js = dict(LEFT_ARM_TUCKED)
     js['torso_lift_joint'] = TABLETOP_TORSO_M
-    cc = CollisionChecker(margin_m=margin_m, joint_positions=js)
+    cc = CollisionChecker(margin_m=margin_m, joint_positions=js,
+                          merge_fixed_links=merge_fixed_links)
     for name, spec in tabletop_obstacles().items():
         cc.add_obstacle(spec, name)
     return cc
@@ -255,12 +257,18 @@ def run_plan(args) -> dict:
     planner = ArmPlanner(kin, checker, planner=args.planner, seed=args.seed,
                          margin_m=args.margin)
 
+    # the baseline gets the plain checker too (all 81 PR2 links, no merging)
+    base_planner = None if args.no_baseline else ArmPlanner(
+        kin, make_tabletop_checker(merge_fixed_links=False), planner=args.planner,
+        seed=args.seed)
+
     def bench(baseline: bool, qs, label):
         rows = []
+        pl = base_planner if baseline else planner
         cpu = []
         for a, b in _progress(qs, len(qs), label):
             c0 = time.thread_time()
-            r = planner.plan(arm, a, b, timeout_s=args.timeout, baseline=baseline)
+            r = pl.plan(arm, a, b, timeout_s=args.timeout, baseline=baseline)
             cpu.append(time.thread_time() - c0)
             bad = False
             if r.success:
@@ -306,8 +314,8 @@ def run_plan(args) -> dict:
         nb = args.baseline_n if args.baseline_n is not None else args.n
         base = bench(True, queries[:nb], 'plan baseline')
         out.update({f'baseline_{k}': v for k, v in base.items()})
-        out['baseline'] = 'OMPL RRTConnect, plain Python callback, 1 deg motion checks, ' \
-                          'OMPL simplifySolution'
+        out['baseline'] = ('OMPL RRTConnect, plain Python callback on the full 81-link PR2, '
+                           '1 deg motion checks, OMPL simplifySolution')
         out['median_speedup'] = base['median_total_s'] / max(ours['median_total_s'], 1e-12)
         rows.append(['baseline', f"{base['solved_rate'] * 100:.0f}%",
                      f"{base['median_total_s']:.3f}", f"{base['p95_total_s']:.3f}",
