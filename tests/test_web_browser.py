@@ -82,6 +82,7 @@ class FakeGraph:
         group = ReentrantCallbackGroup()
         self.help_answers: list[tuple[str, str]] = []
         self.parse_calls: list[str] = []
+        self.resolve_calls: list[str] = []
         self.goals: list[str] = []
         self._pending: dict[str, threading.Event] = {}
         self._answer: dict[str, str] = {}
@@ -132,6 +133,7 @@ class FakeGraph:
 
     def _resolve(self, req, resp):
         from bakebot_interfaces.msg import ActionParameter
+        self.resolve_calls.append(req.verb)
         resp.verb = req.verb
         if req.verb not in CORES:
             resp.ok, resp.match_kind, resp.error = True, 'none', f'verb {req.verb!r} is not in the AKG'
@@ -364,6 +366,16 @@ def test_page_runs_a_recipe_with_help_in_headless_chromium(rclpy_context, proces
         assert marks == ['Soften', 'Add', 'mix', 'Bake']
         planned = text_of('#plan-planned')
         assert 'human(instruction = Soften the butter.)' in planned and 'bake()' in planned
+
+        # one verb on its own; a bad verb gets the validation error, not a graph call
+        find(By.ID, 'verb-input').send_keys('mix')
+        find(By.ID, 'btn-resolve').click()
+        wait_until(lambda: 'Mixing / Stirring' in text_of('#verb-result'), 10, 'single verb resolved')
+        find(By.ID, 'verb-input').clear()
+        find(By.ID, 'verb-input').send_keys('mix} ; ?s ?p ?o')
+        find(By.ID, 'btn-resolve').click()
+        wait_until(lambda: 'letters only' in text_of('#verb-result'), 10, 'bad verb refused')
+        assert graph.resolve_calls == ['soften', 'add', 'mix', 'bake', 'mix']
 
         # run: progress, the help request, answer "done", the outcome
         find(By.ID, 'btn-run').click()

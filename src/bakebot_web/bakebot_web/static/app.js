@@ -117,6 +117,17 @@ async function analyze() {
   return data;
 }
 
+async function resolveOne() {
+  const out = clear($('verb-result'));
+  const res = await api('POST', '/api/resolve', {verb: $('verb-input').value, object: $('verb-object').value});
+  if (res.ok === false && res.error) { out.appendChild(el('span', {class: 'bad'}, res.error)); return; }
+  const kind = res.match_kind || 'none';
+  out.appendChild(el('span', {class: kind === 'none' ? 'bad' : 'ok'},
+    (res.verb || '') + ' -> ' + (res.action_core || 'no action core') + (res.action_group ? ' / ' + res.action_group : '') +
+    ' · ' + matchText(res) + ((res.parameters || []).length ? ' · ' + res.parameters.map(paramText).join(', ') : '') +
+    (res.error ? ' · ' + res.error : '')));
+}
+
 /* ---- runs ------------------------------------------------------------------------------- */
 async function run() {
   showError('');
@@ -374,6 +385,7 @@ document.addEventListener('DOMContentLoaded', () => {
   $('btn-analyze').addEventListener('click', analyze);
   $('btn-run').addEventListener('click', run);
   $('btn-cancel').addEventListener('click', cancelRun);
+  $('btn-resolve').addEventListener('click', resolveOne);
   loadRecipes();
   connect();
 });
