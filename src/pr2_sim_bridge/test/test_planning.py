@@ -251,3 +251,22 @@ def test_merged_fixed_links_give_the_same_answers(kin):
     finally:
         full.close()
         merged.close()
+
+
+def test_left_arm_plans_around_box(kin):
+    mirror = np.array([-1, 1, -1, 1, -1, 1, -1])
+    qa, qb = Q_RIGHT_SIDE * mirror, Q_FRONT * mirror
+    right_tucked = {'r_' + k[2:]: v * (-1 if 'pan' in k or 'roll' in k else 1)
+                    for k, v in LEFT_ARM_TUCKED.items()}
+    pts = kin.arm_points('left', 0.5 * (qa + qb))
+    centre = tuple(0.5 * (pts[1] + pts[2]))
+    cc = CollisionChecker(obstacles=[Box((0.08, 0.08, 0.08), centre)],
+                          joint_positions=right_tucked)
+    try:
+        assert cc.is_valid('left', qa) and cc.is_valid('left', qb)
+        assert not cc.path_is_valid('left', [qa, qb])
+        res = ArmPlanner(kin, cc, seed=8).plan('left', qa, qb, timeout_s=5.0)
+        assert res.success and res.verified and res.method != 'straight line'
+        assert cc.path_is_valid('left', res.path)
+    finally:
+        cc.close()
