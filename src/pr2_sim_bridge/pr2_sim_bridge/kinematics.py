@@ -291,7 +291,10 @@ class PR2Kinematics:
                  torso: float = 0.0, pos_tol: float = 1e-3, rot_tol: float = 1e-2,
                  max_restarts: int = 24, max_iter_per_seed: int = 40,
                  timeout_s: float = 0.05) -> IKResult:
-        """Joint values placing the tool frame at the target (orientation optional)."""
+        """Joint values placing the tool frame at the target (orientation optional).
+
+        Tries ``q_seed`` first, then up to ``max_restarts`` other seeds (seed table, random)
+        until ``timeout_s``; ``max_restarts=0`` with a ``q_seed`` gives a purely local solve."""
         t0 = time.perf_counter()
         a = self.arm(arm)
         p = np.asarray(target_pos, dtype=float).reshape(-1)
@@ -338,8 +341,13 @@ class PR2Kinematics:
                         message='no solution within tolerance (unreachable or joint limits)')
 
     def _seed_sequence(self, a: _Arm, given: list, p_table: np.ndarray, R, max_restarts: int):
-        """Seeds: caller's, nearest table entry, next nearest table entries, then random."""
+        """Seeds: caller's, nearest table entry, next nearest table entries, then random.
+
+        With a caller seed and max_restarts == 0 only the caller's seed is tried (local IK:
+        the answer stays on the seed's branch, e.g. for Cartesian waypoints)."""
         yield from given
+        if given and max_restarts <= 0:
+            return
         d = self._seed_distances(a, p_table, R)
         first = int(np.argmin(d))
         yield a.table_q[first]

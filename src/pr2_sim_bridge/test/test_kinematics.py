@@ -3,7 +3,8 @@ import numpy as np
 import pytest
 
 from pr2_sim_bridge import robot_model as rm
-from pr2_sim_bridge.kinematics import PR2Kinematics, matrix_to_quat_xyzw, quat_xyzw_to_matrix
+from pr2_sim_bridge.kinematics import (PR2Kinematics, matrix_to_quat_xyzw, quat_xyzw_to_matrix,
+                                       wrap_angle)
 
 
 @pytest.fixture(scope='module')
@@ -125,3 +126,16 @@ def test_ik_bad_input_raises(kin):
         kin.fk('left', np.zeros(6))
     with pytest.raises(ValueError):
         kin.solve_ik('right', [0.5, 0.0, 0.8], torso=1.0)
+
+
+def test_ik_local_mode_stays_near_seed(kin):
+    rng = np.random.default_rng(21)
+    for _ in range(10):
+        q = kin.random_configuration('right', rng)
+        q[[0, 1, 2, 3, 5]] = np.clip(q[[0, 1, 2, 3, 5]], kin.lower['right'][[0, 1, 2, 3, 5]] + 0.1,
+                                     kin.upper['right'][[0, 1, 2, 3, 5]] - 0.1)
+        pos, quat = kin.fk('right', q)
+        # a 1 cm move of the target from a seed at q: the answer is a small joint change
+        res = kin.solve_ik('right', pos + [0.0, 0.0, 0.01], quat, q_seed=q, max_restarts=0)
+        assert res.success and res.restarts == 0
+        assert np.max(np.abs(wrap_angle(res.q - q))) < 0.2
