@@ -308,7 +308,7 @@ class RosBridgeClient:
         if not _wait_server(self._world.service_is_ready, self._t.server_wait_s):
             return WorldView(ok=False, error=f'unavailable: service {self.world_name} not available')
         future = self._world.call_async(self._srv_type.Request())
-        why = _wait_future(future, self._t.service_call_s, poll_s=self._t.poll_period_s)
+        why = _wait_future(future, self._t.service_call_s, poll_s=self._t.poll_period_s, alive=self.why_unavailable)
         if why:
             return WorldView(ok=False, error=f'unavailable: {self.world_name}: no answer ({why})')
         resp = future.result()

@@ -346,12 +346,18 @@ class RecipeRunner:
 
     def inferencer(self) -> Any:
         """The plan inferencer, loaded on first use (None with inferencer_error set if it cannot load)."""
-        if self._inferencer is None and not self._inferencer_error:
+        if self._inferencer is None:  # retried per recipe: the weights may be trained later
             try:
                 self._inferencer = self._inferencer_factory()
+                self._inferencer_error = ''
             except Exception as exc:  # noqa: BLE001 - reported per recipe
                 self._inferencer_error = f'plan inference unavailable: {type(exc).__name__}: {exc}'
         return self._inferencer
+
+    @property
+    def inferencer_error(self) -> str:
+        """Why the inferencer did not load ('' when it did or was not tried)."""
+        return self._inferencer_error
 
     def _emit(self, state: str, message: str) -> None:
         try:

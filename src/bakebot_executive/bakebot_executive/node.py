@@ -261,6 +261,8 @@ class ExecutiveNode(Node):
             return ''
 
     def _work(self) -> None:
+        if self.runner.inferencer() is None:  # load the plan model before the first recipe arrives
+            self.get_logger().error(self.runner.inferencer_error)
         while True:
             with self._cv:
                 while self._running and not self._queue:

@@ -73,7 +73,7 @@ class FakeBridgeNode(Node):
               + ' '.join(f'{p.name}={p.value}' for p in g.parameters), flush=True)
         goal = MotionPrimitive(g.primitive, g.target, g.destination, tuple(param_from_msg(p) for p in g.parameters))
         res = RunPrimitive.Result()
-        steps = 3
+        steps = self.opts.steps
         for i in range(steps):
             if gh.is_cancel_requested:
                 print(f'CANCELED {g.primitive}', flush=True)
@@ -107,6 +107,7 @@ def main():
     ap.add_argument('--fail', nargs='*', default=[])
     ap.add_argument('--unsupported', nargs='*', default=[])
     ap.add_argument('--no-heartbeat', action='store_true')
+    ap.add_argument('--steps', type=int, default=3, help='motion steps per goal (cancel is checked between)')
     opts, rest = ap.parse_known_args()
     rclpy.init(args=rest)
     node = FakeBridgeNode(opts)

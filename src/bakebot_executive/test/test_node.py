@@ -113,7 +113,8 @@ def test_parsed_topic_queue_and_parse_errors(graph):
     g, c = graph
     g.start_bridge('--primitive-s', '0.5')
     g.start_executive('queue_limit:=1')
-    assert wait_until(lambda: c.states(), 20)  # the executive is up ('idle')
+    assert c.action.wait_for_server(timeout_sec=30)  # the executive is up
+    assert wait_until(lambda: c.parsed_pub.get_subscription_count() > 0, 10)
     bad = c.ParsedRecipe(recipe_id='bad-one', text='???', ok=False, error='no instruction sentences')
     c.parsed_pub.publish(bad)
     hit = wait_until(lambda: c.find_status(lambda m: m.state == 'error' and 'no instruction' in m.message), 10)
