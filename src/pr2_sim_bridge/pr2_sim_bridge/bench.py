@@ -372,7 +372,9 @@ def build_parser() -> argparse.ArgumentParser:
     pl = sub.add_parser('plan', help='tabletop planning time and re-checked collisions')
     pl.add_argument('--n', type=int, default=50)
     pl.add_argument('--timeout', type=float, default=1.0, help='per-query planner timeout (s)')
-    pl.add_argument('--planner', default='RRTConnect')
+    pl.add_argument('--planner', default='RRTConnect',
+                    choices=['RRTConnect', 'RRT', 'RRTstar', 'InformedRRTstar', 'SORRTstar',
+                             'AORRTC'])
     pl.add_argument('--margin', type=float, default=0.0,
                     help='world clearance kept by planned configurations (m)')
     pl.add_argument('--baseline-n', type=int, default=None,

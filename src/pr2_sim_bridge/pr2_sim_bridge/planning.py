@@ -45,7 +45,8 @@ from ompl import util as ou
 
 from . import robot_model as rm
 
-_PLANNERS = ('RRTConnect', 'RRT', 'RRTstar', 'InformedRRTstar', 'SORRTstar', 'AORRTC')
+PLANNERS = ('RRTConnect', 'RRT', 'RRTstar', 'InformedRRTstar', 'SORRTstar', 'AORRTC')
+_PLANNERS = PLANNERS
 
 if hasattr(ou, 'setLogLevel'):  # OMPL prints info lines per solve otherwise
     ou.setLogLevel(ou.LogLevel.LOG_WARN)

@@ -55,6 +55,16 @@ def test_bad_arguments():
         bench.main(['ik', '--n', '0'])
     with pytest.raises(SystemExit):
         bench.main(['nonsense'])
+    with pytest.raises(SystemExit):
+        bench.main(['plan', '--planner', 'NoSuchPlanner'])
+
+
+def test_bench_planner_choices_match_planning():
+    from pr2_sim_bridge.planning import PLANNERS
+    parser = bench.build_parser()
+    plan = parser._subparsers._group_actions[0].choices['plan']
+    choices = next(a.choices for a in plan._actions if a.dest == 'planner')
+    assert tuple(choices) == PLANNERS
 
 
 def test_sim_delegates_to_sim_bench(monkeypatch, capsys):
