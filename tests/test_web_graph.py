@@ -1,7 +1,8 @@
 """bakebot-web against real nodes of the graph (HTTP, no browser).
 
-`test_analyze_with_the_real_parser_only`: the real recipe_parser node and the real bakebot-web process; the page's
-analysis is the parser's (verbs highlighted by its offsets) and the missing reasoner/executive give clear errors.
+`test_analyze_with_the_real_parser_and_reasoner`: the real recipe_parser node and the real bakebot-web process; the
+page's analysis is the parser's (verbs highlighted by its offsets) and the missing reasoner/executive give clear
+errors; then the real akg_reasoner joins and the same page request returns its action cores and parameters.
 """
 from __future__ import annotations
 
@@ -52,7 +53,7 @@ def start_web(processes, port: int, *extra: str):
                                            '-p', f'port:={port}', *extra])
 
 
-def test_analyze_with_the_real_parser_only(ros_domain, processes):
+def test_analyze_with_the_real_parser_and_reasoner(ros_domain, processes):
     parser = processes.start('recipe_parser', [sys.executable, '-m', 'recipe_parser.node', '--ros-args',
                                                '--params-file', str(ROOT / 'config' / 'recipe_parser.yaml')])
     port = free_port()
@@ -90,4 +91,22 @@ def test_analyze_with_the_real_parser_only(ros_domain, processes):
     # the parser's own refusal reaches the page as the error
     status, bad = call(base, '/api/analyze', {'text': '12345 ###'})
     assert status == 200 and not bad['ok'] and bad['error'], bad
+
+    # the real reasoner joins: action cores, groups, match kinds and parameters with units from the AKG
+    reasoner = processes.start('akg_reasoner', [sys.executable, '-m', 'akg_reasoner.node', '--ros-args',
+                                                '--params-file', str(ROOT / 'config' / 'akg_reasoner.yaml')])
+
+    def reasoner_seen():
+        if reasoner.poll() is not None:
+            pytest.fail('akg_reasoner exited:\n' + processes.log('akg_reasoner'))
+        return call(base, '/api/graph')[1]['servers']['/akg/resolve_action']
+    wait_until(reasoner_seen, 60, '/akg/resolve_action discovered')
+    status, data = call(base, '/api/analyze', {'text': text})
+    assert status == 200 and data['ok'], data
+    res = {v['lemma']: v['resolution'] for v in data['verbs']}
+    assert res['beat']['ok'] and res['beat']['action_core'] and res['beat']['match_kind'] != 'none', res['beat']
+    assert res['add']['action_core'] and all('unit' in p for p in res['add']['parameters'])
+    assert all(r.get('ok') for r in res.values()), res  # every verb answered (context retried when refused)
+    status, one = call(base, '/api/resolve', {'verb': 'whisk', 'object': 'the eggs'})
+    assert status == 200 and one['ok'] and one['action_core'], one
     assert processes.stop(web) == 0, processes.log('bakebot_web')

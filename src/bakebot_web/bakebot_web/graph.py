@@ -212,9 +212,19 @@ class RosGraphBackend:
                                              f'{self.settings.resolve_timeout_s:g} s'}
                     else:
                         row['resolution'] = convert.to_plain(resp)
+                        if not resp.ok and row['sentence']:
+                            self._retry_without_context(row)
                 out['verbs'].append(row)
             out['plan'] = self._plan_of(text)
             return out
+
+    def _retry_without_context(self, row: dict) -> None:
+        """The context is optional: when the reasoner refuses the call, ask again with verb and object only."""
+        refused = row['resolution'].get('error', '')
+        resp = self.cmd.resolve(row['lemma'], row['object'], '', timeout_s=self.settings.resolve_timeout_s)
+        if resp is not None and resp.ok:
+            row['resolution'] = convert.to_plain(resp)
+            row['resolution']['context_refused'] = refused
 
     def _plan_of(self, text: str) -> dict:
         """The executive's plan per sentence (/bakebot/plan_recipe), or why there is none."""

@@ -69,7 +69,8 @@ function renderAnalysis(data) {
       el('td', {}, v.object || ''),
       el('td', {class: 'core'}, r.action_core || '-'),
       el('td', {}, r.action_group || '-'),
-      el('td', {class: 'match', title: r.explanation || ''}, matchText(r)),
+      el('td', {class: 'match', title: r.explanation || ''}, matchText(r),
+        r.context_refused ? el('div', {class: 'hint'}, 'without the sentence as context: ' + r.context_refused) : null),
       el('td', {}, paramList(r.parameters)),
       el('td', {}, (r.prior_tasks || []).join(', '))));
   }
