@@ -571,6 +571,7 @@ class CollisionChecker:
         """Place the PR2 base_footprint in the world frame."""
         pb.resetBasePositionAndOrientation(self.robot, list(position), list(quat_xyzw),
                                            physicsClientId=self.client)
+        self._place_all_attached()
 
     def set_joint_positions(self, joint_positions: dict) -> None:
         """Set any PR2 joints (torso, the other arm, head, grippers) by URDF name."""
@@ -579,6 +580,7 @@ class CollisionChecker:
                 raise ValueError(f'unknown PR2 joint {name!r}')
             pb.resetJointState(self.robot, self._joint_index[name], float(val),
                                physicsClientId=self.client)
+        self._place_all_attached()
 
     def joint_position(self, name: str) -> float:
         """Current value of one PR2 joint in the checker's copy."""
@@ -606,6 +608,7 @@ class CollisionChecker:
         rel_p, rel_o = pb.multiplyTransforms(tool_pos, tool_orn, list(position_in_tool),
                                              list(quat_in_tool))
         self._attach_pose[arm] = (rel_p, rel_o, tool_link)
+        self._place_attached(arm)
         lo, hi = pb.getAABB(body, -1, physicsClientId=c)
         size = 0.5 * float(np.linalg.norm(np.subtract(hi, lo)))
         self._lever = ARM_LEVER_M + size + float(np.linalg.norm(position_in_tool))
@@ -618,6 +621,10 @@ class CollisionChecker:
             pb.removeBody(body, physicsClientId=self.client)
         if not self._attached:
             self._lever = ARM_LEVER_M.copy()
+
+    def _place_all_attached(self) -> None:
+        for arm in list(self._attached):
+            self._place_attached(arm)
 
     def _place_attached(self, arm: str) -> None:
         body = self._attached.get(arm)

@@ -90,6 +90,14 @@ def test_obstacle_management_and_attach(kin):
         # a long held box hanging along the tool's -z axis reaches the ball
         cc.attach('right', Box((0.02, 0.02, 0.15)), (0.0, 0.0, -0.17))
         assert not cc.is_valid('right', Q_FRONT)
+        # the held box is an obstacle for the other arm too, wherever the right arm is
+        cc.set_joint_positions(dict(zip(
+            ['r_shoulder_pan_joint', 'r_shoulder_lift_joint', 'r_upper_arm_roll_joint',
+             'r_elbow_flex_joint', 'r_forearm_roll_joint', 'r_wrist_flex_joint',
+             'r_wrist_roll_joint'], Q_FRONT)))
+        held = cc._attached['right']
+        box_pos = pb.getBasePositionAndOrientation(held, physicsClientId=cc.client)[0]
+        assert np.linalg.norm(np.subtract(box_pos, T[:3, 3] - 0.17 * T[:3, 2])) < 1e-6
         cc.detach('right')
         assert cc.is_valid('right', Q_FRONT)
         cc.set_obstacle_pose(name, pos)
