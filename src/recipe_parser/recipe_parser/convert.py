@@ -60,6 +60,11 @@ def verb_to_msg(v: VerbData, recipe_id: str = ''):
     m.start = _i32(v.start)
     m.end = _i32(v.end)
     m.arguments = [arg_to_msg(a) for a in v.arguments]
+    if v.negated:
+        # ActionVerb has no negation field: carried as a manner argument "not" (start -1)
+        neg = _msgs()[0]()
+        neg.role, neg.text, neg.start, neg.end, neg.has_value = 'manner', 'not', -1, -1, False
+        m.arguments.append(neg)
     return m
 
 
@@ -104,11 +109,19 @@ def arg_from_msg(m) -> Dict[str, Any]:
 
 def verb_from_msg(m) -> Dict[str, Any]:
     """Return the dict form of an ActionVerb message."""
+    d = _verb_dict(m)
+    d['arguments'] = [a for a in d['arguments'] if not (a['start'] < 0 and a['text'] == 'not')]
+    return d
+
+
+def _verb_dict(m) -> Dict[str, Any]:
     return {'index': int(m.index), 'sentence_index': int(m.sentence_index),
             'step_index': int(m.step_index), 'surface': m.surface, 'lemma': m.lemma,
             'lemma_untrimmed': m.lemma_untrimmed, 'particle': m.particle,
             'start': int(m.start), 'end': int(m.end),
-            'arguments': [arg_from_msg(a) for a in m.arguments]}
+            'arguments': [arg_from_msg(a) for a in m.arguments],
+            'negated': any(a.role == 'manner' and a.text.lower() in ('not', 'do not', "don't", 'never')
+                           and a.start < 0 for a in m.arguments)}
 
 
 def parsed_from_msg(m) -> Dict[str, Any]:

@@ -49,6 +49,7 @@ class VerbData:
     start: int
     end: int
     arguments: List[ArgumentData] = field(default_factory=list)
+    negated: bool = False  # "do not overmix": an instruction NOT to do it
 
     def args(self, role: str) -> List[ArgumentData]:
         """Return the arguments with the given role, in text order."""
@@ -101,7 +102,8 @@ class ParsedRecipeData:
                                   step_index=int(v['step_index']), surface=v['surface'],
                                   lemma=v['lemma'], lemma_untrimmed=v.get('lemma_untrimmed', v['lemma']),
                                   particle=v.get('particle', ''), start=int(v['start']),
-                                  end=int(v['end']), arguments=args))
+                                  end=int(v['end']), arguments=args,
+                                  negated=bool(v.get('negated', False))))
         sentences = [SentenceData(index=int(s['index']), step_index=int(s['step_index']),
                                   text=s['text'], start=int(s['start']), end=int(s['end']))
                      for s in d.get('sentences', [])]

@@ -201,6 +201,12 @@ def pred_from_spacy(doc, text: str) -> List[PredVerb]:
     return out
 
 
+def gold_lemma(parser, ac_text: str) -> str:
+    """The verb lemma of a gold AC span: its first word that is not 'not'/'do'/'to'."""
+    words = [w for w in ac_text.lower().split() if w not in ('not', 'do', "don't", 'to')]
+    return parser.lemmatize_verb(words[0]) if words else ''
+
+
 def evaluate(docs: List[BratDoc], parser, baseline_nlp=None, batch_size: int = 32) -> Dict:
     """Return {'ours': metrics, 'baseline': metrics, 'n_docs', ...}."""
     ours: Dict[str, Counts] = {}
@@ -211,8 +217,7 @@ def evaluate(docs: List[BratDoc], parser, baseline_nlp=None, batch_size: int = 3
     base_docs = list(baseline_nlp.pipe(texts, batch_size=batch_size)) if baseline_nlp else []
     for k, (d, res) in enumerate(zip(docs, results)):
         gold = d.gold_verbs()
-        lemmas = [parser.lemmatize_verb(g.text.split()[0].lower()) if g.text.split() else ''
-                  for g in gold]
+        lemmas = [gold_lemma(parser, g.text) for g in gold]
         if not res.ok:
             errors.append({'doc': d.name, 'error': res.error})
         score_doc(pred_from_parsed(res) if res.ok else [], gold, lemmas, ours)

@@ -21,7 +21,8 @@ from typing import Callable, Dict, List, Optional, Sequence, Set, Tuple
 from . import ingredients as ingr
 from .data import (ArgumentData, ROLE_CONDITION, ROLE_DESTINATION, ROLE_DURATION, ROLE_MANNER,
                    ROLE_OBJECT, ROLE_SOURCE, ROLE_TEMPERATURE, ROLE_TOOL, SentenceData, VerbData)
-from .normalize import COOKING_VERBS, SpellFixer, clean, is_known_verb, normalize_verb
+from .normalize import (COOKING_VERBS, SpellFixer, _prefixed_verb, clean, is_known_verb,
+                        normalize_verb)
 from .quantities import Quantity, find_durations, find_temperatures
 
 NON_ACTION = frozenset('''
@@ -245,7 +246,7 @@ class Extractor:
         lemma = self._candidate_lemma(t)
         if lemma in NON_ACTION or low in NON_ACTION:
             return False
-        if not is_known_verb(lemma):
+        if not is_known_verb(lemma) and not (t.pos_ == 'VERB' and _prefixed_verb(lemma)):
             return False
         nxt = toks[i + 1] if i + 1 < len(toks) else None
         prev = toks[i - 1] if i > 0 else None
@@ -468,7 +469,9 @@ class Extractor:
                         if r not in used:
                             used.append(r)
             v.args.sort(key=lambda a: (a.start, a.end))
-            out.append(VerbData(index=base_index + vi, sentence_index=sent.index,
+            negated = any(x.lower_ in ('not', "n't", 'never', 'avoid')
+                          for x in toks[max(0, v.tok - 3):v.tok])
+            out.append(VerbData(index=base_index + vi, sentence_index=sent.index, negated=negated,
                                 step_index=sent.step_index, surface=surface, lemma=lemma,
                                 lemma_untrimmed=untrimmed, particle=particle, start=t.idx,
                                 end=t.idx + len(t.text), arguments=v.args))

@@ -83,6 +83,17 @@ def trim_prefix(lemma: str) -> str:
     return lemma
 
 
+_ALL_PREFIXES = ('over', 'under', 'post', 'pre', 're', 'un', 'de', 'mis', 'out')
+
+
+def _prefixed_verb(w: str) -> bool:
+    """Return True for 'overbake', 'precook', 're-heat': a prefix plus a known verb."""
+    for p in _ALL_PREFIXES:
+        if w.startswith(p) and len(w) - len(p) >= 3 and w[len(p):].lstrip('-') in wordnet_verbs():
+            return True
+    return False
+
+
 class SpellFixer:
     """Spell-correct only words unknown to the verb lexicon; results are cached."""
 
@@ -131,7 +142,7 @@ def normalize_verb(surface: str, lemmatize: Callable[[str], str],
         return '', ''
     if speller is not None and w not in wordnet_verbs():
         lem0 = lemmatize(w)
-        if lem0 not in wordnet_verbs():
+        if lem0 not in wordnet_verbs() and not _prefixed_verb(lem0) and not _prefixed_verb(w):
             w = speller.fix(w)
     lem = lemmatize(w) or w
     if lem not in wordnet_verbs() and w in wordnet_verbs():

@@ -118,7 +118,11 @@ class RecipeParser:
             lemmas = self._lemmatizer.rule_lemmatize(doc[0])
         except Exception:  # noqa: BLE001 - lemmatizer tables missing: fall back to the word
             return word
-        return (lemmas[0] if lemmas else word).lower()
+        lemma = (lemmas[0] if lemmas else word).lower()
+        from .normalize import is_known_verb
+        if not is_known_verb(lemma) and is_known_verb(word):
+            return word  # "press" -> "pres" without morphology: keep the known verb
+        return lemma
 
     def _prepare(self, item: Input) -> Tuple[Optional[str], Optional[Layout], List[str], Any]:
         """Validate one input; return (error, layout, ingredient lines, original)."""

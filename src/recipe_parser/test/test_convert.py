@@ -27,3 +27,12 @@ def test_failure_message(parser):
     m = to_msg(parser.parse(''), recipe_id='x')
     assert (m.recipe_id, m.ok, len(m.verbs)) == ('x', False, 0)
     assert 'empty' in m.error
+
+
+def test_negation_survives_messages(parser):
+    from recipe_parser.convert import data_from_msg, to_msg
+    d = parser.parse('Do not stir the sauce.')
+    m = to_msg(d)
+    assert any(a.text == 'not' and a.start == -1 for a in m.verbs[0].arguments)
+    back = data_from_msg(m)
+    assert back.verbs[0].negated and back.verbs == d.verbs

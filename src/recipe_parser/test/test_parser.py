@@ -90,7 +90,7 @@ def test_preheat_keeps_untrimmed_lemma(parser):
     ('Put the dough on a greased tray.', ['put']),
     ('Pour in the boiling water.', ['pour']),
     ('Step 1\nBeat the eggs.', ['beat']),
-    ('Note: do not overmix.\nBake the cake.', ['bake']),
+    ('Note:\nBake the cake.', ['bake']),
     ('Add salt and pepper to taste.', ['add']),
     ('Bake until the cake springs back when touched.', ['bake']),
     ('Place in a baking dish with the brown sugar.', ['place']),
@@ -163,3 +163,44 @@ def test_pipe_keeps_order_and_refuses_bad_items(parser):
 def test_module_level_parse_recipe():
     d = parse_recipe('Chop the onions.')
     assert [v.lemma for v in d.verbs] == ['chop']
+
+
+@pytest.mark.parametrize('text,lemmas', [
+    ('Let stand 5 minutes.', ['stand']),
+    ('Allow to cool completely.', ['cool']),
+    ('Reduce heat; simmer, uncovered, for 10 minutes.', ['reduce', 'simmer']),
+    ('Do not overbake.', ['overbake']),
+])
+def test_let_allow_and_lists(parser, text, lemmas):
+    assert [v.lemma_untrimmed for v in parser.parse(text).verbs] == lemmas
+
+
+def test_negated_instructions_are_marked(parser):
+    d = parser.parse('Note: do not overmix.\nBake the cake.')
+    assert [(v.lemma, v.negated) for v in d.verbs] == [('overmix', True), ('bake', False)]
+
+
+def test_random_text_never_crashes(parser):
+    from hypothesis import HealthCheck, given, settings
+    from hypothesis import strategies as st
+
+    words = st.sampled_from(['Peel', 'and', 'core', 'the', 'apple', ',', '.', '1)', '\n', 'bake',
+                             '180°C', 'for', '15', 'min', 'until', 'smooth', '🍪', '<b>', 'of',
+                             'Step', 'to', 'make', 'Ingredients:', '2 cups', 'flour', '(', ')'])
+    texts = st.one_of(st.text(max_size=200), st.lists(words, max_size=40).map(' '.join))
+
+    @settings(max_examples=80, deadline=None, suppress_health_check=list(HealthCheck))
+    @given(texts)
+    def check(text):
+        d = parser.parse(text)
+        assert isinstance(d, ParsedRecipeData)
+        if d.ok:
+            for v in d.verbs:
+                assert d.text[v.start:v.end] == v.surface
+                for a in v.arguments:
+                    assert 0 <= a.start <= a.end <= len(d.text)
+                    assert d.text[a.start:a.end] == a.text
+        else:
+            assert d.error
+
+    check()
