@@ -15,11 +15,12 @@ bakebot_up:
   respawn_stable_after_s: 30.0
   shutdown_timeout_s: 10.0
   ready_timeout_s: 120.0
-  # what must answer before the graph counts as up (only checked for the nodes started)
+  # what must answer (a matched server, not just a name in the graph) before the graph counts as up;
+  # only checked for the nodes started
   ready:
-    - {name: /recipe/parse, kind: service, node: recipe_parser}
-    - {name: /akg/resolve_action, kind: service, node: akg_reasoner}
-    - {name: /pr2/world_state, kind: service, node: pr2_sim_bridge}
-    - {name: /pr2/run_primitive, kind: action, node: pr2_sim_bridge}
-    - {name: /bakebot/help_response, kind: service, node: bakebot_executive}
-    - {name: /bakebot/execute_recipe, kind: action, node: bakebot_executive}
+    - {name: /recipe/parse, type: bakebot_interfaces/srv/ParseRecipe, kind: service, node: recipe_parser}
+    - {name: /akg/resolve_action, type: bakebot_interfaces/srv/ResolveAction, kind: service, node: akg_reasoner}
+    - {name: /pr2/world_state, type: bakebot_interfaces/srv/WorldState, kind: service, node: pr2_sim_bridge}
+    - {name: /pr2/run_primitive, type: bakebot_interfaces/action/RunPrimitive, kind: action, node: pr2_sim_bridge}
+    - {name: /bakebot/help_response, type: bakebot_interfaces/srv/HelpResponse, kind: service, node: bakebot_executive}
+    - {name: /bakebot/execute_recipe, type: bakebot_interfaces/action/ExecuteRecipe, kind: action, node: bakebot_executive}

@@ -19,7 +19,7 @@ from std_msgs.msg import String
 
 from bakebot_interfaces.action import ExecuteRecipe
 from bakebot_interfaces.msg import ExecutionStatus, HelpRequest, ParsedRecipe
-from bakebot_interfaces.srv import HelpResponse, ParseRecipe, ResolveAction
+from bakebot_interfaces.srv import HelpResponse, ParseRecipe, PlanRecipe, ResolveAction, WorldState
 
 
 @dataclass
@@ -50,6 +50,8 @@ class BakebotCommander:
         self._help = self.node.create_client(HelpResponse, '/bakebot/help_response')
         self._resolve = self.node.create_client(ResolveAction, '/akg/resolve_action')
         self._parse = self.node.create_client(ParseRecipe, '/recipe/parse')
+        self._world = self.node.create_client(WorldState, '/pr2/world_state')
+        self._plan = self.node.create_client(PlanRecipe, '/bakebot/plan_recipe')
         self._lock = threading.Lock()
         self.statuses: list[ExecutionStatus] = []
         self.help_requests: list[HelpRequest] = []
@@ -100,7 +102,7 @@ class BakebotCommander:
                        actions: bool = True) -> list[str]:
         """Wait until the graph's servers answer; return the names still missing (empty = ready)."""
         clients = {'/bakebot/help_response': self._help, '/akg/resolve_action': self._resolve,
-                   '/recipe/parse': self._parse}
+                   '/recipe/parse': self._parse, '/pr2/world_state': self._world}
         deadline = time.monotonic() + timeout_s
         missing: list[str] = []
         while True:
@@ -129,6 +131,18 @@ class BakebotCommander:
             return None
         resp = self._wait(self._parse.call_async(ParseRecipe.Request(text=text)), timeout_s)
         return None if resp is None else resp.recipe
+
+    def world_state(self, timeout_s: float = 5.0):
+        """Call /pr2/world_state; the WorldState response or None on timeout."""
+        if not self._world.wait_for_service(timeout_sec=timeout_s):
+            return None
+        return self._wait(self._world.call_async(WorldState.Request()), timeout_s)
+
+    def plan(self, recipe_text: str, timeout_s: float = 30.0):
+        """Call /bakebot/plan_recipe (the inferred plan, not executed); the response or None."""
+        if not self._plan.wait_for_service(timeout_sec=timeout_s):
+            return None
+        return self._wait(self._plan.call_async(PlanRecipe.Request(recipe_text=recipe_text)), timeout_s)
 
     def answer_help(self, answer: str, request_id: str = '', note: str = '', timeout_s: float = 5.0):
         """Answer a help request (done | skip | abort); the HelpResponse or None on timeout."""

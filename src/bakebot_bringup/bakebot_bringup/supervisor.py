@@ -141,7 +141,8 @@ class Supervisor:
     def stop(self, timeout_s: float = 10.0, order: list[str] | None = None) -> dict[str, int | None]:
         """SIGINT each child (in `order`, others after), wait, SIGKILL what is left; return exit codes."""
         self._stopping = True
-        names = (order or []) + [n for n in self._children if n not in (order or [])]
+        first = [n for n in (order or []) if n in self._children]
+        names = first + [n for n in self._children if n not in first]
         for name in names:
             proc = self._children[name].proc
             if proc is not None and proc.poll() is None:

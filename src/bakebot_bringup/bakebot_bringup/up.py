@@ -66,12 +66,29 @@ def build_specs(cfg: dict, config_dir: Path, *, record: bool = True, gui: bool =
     return specs
 
 
-def missing_servers(node, services: list[str], actions: list[str]) -> list[str]:
-    """Names of the configured services/actions that are not yet offered in the graph."""
-    offered = {name for name, _ in node.get_service_names_and_types()}
-    missing = [s for s in services if s not in offered]
-    missing += [a for a in actions if f'{a}/_action/send_goal' not in offered]
-    return missing
+def _import_interface(type_name: str):
+    pkg, kind, name = type_name.split('/')
+    return getattr(__import__(f'{pkg}.{kind}', fromlist=[name]), name)
+
+
+class ReadinessProbe:
+    """Clients for the configured servers: ready means a server is matched, not just a name in the graph."""
+
+    def __init__(self, node, servers: list[dict]) -> None:
+        from rclpy.action import ActionClient
+        self._clients = []
+        for server in servers:
+            iface = _import_interface(server['type'])
+            if server['kind'] == 'action':
+                client = ActionClient(node, iface, server['name'])
+                self._clients.append((server['name'], client.server_is_ready))
+            else:
+                client = node.create_client(iface, server['name'])
+                self._clients.append((server['name'], client.service_is_ready))
+
+    def missing(self) -> list[str]:
+        """Names of the servers not yet available."""
+        return [name for name, is_ready in self._clients if not is_ready()]
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -118,15 +135,15 @@ def main(argv: list[str] | None = None) -> int:
     ready = False
     started_nodes = {s.name for s in specs}
     wanted = [r for r in cfg.get('ready', []) if r['node'] in started_nodes]
-    services = [r['name'] for r in wanted if r['kind'] == 'service']
-    actions = [r['name'] for r in wanted if r['kind'] == 'action']
+    readiness = ReadinessProbe(probe, wanted)
     ready_timeout = float(cfg.get('ready_timeout_s', 120.0))
     warned = False
     try:
         while not stop['requested']:
             sup.poll()
             if not ready:
-                missing = missing_servers(probe, services, actions)
+                rclpy.spin_once(probe, timeout_sec=0.0)
+                missing = readiness.missing()
                 if not missing:
                     ready = True
                     print(f'[bakebot-up] graph ready in {time.monotonic() - started:.1f} s '

@@ -42,7 +42,7 @@ def test_a_dying_child_is_respawned_and_all_stop_cleanly(tmp_path):
     assert sup.restarts('crasher') >= 2
     assert 3 in sup.exit_codes()['crasher']
     assert sup.pid('sleeper') is not None
-    codes = sup.stop(timeout_s=5.0)
+    codes = sup.stop(timeout_s=5.0, order=['not_started', 'crasher'])
     assert codes['sleeper'] == 0
     assert sup.pid('sleeper') is None
     assert (tmp_path / 'sleeper.log').exists()

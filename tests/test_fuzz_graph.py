@@ -1,0 +1,134 @@
+"""Hostile input against the running graph: every node stays alive, every input gets an answer that says what was
+wrong, memory stays bounded, and afterwards the graph still resolves and executes a normal recipe."""
+import time
+
+import pytest
+from conftest import PYTHON, ROOT, wait_until
+from hostile_inputs import HOSTILE_QUERIES, hostile_texts, hostile_verbs
+
+pytestmark = pytest.mark.integration
+
+NODES = {'recipe_parser', 'akg_reasoner', 'pr2_sim_bridge', 'bakebot_executive', 'bakebot_recorder'}
+N_SERVICE_TEXTS = 1500     # through /recipe/parse (one response each)
+N_TOPIC_TEXTS = 300        # through /recipe/text (one ParsedRecipe each, none silently dropped)
+
+
+def _rss_kb(pid: int) -> int:
+    with open(f'/proc/{pid}/status') as fh:
+        for line in fh:
+            if line.startswith('VmRSS:'):
+                return int(line.split()[1])
+    return 0
+
+
+def _pids_by_node(domain: int) -> dict:
+    """PIDs of this test's node processes: `__node:=<name>` in the command line and our ROS_DOMAIN_ID."""
+    import os
+    pids = {}
+    for entry in os.listdir('/proc'):
+        if not entry.isdigit():
+            continue
+        try:
+            cmd = open(f'/proc/{entry}/cmdline', 'rb').read().decode(errors='replace')
+            env = open(f'/proc/{entry}/environ', 'rb').read().split(b'\0')
+        except OSError:
+            continue
+        if f'ROS_DOMAIN_ID={domain}'.encode() not in env:
+            continue
+        for node in NODES:
+            if f'__node:={node}' in cmd:
+                pids[node] = int(entry)
+    return pids
+
+
+@pytest.fixture
+def graph(tmp_path, processes, ros_domain):
+    from bakebot_bringup.commander import BakebotCommander
+    up = processes.start('bakebot-up', [PYTHON, '-m', 'bakebot_bringup.up', '--bag-dir', str(tmp_path / 'bags'),
+                                        '--log-dir', str(tmp_path / 'logs')])
+    commander = BakebotCommander('fuzz_test')
+    missing = commander.wait_for_graph(timeout_s=240.0)
+    if missing:
+        commander.close()
+        pytest.fail(f'graph not up: {missing}\n{processes.log("bakebot-up")}')
+    yield commander, up, ros_domain
+    commander.close()
+
+
+def test_hostile_input_everywhere_then_a_normal_recipe(graph):
+    from bakebot_interfaces.srv import ParseRecipe, QueryGraph, ResolveAction
+    commander, _up, domain = graph
+    node = commander.node
+    pids = _pids_by_node(domain)
+    assert NODES <= set(pids), pids
+    rss_before = {n: _rss_kb(p) for n, p in pids.items()}
+    parse = node.create_client(ParseRecipe, '/recipe/parse')
+    resolve = node.create_client(ResolveAction, '/akg/resolve_action')
+    query = node.create_client(QueryGraph, '/akg/query')
+    for client in (parse, resolve, query):
+        assert client.wait_for_service(timeout_sec=30)
+
+    def call(client, request, timeout=30.0):
+        future = client.call_async(request)
+        deadline = time.monotonic() + timeout
+        while not future.done() and time.monotonic() < deadline:
+            time.sleep(0.002)
+        assert future.done(), f'no answer from {client.srv_name} within {timeout} s'
+        return future.result()
+
+    # -- /recipe/parse: a response for every text; refused ones say why
+    tried = 0
+    for category, text in hostile_texts(N_SERVICE_TEXTS, seed=1):
+        recipe = call(parse, ParseRecipe.Request(text=text)).recipe
+        tried += 1
+        assert recipe.ok or recipe.error, f'{category}: refused without a reason'
+        if category in ('empty', 'whitespace', '1MB', '1MB-words'):
+            assert not recipe.ok, f'{category} should be refused'
+
+    # -- /akg/resolve_action and /akg/query with hostile arguments
+    triples_before = call(query, QueryGraph.Request(query='SELECT (COUNT(*) AS ?n) WHERE { ?s ?p ?o }')).rows
+    for verb in hostile_verbs(seed=2):
+        for obj in ('', verb, '"; DROP ALL; #'):
+            res = call(resolve, ResolveAction.Request(verb=verb, object=obj, context=verb))
+            tried += 1
+            assert res.match_kind in ('none', 'direct', 'prefix_trimmed', 'synonym', 'similarity', 'llm')
+            if res.match_kind == 'none':
+                assert res.explanation or res.error
+    for q in HOSTILE_QUERIES:
+        res = call(query, QueryGraph.Request(query=q, max_rows=10, timeout_s=2.0))
+        tried += 1
+        if not q.lstrip().upper().startswith('SELECT') or 'DROP' in q or 'SERVICE' in q:
+            assert not res.ok and res.error, f'query should be refused: {q[:60]!r}'
+    triples_after = call(query, QueryGraph.Request(query='SELECT (COUNT(*) AS ?n) WHERE { ?s ?p ?o }')).rows
+    assert [r.values for r in triples_after] == [r.values for r in triples_before], 'the graph changed'
+
+    # -- /recipe/text: one ParsedRecipe per text, none silently dropped; errors reach /bakebot/status
+    parsed_before = len(commander.parsed)
+    errors_before = sum(1 for s in commander.statuses if s.state == 'error')
+    topic_inputs = [t for c, t in hostile_texts(N_TOPIC_TEXTS, seed=3, big=False)
+                    if c in ('empty', 'whitespace', 'control', 'only-punctuation', 'random-bytes', 'injection',
+                             'random-unicode', 'emoji', 'html', 'script', 'nul', 'long-word')]
+    for text in topic_inputs:
+        commander.publish_text(text)
+        tried += 1
+        time.sleep(0.01)
+    wait_until(lambda: len(commander.parsed) - parsed_before >= len(topic_inputs), 120,
+               f'{len(topic_inputs)} ParsedRecipe messages')
+    refused = [p for p in commander.parsed[parsed_before:] if not p.ok]
+    assert all(p.error for p in refused)
+    wait_until(lambda: sum(1 for s in commander.statuses if s.state == 'error') - errors_before >= len(refused),
+               60, 'an error status per refused text')
+
+    # -- every node alive, memory bounded
+    pids_after = _pids_by_node(domain)
+    assert {n: pids_after.get(n) for n in NODES} == {n: pids[n] for n in NODES}, 'a node died or was respawned'
+    growth = {n: _rss_kb(p) - rss_before[n] for n, p in pids.items()}
+    assert all(g < 400_000 for g in growth.values()), f'memory grew (kB): {growth}'
+
+    # -- and the graph still works
+    res = call(resolve, ResolveAction.Request(verb='stir', object='the batter'))
+    assert res.action_core == 'Mixing'
+    assert commander.execute((ROOT / 'recipes' / 'short_test.txt').read_text())
+    assert commander.wait_for_result(300), 'normal recipe not finished after the fuzzing'
+    assert commander.get_result().success, commander.get_result().message
+    print(f'hostile inputs tried and survived: {tried}; memory growth kB: {growth}')
