@@ -139,8 +139,8 @@ def parsed_to_dict(msg: Any) -> dict:
         pass
 
     def arg(a: Any) -> dict:
-        return {'role': a.role, 'text': a.text, 'start': a.start, 'end': a.end, 'has_value': a.has_value,
-                'value': a.value, 'unit': a.unit, 'resolved': list(a.resolved)}
+        return {'role': a.role, 'text': a.text, 'start': a.start, 'end': a.end,
+                'value': float(a.value) if a.has_value else None, 'unit': a.unit, 'resolved': list(a.resolved)}
 
     return {
         'recipe_id': msg.recipe_id, 'text': msg.text, 'ok': bool(msg.ok), 'error': msg.error,

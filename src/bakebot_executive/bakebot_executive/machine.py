@@ -134,7 +134,7 @@ def pick_resolution(primitive: str, v_index: int | None, sentence_index: int,
 def relevant_parameters(primitive: str, params: Iterable[Param]) -> tuple[Param, ...]:
     """The AKG parameters that apply to primitive (all of them for an unknown primitive)."""
     keep = RELEVANT_PARAMETERS.get(primitive)
-    return tuple(p for p in params if keep is None or p.name in keep)
+    return tuple(p for p in params if (keep is None or p.name in keep) and str(p.value).strip() != '')
 
 
 def _verbs_by_index(parsed: Mapping[str, Any]) -> dict[int, Mapping[str, Any]]:
@@ -145,7 +145,7 @@ def _verb_numbers(verb: Mapping[str, Any] | None) -> dict[str, float]:
     """temperature_c / duration_s from the verb's parsed arguments."""
     out: dict[str, float] = {}
     for a in (verb or {}).get('arguments', []) or []:
-        if not a.get('has_value'):
+        if a.get('value') is None or not a.get('has_value', True):  # parser dicts: value None = no value
             continue
         unit, role = a.get('unit', ''), a.get('role', '')
         if unit == 'degC' or role == 'temperature':
@@ -204,8 +204,9 @@ def assemble(plan: Mapping[str, Any], parsed: Mapping[str, Any] | None = None,
                 args.setdefault(k, v)
             akg_params: tuple[Param, ...] = relevant_parameters(
                 name, res.parameters if res is not None and res.status is CallStatus.OK else ())
-            params = tuple(akg_params) + tuple(p for p in recipe_parameters(name, args)
-                                               if p.name not in {q.name for q in akg_params})
+            # the recipe's own numbers (temperature_c, duration) win over the AKG's defaults
+            rec = recipe_parameters(name, args)
+            params = rec + tuple(p for p in akg_params if p.name not in {q.name for q in rec})
             if name in ('pour', 'sprinkle') and res is not None:
                 cons = next((p.value for p in akg_params if p.name == 'consistency'), '')
                 if cons and args.get('ingredient'):

@@ -119,3 +119,15 @@ def test_mix_takes_the_parameters_of_the_mixing_verb_of_its_sentence():
     assert pour.verb == 'add' and {p.name for p in pour.parameters} == {'pouring_angle_max', 'pouring_duration'}
     assert mix.verb == 'beat' and mix.verb_index == 2
     assert {p.name: p.value for p in mix.parameters}['motion'] == 'beating'
+
+
+def test_recipe_numbers_win_over_akg_defaults_and_empty_akg_values_are_dropped():
+    plan = {'sentences': [{'index': 0, 'text': 'Bake 20 minutes at 200 C.', 'actions': [
+        {'primitive': 'bake', 'args': {'duration_s': 1200.0, 'temperature_c': 200.0}, 'verb_index': 0}]}]}
+    parsed = {'verbs': [{'index': 0, 'lemma': 'bake', 'sentence_index': 0}]}
+    akg = Resolution(CallStatus.OK, 'bake', 'Cook and cool', 'Baking', 'direct', 1.0, (
+        Param.number('duration', 900.0, 's', 'akg:Baking'), Param.number('temperature_c', 180.0, 'degC', 'akg:Baking'),
+        Param.symbol('tool', 'oven', 'akg:Baking'), Param.symbol('destination', '', 'akg:Baking')))
+    step = assemble(plan, parsed, {0: akg}).steps[1]
+    got = {p.name: (p.value, p.source) for p in step.parameters}
+    assert got == {'duration': ('1200', 'recipe'), 'temperature_c': ('200', 'recipe')}
