@@ -1,6 +1,7 @@
 """Read-only, bounded SPARQL SELECT over the AKG (row limit, time limit; no update/LOAD/SERVICE/FROM)."""
 from __future__ import annotations
 
+import ctypes
 import threading
 import time
 from dataclasses import dataclass, field
@@ -11,6 +12,16 @@ from rdflib.plugins.sparql import prepareQuery
 from rdflib.plugins.sparql.parserutils import CompValue
 
 MAX_QUERY_CHARS = 20000
+
+
+class QueryTimeout(Exception):
+    """Raised inside the worker thread to stop a query that ran past its time limit."""
+
+
+def _interrupt(thread: threading.Thread) -> None:
+    """Raise QueryTimeout in a thread (rdflib evaluates in pure Python, so it stops promptly)."""
+    if thread.ident is not None:
+        ctypes.pythonapi.PyThreadState_SetAsyncExc(ctypes.c_ulong(thread.ident), ctypes.py_object(QueryTimeout))
 
 
 @dataclass
@@ -97,6 +108,9 @@ class BoundedQueryRunner:
                             out.truncated = True
                             return
                         out.rows.append([v.n3() if v is not None else '' for v in row])
+            except QueryTimeout:
+                out.ok = False
+                out.error = 'stopped at the time limit'
             except Exception as exc:  # noqa: BLE001 - report evaluation errors to the caller
                 out.ok = False
                 out.error = f'query failed: {str(exc)[:200]}'
@@ -109,6 +123,8 @@ class BoundedQueryRunner:
         out.elapsed_s = time.perf_counter() - t0
         if th.is_alive():
             stop.set()
+            _interrupt(th)
+            th.join(1.0)
             return QueryResult(False, columns=list(out.columns), rows=[], error=f'query exceeded the time limit of {timeout_s:g} s',
                                elapsed_s=out.elapsed_s)
         return out

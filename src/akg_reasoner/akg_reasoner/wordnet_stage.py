@@ -81,8 +81,11 @@ class WordNetMatcher:
 
     def match(self, word: str) -> Optional[WordNetMatch]:
         """Return the best WordNet placement of word, or None."""
-        w = word.replace(' ', '_')
-        senses = [s for s in self.wn.synsets(w, pos='v') if w in s.lemma_names()][:self.query_senses]
+        senses = []
+        for w in dict.fromkeys((word.replace(' ', '_'), word.replace(' ', '_').replace('-', '_'))):
+            senses = [s for s in self.wn.synsets(w, pos='v') if w in s.lemma_names()][:self.query_senses]
+            if senses:
+                break
         if not senses:
             return None
         best: Optional[WordNetMatch] = None

@@ -1,0 +1,68 @@
+"""The matching cascade: every match kind, normalization, and the calibrated threshold."""
+import pytest
+
+from akg_reasoner import MATCH_KINDS
+from akg_reasoner.evaluate import evaluate, load_labelled
+
+
+@pytest.mark.parametrize('verb,kind,core,group', [
+    ('chop', 'direct', 'Cutting', 'Dicing'),
+    ('Stirring', 'direct', 'Mixing', 'Stirring'),
+    ('stirred in', 'direct', 'Mixing', 'Stirring'),
+    ('Sauté', 'direct', 'Cook and cool', 'Frying'),
+    ('preheat', 'direct', 'Cook and cool', 'Preheating'),
+    ('reheat', 'prefix_trimmed', 'Cook and cool', 'Heating'),
+    ('unroll', 'prefix_trimmed', 'Preparing', 'Rolling'),
+    ('precook', 'prefix_trimmed', 'Cook and cool', 'Heating'),
+    ('slit', 'synonym', 'Cutting', 'Slicing'),
+    ('stir-fry', 'synonym', 'Cook and cool', 'Frying'),
+    ('collect', 'similarity', 'Pick and place', None),
+])
+def test_match_kinds(reasoner, verb, kind, core, group):
+    res = reasoner.resolve(verb)
+    assert res.ok
+    assert res.match_kind == kind, res.explanation
+    assert res.action_core == core
+    if group:
+        assert res.action_group == group
+    assert 0.0 < res.score <= 1.0
+    assert res.explanation
+
+
+def test_none_explains(reasoner):
+    res = reasoner.resolve('think')
+    assert res.match_kind == 'none' and res.ok
+    assert res.action_core == '' and res.parameters == []
+    assert 'threshold' in res.explanation and 'Ask a human' in res.explanation
+
+
+def test_prepare_is_not_trimmed(reasoner):
+    assert reasoner.resolve('prepare').action_group == 'Preparing'
+    assert reasoner.resolve('preserve').action_group != 'Placing'
+
+
+def test_to_dict_contract(reasoner):
+    d = reasoner.resolve('pour', object='the milk').to_dict()
+    for key in ('verb', 'action_core', 'action_group', 'match_kind', 'score', 'parameters', 'prior_tasks',
+                'explanation'):
+        assert key in d
+    assert d['match_kind'] in MATCH_KINDS
+    for p in d['parameters']:
+        assert {'name', 'value', 'unit', 'has_numeric', 'numeric_value'} <= set(p)
+    assert d['parameters'][0] == {'name': 'object', 'value': 'milk', 'unit': '', 'has_numeric': False,
+                                  'numeric_value': 0.0, 'source': 'recipe'}
+
+
+def test_repeatable(reasoner):
+    a = reasoner.resolve('grate', object='cheese').to_dict()
+    b = reasoner.resolve('grate', object='cheese').to_dict()
+    assert a == b
+
+
+def test_threshold_is_calibrated(reasoner):
+    res = evaluate(reasoner, load_labelled(), folds=5)
+    cal = res['calibration']
+    assert cal['threshold_best_f1'] == pytest.approx(reasoner.config.similarity_threshold)
+    # the cascade must beat each similarity stage alone on F1
+    assert res['cascade']['similarity']['f1'] >= res['cascade']['synonym']['f1']
+    assert res['stage_alone']['prefix_trimmed']['precision'] >= 0.9

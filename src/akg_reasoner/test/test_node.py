@@ -1,0 +1,88 @@
+"""The real akg_reasoner node as a subprocess: services answer, bad input is answered, node stays alive."""
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+rclpy = pytest.importorskip('rclpy')
+from bakebot_interfaces.srv import QueryGraph, ResolveAction  # noqa: E402
+
+from akg_reasoner.config import config_path  # noqa: E402
+
+DOMAIN_ID = '123'
+
+
+def _call(node, client, request, timeout=10.0):
+    future = client.call_async(request)
+    rclpy.spin_until_future_complete(node, future, timeout_sec=timeout)
+    assert future.done(), 'service call timed out'
+    return future.result()
+
+
+@pytest.fixture(scope='module')
+def node_proc():
+    env = dict(os.environ, ROS_DOMAIN_ID=DOMAIN_ID, ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST', PYTHONUNBUFFERED='1')
+    pkg_dir = Path(__file__).resolve().parents[1]
+    proc = subprocess.Popen([sys.executable, '-m', 'akg_reasoner.node', '--ros-args', '--params-file',
+                             str(config_path())], env=env, cwd=str(pkg_dir),
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    os.environ['ROS_DOMAIN_ID'] = DOMAIN_ID
+    os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
+    rclpy.init()
+    probe = rclpy.create_node('akg_reasoner_test_probe')
+    try:
+        yield proc, probe
+    finally:
+        probe.destroy_node()
+        rclpy.try_shutdown()
+        proc.terminate()
+        try:
+            proc.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait(timeout=5)
+
+
+def test_services(node_proc):
+    proc, probe = node_proc
+    resolve = probe.create_client(ResolveAction, '/akg/resolve_action')
+    query = probe.create_client(QueryGraph, '/akg/query')
+    assert resolve.wait_for_service(timeout_sec=60.0), 'node did not come up'
+    assert query.wait_for_service(timeout_sec=10.0)
+
+    r = _call(probe, resolve, ResolveAction.Request(verb='chop', object='the onions'))
+    assert r.ok and r.match_kind == 'direct' and r.action_core == 'Cutting' and r.action_group == 'Dicing'
+    assert list(r.prior_tasks) == ['Slicing', 'Julienning']
+    params = {p.name: p for p in r.parameters}
+    assert params['object'].value == 'onion' and params['tool'].value == 'knife'
+    assert params['repetitions'].has_numeric and params['repetitions'].unit == '1'
+
+    r = _call(probe, resolve, ResolveAction.Request(verb='pour', object='milk'))
+    params = {p.name: p for p in r.parameters}
+    assert params['pouring_angle_max'].unit == 'rad' and abs(params['pouring_angle_max'].numeric_value - 0.7854) < 1e-3
+
+    for bad in ('', 'x' * 10240, 'stir" } ; DROP GRAPH <a> #', '搅拌'):
+        r = _call(probe, resolve, ResolveAction.Request(verb=bad, object=bad))
+        assert not r.ok and r.match_kind == 'none' and r.error
+    r = _call(probe, resolve, ResolveAction.Request(verb='think'))
+    assert r.ok and r.match_kind == 'none' and 'Ask a human' in r.explanation
+
+    count = 'SELECT (COUNT(*) AS ?n) WHERE { ?s ?p ?o }'
+    before = _call(probe, query, QueryGraph.Request(query=count)).rows[0].values[0]
+    q = _call(probe, query, QueryGraph.Request(query='PREFIX akg: <http://bakebot-akg.invalid/akg#> '
+                                                     'SELECT ?v WHERE { ?g akg:verb ?v }', max_rows=3))
+    assert q.ok and list(q.columns) == ['v'] and len(q.rows) == 3 and q.truncated
+    q = _call(probe, query, QueryGraph.Request(query='INSERT DATA { <urn:a> <urn:b> <urn:c> }'))
+    assert not q.ok and 'read-only' in q.error
+    q = _call(probe, query, QueryGraph.Request(query='SELECT * WHERE { ?a ?b ?c . ?d ?e ?f . ?g ?h ?i } ORDER BY ?a',
+                                               timeout_s=0.3))
+    assert not q.ok and 'time limit' in q.error
+    after = _call(probe, query, QueryGraph.Request(query=count)).rows[0].values[0]
+    assert before == after
+    t0 = time.perf_counter()
+    r = _call(probe, resolve, ResolveAction.Request(verb='stir'))
+    assert r.ok and time.perf_counter() - t0 < 2.0
+    assert proc.poll() is None, 'node died'
