@@ -80,8 +80,8 @@ DEST_PREPS = ('into', 'in', 'to', 'onto', 'on', 'over', 'in to', 'inside', 'atop
 SOURCE_PREPS = ('from', 'out of', 'off', 'off of', 'away from')
 TOOL_PREPS = ('using', 'via', 'by means of')
 WITH_PREPS = ('with', 'together with', 'along with')
-CONDITION_MARKERS = ('until', 'till', 'til', 'or until', 'unless', 'if', 'when', 'once', 'as soon as',
-                     'before', 'after', 'while')
+CONDITION_MARKERS = ('until', 'till', 'til', 'unless', 'if', 'when', 'as soon as', 'before', 'after',
+                     'while')
 MANNER_PHRASES = ('to taste', 'as needed', 'as desired', 'by hand', 'at once', 'in batches',
                   'in half', 'in thirds', 'in quarters', 'in a single layer', 'in one layer',
                   'at a time', 'a little at a time')
@@ -371,6 +371,10 @@ class Extractor:
         if n == 0:
             return []
         cond_spans = self._marker_spans(toks, CONDITION_MARKERS)
+        first_tok = next((k for k, t in enumerate(toks) if not t.is_space), None)
+        if first_tok is not None and toks[first_tok].lower_ == 'once':
+            once = [sp for sp in self._marker_spans(toks, ('once',)) if sp[0] == first_tok]
+            cond_spans = sorted(cond_spans + once)
         blocked: Set[int] = set()
         for a, b in cond_spans:
             blocked.update(range(a, b))

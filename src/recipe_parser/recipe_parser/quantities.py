@@ -22,9 +22,10 @@ _NUM = (r'(?:\d+(?:[.,]\d+)?(?:\s+\d+/\d+)?|\d+/\d+|\d*\s?[½⅓⅔¼¾⅛]|'
         r'a\s+couple\s+of|couple\s+of|a\s+few|few|several|half\s+an?|an?|one|two|three|four|five|'
         r'six|seven|eight|nine|ten|eleven|twelve|fifteen|twenty|thirty|forty-five|forty|sixty)')
 _RANGE = rf'{_NUM}(?:\s*(?:-|–|to|or)\s*{_NUM})?'
-_APPROX = (r'(?:(?:about|approximately|approx\.?|around|roughly|at\s+least|at\s+most|another|'
-           r'an\s+additional|additional|a\s+further|further|up\s+to|nearly|almost|just|over|'
-           r'less\s+than|more\s+than|no\s+more\s+than)\s+)?')
+# Approximators stay outside the span ("about 15 minutes" -> "15 minutes", as RISeC marks it);
+# bounds and additions are part of it ("at least 10 minutes", "another 5 minutes").
+_APPROX = (r'(?:(?:at\s+least|at\s+most|another|an\s+additional|additional|a\s+further|'
+           r'further|up\s+to|less\s+than|more\s+than|no\s+more\s+than|every)\s+)?')
 _TIME_UNITS = {
     'second': 1.0, 'seconds': 1.0, 'sec': 1.0, 'secs': 1.0, 's': 1.0,
     'minute': 60.0, 'minutes': 60.0, 'min': 60.0, 'mins': 60.0, 'm': 60.0,
@@ -34,6 +35,8 @@ _TIME_UNITS = {
 _DURATION_RE = re.compile(
     rf'\b{_APPROX}(?P<num>{_RANGE})\s*(?:-\s*)?(?P<unit>seconds?|secs?|minutes?|mins?|hours?|hrs?|'
     rf'days?|weeks?|[smh])\b(?:\s+(?:and\s+)?(?P<extra>a\s+half|{_NUM}\s*(?:minutes?|mins?)))?'
+    rf'(?:\s*(?:-|–|to|or)\s*(?P<num2>{_NUM})\s*(?P<unit2>seconds?|secs?|minutes?|mins?|hours?|hrs?)\b)?'
+    r'(?P<per>\s+(?:per|each|on\s+each|a)\s+(?:side|pound|lb|batch|inch))?'
     r'|\b(?P<overnight>overnight)\b',
     re.IGNORECASE)
 _TEMP_RE = re.compile(
@@ -127,6 +130,11 @@ def find_durations(text: str) -> List[Quantity]:
                 em = re.match(rf'({_NUM})', extra, re.IGNORECASE)
                 ev = parse_number(em.group(1)) if em else None
                 seconds += (ev or 0.0) * 60.0
+        if m.group('num2') and m.group('unit2'):
+            # "50 minutes to 1 hour": midpoint of the two durations
+            v2 = parse_number(m.group('num2'))
+            if v2 is not None:
+                seconds = (seconds + v2 * _TIME_UNITS[m.group('unit2').lower()]) / 2.0
         out.append(Quantity('duration', m.group(0), m.start(), m.end(), seconds, 's'))
     return out
 

@@ -6,7 +6,9 @@ from recipe_parser.quantities import find_durations, find_temperatures, parse_nu
 
 @pytest.mark.parametrize('text,seconds,span', [
     ('Set aside for 15 min then drain', 900, '15 min'),
-    ('Bake about 15 minutes at 180°C', 900, 'about 15 minutes'),
+    ('Bake about 15 minutes at 180°C', 900, '15 minutes'),
+    ('Roast 50 minutes to 1 hour', 3300, '50 minutes to 1 hour'),
+    ('Grill 2 minutes per side', 120, '2 minutes per side'),
     ('Refrigerate for an hour.', 3600, 'an hour'),
     ('bake for 35 to 45 minutes', 2400, '35 to 45 minutes'),
     ('simmer 6-8 minutes', 420, '6-8 minutes'),
