@@ -121,14 +121,32 @@ def validate(text, limits: Limits) -> str:
     if text.isascii():
         if not re.search(r'[A-Za-z]', text):
             raise InputError('input has no words (only digits, symbols or emoji)')
+        _check_english_words(text)
         return text
     letters = [c for c in text if c.isalpha()]
     if not letters:
         raise InputError('input has no words (only digits, symbols or emoji)')
     latin = sum(1 for c in letters if c.isascii() or 'LATIN' in unicodedata.name(c, ''))
+    if latin >= 0.6 * len(letters):
+        _check_english_words(text)
     if latin < 0.6 * len(letters):
         raise InputError('input does not look like English text (mostly non-Latin script)')
     return text
+
+
+_ENGLISH_WORDS = frozenset('''
+the a an and or of to in into on onto with for until till at from it them then over about
+is are be this that each all until add mix stir bake cook pour put place heat remove cut
+'''.split())
+
+
+def _check_english_words(text: str) -> None:
+    """Refuse longer Latin-script texts with almost no English function words."""
+    words = re.findall(r"[^\W\d_]+", text.lower())
+    if len(words) >= 12:
+        hits = sum(1 for w in words if w in _ENGLISH_WORDS)
+        if hits < 0.04 * len(words):
+            raise InputError('input does not look like English text (too few English words)')
 
 
 def _header_key(s: str) -> str:

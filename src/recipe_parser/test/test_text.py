@@ -39,6 +39,8 @@ def test_ingredients_header_section():
     ('<html><body><p>Mix</p></body></html>', 'HTML'), ('😀😀😀 🍪', 'no words'),
     ('把黄油软化，加入糖打成奶油状。', 'English'), ('x' * 200_001, 'limit'), (42, 'text'),
     ('abc\x00def', 'binary'),
+    ('Mélanger la farine et le sucre dans un grand bol. Ajouter les oeufs un par un, puis '
+     'verser le lait chaud.', 'English'),
 ])
 def test_validate_refuses_bad_input(bad, needle):
     with pytest.raises(InputError, match=needle):
