@@ -8,6 +8,7 @@ physics:
 
 robot:
   torso_lift_m: 0.15
+  oven_torso_lift_m: 0.30        # higher at the oven: the elbows clear the open door
   head_pan_rad: 0.0
   head_tilt_rad: 0.75            # head camera looking down at the table
   table_base_xy: [-0.05, 0.0]     # nominal base pose in front of the preparation table
@@ -78,6 +79,7 @@ cookie_sheet:
   position_xy: [0.62, 0.42]
   size_m: [0.22, 0.30]           # x depth, y width
   rim_height_m: 0.015
+  lip_height_m: 0.04             # the near edge carries a raised lip (handle) for the gripper
   thickness_m: 0.006
   mass_kg: 0.4
 
@@ -107,6 +109,7 @@ oven:
   outer_m: [0.40, 0.50, 0.30]    # depth (x), width (y), height (z)
   feet_m: 0.03                   # the oven stands on feet: the open door clears the counter
   wall_m: 0.02
+  rack_m: 0.03                   # the rack the sheet slides on, above the open door
   door_thickness_m: 0.02
   door_mass_kg: 0.8
   door_friction_nm: 0.6          # holds a nearly closed door; past ~30 deg it falls open

@@ -378,7 +378,35 @@ class Motion:
         if q is None:
             return MotionResult(False, f'IK found no solution for the {ARM_LONG[arm]} arm at '
                                        f'({pos[0]:.2f}, {pos[1]:.2f}, {pos[2]:.2f})')
+        if plan and self._ensure_planner():
+            # the arm is redundant: look for an IK solution whose configuration is collision free
+            self._sync_checker(arm)
+            rng = np.random.default_rng(len(self.stats) + self.stats['ik_calls'])
+            tries = 0
+            while not self.checker.is_valid(ARM_LONG[arm], self._wrapped(q)) and tries < 8:
+                tries += 1
+                seed = self.kin.random_configuration(ARM_LONG[arm], rng)
+                q2 = self.ik(arm, pos, quat, seed=seed)
+                if q2 is not None:
+                    q = q2
         return self.move_joints(arm, q, plan=plan)
+
+    def _ik_near(self, arm: str, pos, quat, q_ref, tries: int = 12, max_jump: float = 0.6):
+        """An IK solution within ``max_jump`` rad of ``q_ref`` (seeds perturbed around it), or None."""
+        rng = np.random.default_rng(self.stats['ik_calls'])
+        for _ in range(tries):
+            seed = np.asarray(q_ref) + rng.normal(0, 0.15, 7)
+            qn = self.ik(arm, pos, quat, seed=seed)
+            if qn is not None and np.max(np.abs(qn - q_ref)) <= max_jump:
+                return qn
+        return None
+
+    @staticmethod
+    def _wrapped(q) -> np.ndarray:
+        q = np.array(q, float)
+        for i in (4, 6):
+            q[i] = (q[i] + math.pi) % (2 * math.pi) - math.pi
+        return q
 
     def move_cartesian(self, arm: str, pos, quat=None, step_m: float = 0.02,
                        step_rad: float = 0.1) -> MotionResult:
@@ -407,7 +435,9 @@ class Motion:
                 return MotionResult(False, f'IK failed along the Cartesian path at '
                                            f'({pos[0]:.2f}, {pos[1]:.2f}, {pos[2]:.2f})')
             if np.max(np.abs(qn - q)) > 0.6:   # a jump in configuration: not a continuous path
-                return MotionResult(False, 'Cartesian path needs a configuration jump')
+                qn = self._ik_near(arm, pos, quat, q)
+                if qn is None:
+                    return MotionResult(False, 'Cartesian path needs a configuration jump')
             path.append(qn)
             q = qn
         self._min_times = mins

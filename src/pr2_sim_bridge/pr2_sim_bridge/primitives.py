@@ -114,6 +114,7 @@ class Primitives:
         self.cancelled = cancelled or (lambda: False)
         self.m.cancelled = self.cancelled
         self._step_i = 0
+        self._step_n = 0
         t0 = self.w.sim_time
         ok, reason, detail, data = False, '', '', {}
         if name not in SUPPORTED:
@@ -158,7 +159,7 @@ class Primitives:
 
     # ================================================================== helpers
     def _plan_steps(self, n: int) -> None:
-        self._step_n = n
+        self._step_n = max(self._step_n, n)
 
     def _step(self, motion: str, detail: str = '') -> None:
         if self.cancelled():
@@ -187,6 +188,11 @@ class Primitives:
     def _drive(self, x: float, y: float, location: str) -> None:
         self._ok(self.m.drive_base(x, y, 0.0), 'base motion')
         self.w.base_location = location
+        rc = self.w.cfg['robot']
+        torso = rc.get('oven_torso_lift_m', rc['torso_lift_m']) if location == 'oven' else rc['torso_lift_m']
+        if abs(self.m.torso() - torso) > 0.005:
+            self.m.set_torso(torso)
+            self.w.step(int(0.2 / self.w.dt))
 
     def _drive_for_arm(self, arm: str, y: float) -> None:
         """Stand at the table so ``arm``'s shoulder is in line with world y."""
@@ -852,7 +858,8 @@ class Primitives:
             raise StepFailed(f'missed the open door handle by {np.linalg.norm(tool - self.w.handle_position()):.3f} m')
         self.w.attach(arm, 'oven', p2p=True)
         n = 16
-        way = [(handle_at(ang * (1 - k / n)), quat) for k in range(1, n + 1)]
+        # aim a little past closed: the door stops against the frame (joint limit)
+        way = [(handle_at(ang - (ang + 0.06) * k / n), quat) for k in range(1, n + 1)]
         r = self.m.follow_poses(arm, way)
         self.w.detach(arm)
         self.m.set_gripper(arm, self.w.cfg['robot']['gripper_open'])
@@ -865,13 +872,19 @@ class Primitives:
             raise StepFailed(f'oven door still open at {math.degrees(ang):.0f} deg' +
                              ('' if r.ok else f' ({r.reason})'))
 
-    def _grasp_sheet(self, arm: str, centre) -> None:
+    def _grasp_sheet(self, arm: str, centre, in_oven: bool = False) -> None:
         """Pinch the sheet's near lip (centre = perceived or known sheet centre)."""
         sg = self.w.objects['cookie_sheet'].geometry
-        quat = quat_from_axes([1, 0, 0], [0, 0, 1])
-        lip = np.asarray(centre) + np.array([-sg['size'][0] / 2 - 0.012, 0, sg['rim_height'] - sg['thickness'] / 2])
+        # pitched 0.2 rad down: keeps the wrist away from its straight (singular) configuration
+        quat = quat_from_axes([math.cos(0.2), 0, -math.sin(0.2)], [0, 0, 1])
+        lip = np.asarray(centre) + np.array([sg['lip_x'], 0, sg['lip_z']])
         self._step('grasp_sheet', f'{arm} arm at the lip')
-        self._ok(self.m.move_arm_to_pose(arm, lip + [-0.07, 0, 0.0], quat), 'reach the sheet')
+        if in_oven:   # planned to a safe point in front of the cavity, then straight in over the open door
+            front = np.array([self.w.objects['oven'].geometry['front_x'] - 0.15, lip[1], lip[2] + 0.16])
+            self._ok(self.m.move_arm_to_pose(arm, front, quat), 'reach in front of the oven')
+            self._ok(self.m.move_cartesian(arm, [front[0], lip[1], lip[2] + 0.02], quat), 'down to the cavity')
+            self._ok(self.m.move_cartesian(arm, lip + [-0.07, 0, 0.02], quat), 'reach into the oven')
+        self._ok(self.m.move_arm_to_pose(arm, lip + [-0.07, 0, 0.0], quat, plan=not in_oven), 'reach the sheet')
         self.m.set_gripper(arm, self.w.cfg['robot']['gripper_open'])
         self._ok(self.m.move_cartesian(arm, lip, quat, step_m=0.01), 'approach the sheet lip')
         self.m.set_gripper(arm, self.w.cfg['robot']['gripper_closed'])
@@ -879,7 +892,7 @@ class Primitives:
         pos, orn = self.w.pose('cookie_sheet')
         local = quat_matrix(orn).T @ (tool - pos)
         ok = -sg['size'][0] / 2 - 0.03 - 0.008 <= local[0] <= -sg['size'][0] / 2 + 0.004 and \
-            abs(local[2] - (sg['rim_height'] - sg['thickness'] / 2)) < 0.012 and abs(local[1]) < sg['size'][1] / 2
+            abs(local[2] - sg['lip_z']) < 0.012 and abs(local[1]) < sg['size'][1] / 2
         if not ok:
             self.m.set_gripper(arm, self.w.cfg['robot']['gripper_open'])
             raise StepFailed(f'missed the cookie sheet lip (tool at {np.round(local, 3).tolist()} in the sheet)')
@@ -926,19 +939,23 @@ class Primitives:
         bx, by = self.w.base_xy
         obx, oby = self._oven_base()
         ix = float(self.w.cfg['robot']['oven_insert_base_x'])
-        self._drive(ix, oc['center_y'] - 0.19, 'oven')
-        # 3. insert: sheet bottom just above the oven floor, centre in the cavity
+        self._drive(obx, oc['center_y'] - 0.19, 'oven')
+        # 3. insert: line up in front of the cavity, drive in, slide the sheet onto the oven floor
         self._step('insert_sheet', '')
         sg = sheet.geometry
         tp, tq = self.w.tool_pose('l')
-        z_in = oc['floor_z'] + 0.03 + sg['rim_height'] - sg['thickness'] / 2
-        x_in = oc['front_x'] + oc['outer'][0] / 2 - sg['size'][0] / 2 - 0.012
+        # tool targets: the lip just inside the door plane, the sheet 2 cm above the rack
+        z_in = oc['floor_z'] + 0.02 + sg['lip_z']
+        x_in = oc['front_x'] + 0.025
         self._ok(self.m.move_cartesian('l', [tp[0], oc['center_y'], z_in + 0.02], tq), 'line up with the oven')
+        self._drive(ix, oc['center_y'] - 0.19, 'oven')
+        tp, tq = self.w.tool_pose('l')
         self._ok(self.m.move_cartesian('l', [x_in, oc['center_y'], z_in + 0.02], tq, step_m=0.02), 'slide in')
         self._ok(self.m.move_cartesian('l', [x_in, oc['center_y'], z_in], tq, step_m=0.01), 'set down')
         self.release('l')
         tp, tq = self.w.tool_pose('l')
-        self._ok(self.m.move_cartesian('l', tp + [-0.3, 0, 0.0], tq), 'withdraw')
+        self._ok(self.m.move_cartesian('l', tp + [-0.1, 0, 0.0], tq), 'withdraw')
+        self._drive(obx, oc['center_y'] - 0.19, 'oven')
         self._home_arm('l')
         self.w.step(int(0.3 / self.w.dt))
         inside = self.w.objects_in_oven()
@@ -962,22 +979,24 @@ class Primitives:
                 self.w.set_particle_colour(pt, BAKED_COLOUR)
         # 5. take it out
         self.open_door()
-        self._drive(ix, oc['center_y'] - 0.19, 'oven')
+        self._drive(obx, oc['center_y'] - 0.19, 'oven')
         self._step('take_out', '')
         spos, _ = self.w.pose(target)   # the sheet sits where the robot put it (checked above)
         self.w.wake(target)
-        self._grasp_sheet('l', spos)
+        self._grasp_sheet('l', spos, in_oven=True)
         tp, tq = self.w.tool_pose('l')
         self._ok(self.m.move_cartesian('l', tp + [0, 0, 0.015], tq, step_m=0.01), 'lift off the oven floor')
-        self._ok(self.m.move_cartesian('l', tp + [-0.35, 0, 0.03], tq), 'pull the sheet out')
-        self._drive(obx, oc['center_y'], 'oven')
+        self._ok(self.m.move_cartesian('l', tp + [-0.1, 0, 0.015], tq), 'pull the sheet out')
+        self._drive(obx, oc['center_y'] - 0.19, 'oven')
+        tp, tq = self.w.tool_pose('l')
+        self._ok(self.m.move_cartesian('l', tp + [-0.1, 0, 0.0], tq), 'clear the oven')
         self.close_door('r')
         self._step('carry_to_table', '')
         home = sheet.geometry['home_xy']
         self._drive(self._table_x(), home[1] - 0.19, 'table')
         tp, tq = self.w.tool_pose('l')
         top = self.w.cfg['table']['height_m']
-        lip = np.array([home[0] - sg['size'][0] / 2 - 0.012, home[1], top + sg['rim_height'] - sg['thickness'] / 2])
+        lip = np.array([home[0] + sg['lip_x'], home[1], top + sg['lip_z']])
         self._ok(self.m.move_cartesian('l', lip + [0, 0, 0.04], tq), 'sheet over the table')
         self._ok(self.m.move_cartesian('l', lip + [0, 0, 0.004], tq, step_m=0.01), 'set down')
         self.release('l', retreat=[-0.06, 0, 0.03])

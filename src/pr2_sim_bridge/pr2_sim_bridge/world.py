@@ -382,7 +382,8 @@ class World:
         fx = o['front_x_m']
         cy = o['center_y_m']
         # housing: base frame at the front-bottom-centre of the oven
-        parts = [([dx / 2, dy / 2, w / 2], [dx / 2, 0, w / 2], (0, 0, 0, 1)),                  # floor
+        fl = w + float(o.get('rack_m', 0.0))   # floor + rack the sheet slides on
+        parts = [([dx / 2, dy / 2, fl / 2], [dx / 2, 0, fl / 2], (0, 0, 0, 1)),                # floor
                  ([dx / 2, dy / 2, w / 2], [dx / 2, 0, dz - w / 2], (0, 0, 0, 1)),             # roof
                  ([w / 2, dy / 2, dz / 2], [dx - w / 2, 0, dz / 2], (0, 0, 0, 1)),             # back
                  ([dx / 2, w / 2, dz / 2], [dx / 2, dy / 2 - w / 2, dz / 2], (0, 0, 0, 1)),    # left
@@ -421,7 +422,7 @@ class World:
         p.setJointMotorControl2(self.oven_body, 0, p.VELOCITY_CONTROL, targetVelocity=0,
                                 force=o['door_friction_nm'], physicsClientId=self.client)
         self.objects['oven'] = WorldObject('oven', 'oven', self.oven_body, {
-            'front_x': fx, 'center_y': cy, 'floor_z': top + w, 'outer': o['outer_m'], 'wall': w,
+            'front_x': fx, 'center_y': cy, 'floor_z': top + fl, 'outer': o['outer_m'], 'wall': w,
             'handle_height': hh, 'handle_offset': ho, 'door_thickness': t, 'hinge_z': top}, holder='counter')
 
     def _bowl_parts(self, g: dict) -> list:
@@ -464,18 +465,21 @@ class World:
         s = self.cfg['cookie_sheet']
         sx, sy = s['size_m']
         th, rh = s['thickness_m'], s['rim_height_m']
+        lh = float(s.get('lip_height_m', rh))
         parts = [([sx / 2, sy / 2, th / 2], [0, 0, th / 2], (0, 0, 0, 1)),
                  ([sx / 2, 0.003, rh / 2], [0, sy / 2 - 0.003, rh / 2], (0, 0, 0, 1)),
                  ([sx / 2, 0.003, rh / 2], [0, -sy / 2 + 0.003, rh / 2], (0, 0, 0, 1)),
                  ([0.003, sy / 2, rh / 2], [sx / 2 - 0.003, 0, rh / 2], (0, 0, 0, 1)),
-                 # near edge: a horizontal lip the gripper pinches
-                 ([0.015, sy / 2, th / 2], [-sx / 2 - 0.015, 0, rh - th / 2], (0, 0, 0, 1)),
+                 # near edge: a raised horizontal lip (handle) the gripper pinches
+                 ([0.015, sy / 2, th / 2], [-sx / 2 - 0.015, 0, lh - th / 2], (0, 0, 0, 1)),
+                 ([0.003, sy / 2, (lh - rh) / 2], [-sx / 2 - 0.003, 0, rh + (lh - rh) / 2], (0, 0, 0, 1)),
                  ([0.003, sy / 2, rh / 2], [-sx / 2 + 0.003, 0, rh / 2], (0, 0, 0, 1))]
         b = self._compound(parts, [s['position_xy'][0], s['position_xy'][1], top + 0.0005], s['mass_kg'],
                            (0.55, 0.55, 0.6, 1))
         p.changeDynamics(b, -1, lateralFriction=0.9, physicsClientId=self.client)
         self.objects['cookie_sheet'] = WorldObject('cookie_sheet', 'cookie_sheet', b, {
-            'size': [sx, sy], 'rim_height': rh, 'thickness': th, 'lip': 0.03, 'home_xy': list(s['position_xy'])})
+            'size': [sx, sy], 'rim_height': rh, 'thickness': th, 'lip': 0.03,
+            'lip_x': -sx / 2 - 0.015, 'lip_z': lh - th / 2, 'home_xy': list(s['position_xy'])})
         c = self.cfg['cutting_board']
         bx, by, bz = c['size_m']
         b = self._box([bx / 2, by / 2, bz / 2], [c['position_xy'][0], c['position_xy'][1], top + bz / 2],
