@@ -71,6 +71,7 @@ LOCATIVE_WITH = frozenset('''
 season sprinkle top garnish dust coat brush line fill stuff rub grease spray drizzle dot frost
 baste glaze spread smear butter oil flour cover decorate
 '''.split())
+HEAT_WORDS = frozenset('low medium high medium-high medium-low moderate simmer warm'.split())
 STATE_NOUNS = frozenset('''
 boil simmer cream paste froth peak peaks consistency crumb crumbs thickness texture
 '''.split())
@@ -84,7 +85,8 @@ CONDITION_MARKERS = ('until', 'till', 'til', 'unless', 'if', 'when', 'as soon as
                      'while')
 MANNER_PHRASES = ('to taste', 'as needed', 'as desired', 'by hand', 'at once', 'in batches',
                   'in half', 'in thirds', 'in quarters', 'in a single layer', 'in one layer',
-                  'at a time', 'a little at a time')
+                  'one at a time', 'two at a time', 'a few at a time', 'a little at a time',
+                  'at a time')
 MANNER_WORDS = frozenset('''
 well together again aside apart back smooth soft hot warm cold thick thin tender golden
 lengthwise crosswise halfway overnight more less firm fluffy light creamy evenly through
@@ -576,6 +578,15 @@ class Extractor:
                 prep = low
                 k += 1
                 continue
+            if low in HEAT_WORDS and prep in ('to', 'on', 'over', 'at') and \
+                    not self._np_follows(toks, k, hi):
+                e = k + 1
+                while e < hi and (toks[e].text == '-' or toks[e].lower_ in HEAT_WORDS):
+                    e += 1
+                v.args.append(self._arg(ROLE_TEMPERATURE, toks, k, e))  # "cook on low"
+                k = e
+                prep = None
+                continue
             if t.pos_ in ('ADV', 'ADJ') and not self._np_follows(toks, k, hi) and \
                     not low.endswith('ly') and low not in MANNER_WORDS:
                 nx = toks[k + 1].lower_ if k + 1 < hi else ''
@@ -613,8 +624,11 @@ class Extractor:
                     (t.pos_ == 'X') or (t.pos_ == 'VERB' and t.lower_ in FOOD_NOUNS) or (t.pos_ == 'VERB' and t.tag_ == 'VBD' and k + 1 < hi
                                         and toks[k + 1].pos_ in ('NOUN', 'ADJ')):
                 e = self._np_end(toks, k, hi, paren)
-                if e > k and any(toks[j].pos_ in NP_HEAD_POS or toks[j].pos_ == 'X'
-                                 for j in range(k, e)):
+                if e > k and (any(toks[j].pos_ in NP_HEAD_POS or toks[j].pos_ == 'X'
+                                  for j in range(k, e))
+                              or (e - k >= 2 and toks[k].pos_ == 'DET')):
+                    # (a determiner + adjective is a noun phrase whose noun was mis-tagged:
+                    # "Remove the lid/ADJ")
                     nps.append((prep, k, e))
                 elif e > k and all(toks[j].pos_ in ('ADJ', 'VERB') for j in range(k, e)):
                     manner.append((k, e))
@@ -648,6 +662,10 @@ class Extractor:
             return ROLE_SOURCE
         if prep == 'to' and head in STATE_NOUNS:
             return ROLE_CONDITION
+        if prep in ('to', 'on', 'over', 'at') and all(
+                toks[j].lower_ in HEAT_WORDS or toks[j].text == '-' for j in range(s, e)
+                if not toks[j].is_space):
+            return ROLE_TEMPERATURE  # "reduce heat to medium-low", "cook on high"
         if prep in DEST_PREPS:
             return ROLE_DESTINATION
         if prep == 'at' and head in ('temperature', 'heat'):
