@@ -303,6 +303,14 @@ def chrome(user_data_dir: Path):
     return webdriver.Chrome(service=Service(str(CHROMEDRIVER)), options=opts)
 
 
+def screenshot(driver, path: Path) -> None:
+    """A screenshot of the whole page (the window grown to the document height first)."""
+    height = driver.execute_script('return document.documentElement.scrollHeight')
+    driver.set_window_size(1280, min(max(int(height) + 40, 800), 8000))
+    time.sleep(0.2)
+    driver.save_screenshot(str(path))
+
+
 def keep(path: Path) -> None:
     ARTIFACTS.mkdir(exist_ok=True)
     shutil.copy2(path, ARTIFACTS / path.name)
@@ -388,7 +396,7 @@ def test_page_runs_a_recipe_with_help_in_headless_chromium(rclpy_context, proces
         assert [b.text for b in card.find_elements(By.TAG_NAME, 'button')] == ['done', 'skip', 'abort']
         wait_until(lambda: int(find(By.ID, 'robot-canvas').get_attribute('data-segments') or 0) > 40, 10,
                    'PR2 drawn from /joint_states + /robot_description')
-        driver.save_screenshot(str(tmp_path / 'web_help_request.png'))
+        screenshot(driver, tmp_path / 'web_help_request.png')
         request_id = card.get_attribute('data-request-id')
         card.find_element(By.CSS_SELECTOR, 'button[data-answer="done"]').click()
 
@@ -405,7 +413,7 @@ def test_page_runs_a_recipe_with_help_in_headless_chromium(rclpy_context, proces
         wait_until(lambda: 'mixing_bowl mixing_bowl table sugar 10' in text_of('#kitchen-objects'), 5,
                    'kitchen view from /pr2/world_state')
         assert 'segments' not in text_of('#error')
-        driver.save_screenshot(str(tmp_path / 'web_run.png'))
+        screenshot(driver, tmp_path / 'web_run.png')
 
         # the coverage page: Table 1 and the plot
         driver.get(base + '/coverage')
@@ -414,7 +422,7 @@ def test_page_runs_a_recipe_with_help_in_headless_chromium(rclpy_context, proces
         assert t1 == ['direct 54 0.54', 'similarity 77 0.77']
         img = find(By.CSS_SELECTOR, '#plots img')
         wait_until(lambda: driver.execute_script('return arguments[0].naturalWidth', img) > 0, 10, 'plot loaded')
-        driver.save_screenshot(str(tmp_path / 'web_coverage.png'))
+        screenshot(driver, tmp_path / 'web_coverage.png')
     finally:
         if driver is not None:
             driver.quit()

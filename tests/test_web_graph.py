@@ -1,16 +1,24 @@
-"""bakebot-web against real nodes of the graph (HTTP, no browser).
+"""bakebot-web against the real nodes of the graph.
 
-`test_analyze_with_the_real_parser_and_reasoner`: the real recipe_parser node and the real bakebot-web process; the
-page's analysis is the parser's (verbs highlighted by its offsets) and the missing reasoner/executive give clear
-errors; then the real akg_reasoner joins and the same page request returns its action cores and parameters.
+`test_web_on_the_real_parser_reasoner_and_executive`, in steps as the graph comes up:
+1. the real recipe_parser and the real bakebot-web process (HTTP): the analysis is the parser's (verbs highlighted by
+   its offsets); the missing reasoner and executive give clear errors;
+2. the real akg_reasoner joins: action cores, groups, match kinds, parameters with units;
+3. the real bakebot_executive joins, with a small fake bridge in this process (RunPrimitive, WorldState over the
+   executive's own FakeBridge world model, /joint_states, the PR2 /robot_description), and headless chromium runs
+   Afghan Biscuits (BakeBot Fig. 4) from the page: the help request for "Soften butter." is answered "done"
+   and the page shows the executive's outcome per step and the bag path. Screenshot: artifacts/web_real_graph.png.
 """
 from __future__ import annotations
 
 import json
 import os
 import random
+import re
+import shutil
 import socket
 import sys
+import threading
 import time
 import urllib.error
 import urllib.request
@@ -19,7 +27,9 @@ import pytest
 
 from conftest import ROOT, wait_until
 
-pytestmark = [pytest.mark.integration, pytest.mark.timeout(120)]
+ARTIFACTS = ROOT / 'artifacts'
+
+pytestmark = [pytest.mark.integration, pytest.mark.timeout(170)]
 
 
 @pytest.fixture
@@ -29,6 +39,72 @@ def ros_domain(monkeypatch):
     monkeypatch.setenv('ROS_DOMAIN_ID', str(domain))
     monkeypatch.setenv('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
     return domain
+
+
+class FakeBridgeNode:
+    """/pr2/run_primitive and /pr2/world_state over the executive's FakeBridge world model; the PR2 topics."""
+
+    def __init__(self, context, urdf: str) -> None:
+        from rclpy.action import ActionServer
+        from rclpy.callback_groups import ReentrantCallbackGroup
+        from rclpy.executors import MultiThreadedExecutor
+        from rclpy.node import Node
+        from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+        from sensor_msgs.msg import JointState
+        from std_msgs.msg import String
+
+        from bakebot_executive.clients import FakeBridge
+        from bakebot_interfaces.action import RunPrimitive
+        from bakebot_interfaces.srv import WorldState
+
+        self.node = Node('fake_pr2_sim_bridge', context=context)
+        self.world = FakeBridge()
+        self.lock = threading.Lock()
+        self.primitives: list[str] = []
+        group = ReentrantCallbackGroup()
+        self._types = (RunPrimitive, JointState)
+        ActionServer(self.node, RunPrimitive, '/pr2/run_primitive', self._run, callback_group=group)
+        self.node.create_service(WorldState, '/pr2/world_state', self._world, callback_group=group)
+        latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                             durability=DurabilityPolicy.TRANSIENT_LOCAL)
+        self.node.create_publisher(String, '/robot_description', latched).publish(String(data=urdf))
+        self._js = self.node.create_publisher(JointState, '/joint_states', 10)
+        self.node.create_timer(0.02, self._beat, callback_group=group)
+        self.executor = MultiThreadedExecutor(num_threads=3, context=context)
+        self.executor.add_node(self.node)
+        threading.Thread(target=self.executor.spin, daemon=True).start()
+
+    def _beat(self) -> None:
+        msg = self._types[1](name=['torso_lift_joint', 'r_elbow_flex_joint'], position=[0.1, -1.0])
+        msg.header.stamp = self.node.get_clock().now().to_msg()
+        self._js.publish(msg)
+
+    def _world(self, _req, resp):
+        from bakebot_interfaces.msg import ObjectState
+        with self.lock:
+            w = self.world.world_state()
+        resp.ok, resp.base_location = True, 'table'
+        resp.oven_setpoint_c, resp.oven_temperature_c = w.oven_setpoint_c, w.oven_temperature_c
+        for o in w.objects.values():
+            resp.objects.append(ObjectState(name=o.name, kind=o.kind, contents=list(o.contents),
+                                            particle_count=o.particle_count, holder=o.holder))
+        return resp
+
+    def _run(self, gh):
+        from bakebot_executive.clients import param_from_msg
+        from bakebot_executive.primitives import MotionPrimitive
+        g = gh.request
+        self.primitives.append(g.primitive)
+        time.sleep(0.05)
+        with self.lock:
+            r = self.world.run_primitive(MotionPrimitive(g.primitive, g.target, g.destination,
+                                                         tuple(param_from_msg(p) for p in g.parameters)))
+        gh.succeed()
+        return self._types[0].Result(success=r.ok, failure_reason=r.reason, motion_steps_done=1)
+
+    def close(self) -> None:
+        self.executor.shutdown(timeout_sec=2.0)
+        self.node.destroy_node()
 
 
 def free_port() -> int:
@@ -53,7 +129,7 @@ def start_web(processes, port: int, *extra: str):
                                            '-p', f'port:={port}', *extra])
 
 
-def test_analyze_with_the_real_parser_and_reasoner(ros_domain, processes):
+def test_web_on_the_real_parser_reasoner_and_executive(rclpy_context, processes, tmp_path):
     parser = processes.start('recipe_parser', [sys.executable, '-m', 'recipe_parser.node', '--ros-args',
                                                '--params-file', str(ROOT / 'config' / 'recipe_parser.yaml')])
     port = free_port()
@@ -109,4 +185,56 @@ def test_analyze_with_the_real_parser_and_reasoner(ros_domain, processes):
     assert all(r.get('ok') for r in res.values()), res  # every verb answered (context retried when refused)
     status, one = call(base, '/api/resolve', {'verb': 'whisk', 'object': 'the eggs'})
     assert status == 200 and one['ok'] and one['action_core'], one
+
+    # the real executive joins, on a fake bridge; the page runs a recipe in the browser
+    from pr2_sim_bridge.robot_model import pr2_urdf_path
+    bridge = FakeBridgeNode(rclpy_context, pr2_urdf_path().read_text())
+    executive = processes.start('bakebot_executive', [
+        sys.executable, '-m', 'bakebot_executive.node', '--ros-args',
+        '--params-file', str(ROOT / 'config' / 'bakebot_executive.yaml'), '-p', "speech_mode:='off'"])
+    driver = None
+    try:
+        def graph_ready():
+            if executive.poll() is not None:
+                pytest.fail('bakebot_executive exited:\n' + processes.log('bakebot_executive'))
+            return call(base, '/api/graph')[1]['ready']
+        wait_until(graph_ready, 60, 'the whole graph discovered by bakebot-web')
+        from test_web_browser import By, Select, chrome, screenshot
+        driver = chrome(tmp_path / 'chrome-profile')
+        driver.set_page_load_timeout(20)
+        driver.get(base + '/')
+
+        def text_of(css):
+            return driver.find_element(By.CSS_SELECTOR, css).text
+        select = Select(driver.find_element(By.ID, 'recipe-select'))
+        wait_until(lambda: len(select.options) > 1, 10, 'bundled recipes listed')
+        select.select_by_value('afghan_biscuits')
+        driver.find_element(By.ID, 'btn-run').click()
+        wait_until(lambda: driver.find_elements(By.CSS_SELECTOR, '.help-card.pending button[data-answer="done"]'),
+                   40, 'the executive asks for help with "Soften butter."')
+        card = driver.find_element(By.CSS_SELECTOR, '.help-card.pending')
+        assert 'soften' in card.text.lower()
+        card.find_element(By.CSS_SELECTOR, 'button[data-answer="done"]').click()
+        wait_until(lambda: text_of('#outcome-summary').startswith('outcome: '), 60, 'the outcome')
+        summary = text_of('#outcome-summary')
+        rows = [r.text for r in driver.find_elements(By.CSS_SELECTOR, '#outcome-steps tbody tr')]
+        screenshot(driver, tmp_path / 'web_real_graph.png')
+        assert summary.startswith('outcome: done'), (summary, rows, text_of('#error'))
+        assert any('Soften butter.' in r and 'human_done' in r for r in rows), rows
+        assert any('bake' in r and 'succeeded' in r for r in rows), rows
+        assert {'pour', 'mix', 'bake'} <= set(bridge.primitives), bridge.primitives
+        m = re.search(r'step (\d+) of (\d+)', text_of('#progress-step'))
+        assert m and m.group(1) == m.group(2) == str(len(rows)), text_of('#progress-step')
+        assert 'web-' in text_of('#bag-path')
+        assert text_of('#plan').count('Add') >= 3  # the plan as run, grouped by sentence
+        # verbs of the real parse, resolved by the real reasoner, highlighted
+        assert 'Soften' in [m.text for m in driver.find_elements(By.CSS_SELECTOR, '#sentences mark.verb-none')]
+    finally:
+        if driver is not None:
+            driver.quit()
+        if (tmp_path / 'web_real_graph.png').exists():
+            ARTIFACTS.mkdir(exist_ok=True)
+            shutil.copy2(tmp_path / 'web_real_graph.png', ARTIFACTS / 'web_real_graph.png')
+        processes.stop(executive)
+        bridge.close()
     assert processes.stop(web) == 0, processes.log('bakebot_web')
