@@ -4,6 +4,7 @@ bakebot_executive:
     bag_dir: bags                   # result/status bag_path = <bag_dir>/<recipe_id> (same as bakebot_recorder)
     queue_limit: 3                  # recipes waiting behind the running one; more are refused
     inferencer: "bakebot_executive.inference:PlanInferencer.load_default"
+    plan_weights: ""                # "" = the packaged data/plan_weights.json
     # execution / replanning
     max_attempts: 3                 # bridge tries per baking primitive before asking a person
     precondition_policy: help       # unmet STRIPS precondition: help | run | fail

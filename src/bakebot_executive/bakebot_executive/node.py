@@ -76,6 +76,8 @@ PARAMETERS: dict[str, tuple[Any, str, tuple | None]] = {
     'cancel_timeout_s': (5.0, 's to wait for the bridge to confirm a canceled goal', (0.1, 60.0)),
     'inferencer': ('bakebot_executive.inference:PlanInferencer.load_default',
                    'module:callable returning the plan inferencer (infer(parsed, core_of=...))', None),
+    'plan_weights': ('', 'plan model weights file passed to the inferencer factory ("" = its packaged default)',
+                     None),
     'grasp_orientations': (['12', '3', '6', '9'], 'bowl grasp orientations, tried in order on failure', None),
     'default_pouring_angle_max_rad': (1.5708, 'rad, pour tilt when the AKG gives none', (0.0, 3.1416)),
     'default_pouring_duration_s': (3.0, 's, pour duration when the AKG gives none', (0.0, 600.0)),
@@ -116,13 +118,16 @@ class ExecutiveNode(Node):
         """Declare parameters, create interfaces, start the worker thread."""
         super().__init__('bakebot_executive')
         for name, (default, desc, rng) in PARAMETERS.items():
-            d = ParameterDescriptor(description=desc, read_only=True)
+            # speech_mode: YAML and -p read a bare `off` as false, so accept a bool too
+            d = ParameterDescriptor(description=desc, read_only=True, dynamic_typing=name == 'speech_mode')
             if rng is not None and isinstance(default, float):
                 d.floating_point_range = [FloatingPointRange(from_value=float(rng[0]), to_value=float(rng[1]))]
             elif rng is not None and isinstance(default, int) and not isinstance(default, bool):
                 d.integer_range = [IntegerRange(from_value=int(rng[0]), to_value=int(rng[1]), step=1)]
             self.declare_parameter(name, default, d)
         p = {n: self.get_parameter(n).value for n in PARAMETERS}
+        if isinstance(p['speech_mode'], bool):
+            p['speech_mode'] = 'auto' if p['speech_mode'] else 'off'
         self._p = p
         self._bag_dir = str(p['bag_dir'])
         self._queue_limit = int(p['queue_limit'])
@@ -157,7 +162,7 @@ class ExecutiveNode(Node):
         self.parser = RosParserClient(self, timeouts, self._clients_group)
         self.reasoner = RosReasonerClient(self, timeouts, self._clients_group)
         self.executor_core = PlanExecutor(self.bridge, self.help_desk, exec_cfg, self._on_event, self._log)
-        self.runner = RecipeRunner(self.parser, self.reasoner, self._inferencer_factory(p['inferencer']),
+        self.runner = RecipeRunner(self.parser, self.reasoner, self._inferencer_factory(p['inferencer'], str(p['plan_weights'])),
                                    self.executor_core,
                                    AssemblyConfig(tuple(p['robot_primitives']), bool(p['human_on_akg_none'])),
                                    self._on_event, self._log)
@@ -179,13 +184,13 @@ class ExecutiveNode(Node):
         self.get_logger().info('bakebot_executive ready: /bakebot/execute_recipe, /recipe/parsed')
 
     # -- helpers ------------------------------------------------------------------------------
-    def _inferencer_factory(self, spec: str):
+    def _inferencer_factory(self, spec: str, weights: str = ''):
         def load() -> Any:
             module, _, attr = spec.partition(':')
             obj: Any = importlib.import_module(module)
             for part in attr.split('.') if attr else []:
                 obj = getattr(obj, part)
-            return obj()
+            return obj(weights) if weights else obj()
         return load
 
     def _log(self, level: str, text: str) -> None:
