@@ -967,11 +967,12 @@ class Primitives:
         # 4. bake: time passes (the oven model regulates; nothing moves)
         self._step('bake', f'{duration:.0f} s at {t_c:.0f} degC')
         self.w.sleep()
-        t_end = self.w.sim_time + duration
-        while self.w.sim_time < t_end - 1e-6:
+        # the recipe time counts while the oven is closed and hot (it cooled a little with the door open)
+        t_limit = self.w.sim_time + 2 * duration + 600
+        while self.w.bake_log.get(target, 0.0) < duration - 1e-6 and self.w.sim_time < t_limit:
             if self.cancelled():
                 raise Cancelled()
-            self.w.advance_clock(min(10.0, t_end - self.w.sim_time))
+            self.w.advance_clock(min(10.0, max(1.0, duration - self.w.bake_log.get(target, 0.0))))
         baked = self.w.bake_log.get(target, 0.0)
         for pt in self.w.particles:
             if pt.container == target or pt.state == 'mixed':
@@ -990,7 +991,6 @@ class Primitives:
         self._drive(obx, oc['center_y'] - 0.19, 'oven')
         tp, tq = self.w.tool_pose('l')
         self._ok(self.m.move_cartesian('l', tp + [-0.1, 0, 0.0], tq), 'clear the oven')
-        self.close_door('r')
         self._step('carry_to_table', '')
         home = sheet.geometry['home_xy']
         self._drive(self._table_x(), home[1] - 0.19, 'table')
@@ -1001,9 +1001,13 @@ class Primitives:
         self._ok(self.m.move_cartesian('l', lip + [0, 0, 0.004], tq, step_m=0.01), 'set down')
         self.release('l', retreat=[-0.06, 0, 0.03])
         self._home_arm('l')
-        self._home_base()
         self.w.step(int(0.3 / self.w.dt))
         n_after = sum(self.w.contents(target).values())
+        sheet.holder = self.w.support_of(target)
+        # back to the oven to shut the door (the sheet is safe on the table)
+        self._step('drive_to_oven', 'close the door')
+        self.close_door('r')
+        self._home_base()
         sheet.holder = self.w.support_of(target)
         sheet.state = 'baked'
         detail = f'baked {baked:.0f} s of {duration:.0f} s at {t_c:.0f} degC; sheet back on the {sheet.holder} with ' \
