@@ -100,8 +100,9 @@ class FakeGraph:
         self._joints = self.node.create_publisher(JointState, '/joint_states', 10)
         self._t0 = time.monotonic()
         self.node.create_timer(0.05, self._publish_joints, callback_group=group)
+        from rclpy.action import CancelResponse
         self._action = ActionServer(self.node, ExecuteRecipe, '/bakebot/execute_recipe', self._execute,
-                                    callback_group=group)
+                                    cancel_callback=lambda _g: CancelResponse.ACCEPT, callback_group=group)
         self._types = (ExecuteRecipe, ExecutionStatus, HelpRequest, JointState)
         self.executor = MultiThreadedExecutor(num_threads=4, context=context)
         self.executor.add_node(self.node)
@@ -233,10 +234,17 @@ class FakeGraph:
                                  reason=f'no robot primitive for "{verb}"')
                 hr.header.stamp = self.node.get_clock().now().to_msg()
                 self._help_pub.publish(hr)
-                if not ev.wait(60.0):
-                    result.outcome, result.message = 'aborted', 'nobody answered'
-                    goal_handle.abort()
-                    return result
+                deadline = time.monotonic() + 60.0
+                while not ev.wait(0.05):
+                    if goal_handle.is_cancel_requested:
+                        self._status_msg(rid, 'canceled', i, total, stext, prim, message='canceled by the user')
+                        result.outcome, result.message = 'canceled', 'canceled while waiting for help'
+                        goal_handle.canceled()
+                        return result
+                    if time.monotonic() > deadline:
+                        result.outcome, result.message = 'aborted', 'nobody answered'
+                        goal_handle.abort()
+                        return result
                 answer = self._answer[req_id]
                 if answer == 'abort':
                     result.outcome, result.message = 'aborted', 'aborted by the person'
@@ -414,6 +422,17 @@ def test_page_runs_a_recipe_with_help_in_headless_chromium(rclpy_context, proces
                    'kitchen view from /pr2/world_state')
         assert 'segments' not in text_of('#error')
         screenshot(driver, tmp_path / 'web_run.png')
+
+        # a second run, canceled from the page while the robot waits for help
+        find(By.ID, 'btn-run').click()
+        wait_until(lambda: len(driver.find_elements(By.CSS_SELECTOR, '.help-card.pending')) == 1
+                   and find(By.ID, 'btn-cancel').is_enabled(), 20, 'second run waiting for help')
+        assert text_of('#outcome-summary') == 'running…'
+        find(By.ID, 'btn-cancel').click()
+        wait_until(lambda: text_of('#outcome-summary').startswith('outcome: canceled'), 20, 'canceled outcome')
+        assert 'canceled while waiting for help' in text_of('#error')
+        assert not driver.find_elements(By.CSS_SELECTOR, '.help-card.pending')
+        assert len(graph.goals) == 2 and graph.help_answers == [(request_id, 'done')]
 
         # the coverage page: Table 1 and the plot
         driver.get(base + '/coverage')
