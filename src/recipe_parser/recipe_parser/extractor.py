@@ -71,6 +71,12 @@ LOCATIVE_WITH = frozenset('''
 season sprinkle top garnish dust coat brush line fill stuff rub grease spray drizzle dot frost
 baste glaze spread smear butter oil flour cover decorate
 '''.split())
+NOT_NOUN_ADVERBS = frozenset('''
+then up down once twice again now back out off away over in on through together aside apart
+later first also just only even still here there continue so very too almost already right
+immediately always instead well more less further thoroughly completely
+'''.split())
+DISTANCE_UNITS = frozenset('inch inches in cm centimeters centimetres mm millimeters'.split())
 HEAT_WORDS = frozenset('low medium high medium-high medium-low moderate simmer warm'.split())
 STATE_NOUNS = frozenset('''
 boil simmer cream paste froth peak peaks consistency crumb crumbs thickness texture
@@ -593,7 +599,7 @@ class Extractor:
                 in_list = (k > lo and toks[k - 1].lower_ in (',', 'and', 'or') and nps) or \
                     nx in (',', 'and', 'or')
                 direct = prep is None and not nps and t.pos_ == 'ADV' and k == lo
-                if in_list or direct:
+                if (in_list or direct) and low not in NOT_NOUN_ADVERBS:
                     # a noun the tagger read as adverb/adjective: "parsley, cilantro, salt",
                     # "Turn off oven", "spoon off fat"
                     nps.append((prep, k, k + 1))
@@ -650,6 +656,8 @@ class Extractor:
 
     def _role(self, prep: Optional[str], toks, s: int, e: int, locative: bool) -> Optional[str]:
         head = self._head(toks, s, e)
+        if head in DISTANCE_UNITS and toks[s].pos_ == 'NUM':
+            return ROLE_MANNER  # "2 inches apart", "1/2 inch thick"
         if prep is None:
             return ROLE_DESTINATION if locative else ROLE_OBJECT
         if prep in WITH_PREPS:
@@ -748,6 +756,15 @@ class Extractor:
             if t.pos_ == 'ADV' and t.lower_.endswith('ly') and nxt_pos(j) in ('ADJ', 'VERB', 'NOUN') \
                     and j + 1 < hi and (j > k or nxt_pos(j) != 'NOUN'):
                 j += 1  # "a lightly floured surface"
+                continue
+            if t.lower_ == 'can' and j > k and (toks[j - 1].pos_ == 'NUM' or
+                                                 toks[j - 1].lower_.endswith('ounce')):
+                j += 1  # "1 14.5-ounce can diced tomatoes"
+                last_good = j
+                continue
+            if t.lower_ in ('to', 'or', '-') and j > k and toks[j - 1].pos_ == 'NUM' and \
+                    nxt_pos(j) == 'NUM':
+                j += 1  # "2 to 3 slices of avocado"
                 continue
             if t.text in ('-', '/', '"', "''", 'x') and j > k and nxt_pos(j) in NP_POS:
                 j += 1
