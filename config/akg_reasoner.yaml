@@ -9,10 +9,10 @@ akg_reasoner:
     wordnet_query_senses: 3           # senses of an unknown verb looked at
     wordnet_hypernym_depth: 2         # hypernym levels walked
     wordnet_wup_threshold: 0.9        # 1: Wu-Palmer similarity needed for a WordNet match
-    wordnet_max_hyponyms: 0           # hub filter for hypernym matches (0 = off)
+    wordnet_max_hyponyms: 150         # hypernym matches skip hub senses with more troponyms (move, change...); 0 = off
     embedding_enabled: true
     embedding_backend: table          # table (committed MiniLM vectors, numpy only) | minilm (live, needs torch) | auto
-    similarity_threshold: 0.78        # cosine; best cascade F1 on labelled_verbs.tsv (akg-eval)
+    similarity_threshold: 0.77        # cosine; best cascade F1 on labelled_verbs.tsv (akg-eval)
     llm_enabled: false                # optional OpenAI-compatible classifier for verbs still unplaced
     llm_base_url: ""                  # e.g. http://127.0.0.1:8000/v1
     llm_model: ""

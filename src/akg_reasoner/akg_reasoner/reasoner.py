@@ -43,10 +43,10 @@ class ReasonerConfig:
     wordnet_query_senses: int = 3
     wordnet_hypernym_depth: int = 2
     wordnet_wup_threshold: float = 0.9
-    wordnet_max_hyponyms: int = 0              # 0 = hypernym matches may reach hub senses too
+    wordnet_max_hyponyms: int = 150            # hypernym matches skip senses with more troponyms (0 = off)
     embedding_enabled: bool = True
     embedding_backend: str = 'table'          # table | minilm | auto
-    similarity_threshold: float = 0.78        # cosine; calibrated by akg-eval on labelled_verbs.tsv
+    similarity_threshold: float = 0.77        # cosine; calibrated by akg-eval on labelled_verbs.tsv
     llm_enabled: bool = False
     llm_base_url: str = ''
     llm_model: str = ''
