@@ -342,6 +342,11 @@ class Extractor:
                     return True
                 if lemma in COOKING_VERBS and nxt.lower_ == 'with':
                     return True
+                if lemma in COOKING_VERBS and nxt.lower_ in (',', 'and', 'or'):
+                    n2 = self._next_content(toks, i)
+                    if n2 is not None and n2.pos_ == 'VERB' and n2.tag_ in ('VB', 'VBP') and \
+                            self._candidate_lemma(n2) in COOKING_VERBS:
+                        return True  # "Peel, core, and slice the apples"
                 if lemma in CONJ_SAFE_VERBS and lemma not in CONJ_NOUNISH and \
                         nxt.pos_ in ('NOUN', 'PROPN', 'ADJ'):
                     return True
@@ -620,7 +625,7 @@ class Extractor:
                 nps.append((prep, k, k + 1))
                 k += 1
                 continue
-            if t.pos_ == 'VERB' and t.tag_ in ('VB', 'VBP') and k > lo and \
+            if t.pos_ == 'VERB' and t.tag_ in ('VB', 'VBP', 'VBZ') and k > lo and \
                     toks[k - 1].lower_ in (',', 'and', 'or') and nps:
                 # a noun the tagger read as a verb inside a list: "sugar, vanilla, and syrup"
                 nps.append((nps[-1][0], k, k + 1))
@@ -636,6 +641,8 @@ class Extractor:
                     # (a determiner + adjective is a noun phrase whose noun was mis-tagged:
                     # "Remove the lid/ADJ")
                     nps.append((prep, k, e))
+                elif e > k and any(toks[j].lower_ in FOOD_NOUNS for j in range(k, e)):
+                    nps.append((prep, k, e))  # "Pour filling into", "butter and shortening"
                 elif e > k and all(toks[j].pos_ in ('ADJ', 'VERB') for j in range(k, e)):
                     manner.append((k, e))
                 k = max(e, k + 1)
