@@ -14,7 +14,6 @@ imperatives.
 """
 from __future__ import annotations
 
-import re
 from dataclasses import dataclass, field
 from typing import Callable, Dict, List, Optional, Sequence, Set, Tuple
 
@@ -632,7 +631,8 @@ class Extractor:
                 k += 1
                 continue
             if t.pos_ in NP_POS or (t.pos_ == 'VERB' and t.tag_ in ('VBN', 'VBG')) or \
-                    (t.pos_ == 'X') or (t.pos_ == 'VERB' and t.lower_ in FOOD_NOUNS) or (t.pos_ == 'VERB' and t.tag_ == 'VBD' and k + 1 < hi
+                    (t.pos_ == 'X') or (t.pos_ == 'VERB' and t.lower_ in FOOD_NOUNS) or \
+                    (t.pos_ == 'VERB' and t.tag_ == 'VBD' and k + 1 < hi
                                         and toks[k + 1].pos_ in ('NOUN', 'ADJ')):
                 e = self._np_end(toks, k, hi, paren)
                 if e > k and (any(toks[j].pos_ in NP_HEAD_POS or toks[j].pos_ == 'X'
