@@ -285,20 +285,16 @@ def get_json(url: str):
         return json.loads(r.read())
 
 
-def make_coverage_dir(path: Path) -> Path:
-    """A small akg-coverage-shaped output directory (JSON with Table 1 + a real PNG plot)."""
-    import matplotlib
-    matplotlib.use('Agg')
-    import matplotlib.pyplot as plt
-    path.mkdir()
-    rows = [{'stage': 'direct', 'verb_tokens': 54, 'share': 0.54}, {'stage': 'similarity', 'verb_tokens': 77,
-                                                                    'share': 0.77}]
-    (path / 'coverage.json').write_text(json.dumps({'corpus': 'test corpus', 'verb_tokens': 100, 'table1': rows}))
-    fig, ax = plt.subplots(figsize=(4, 3))
-    ax.bar([r['stage'] for r in rows], [r['share'] for r in rows])
-    fig.savefig(path / 'coverage_by_stage.png', dpi=60)
-    plt.close(fig)
-    return path
+def start_coverage(processes, tmp_path: Path):
+    """The real `akg-coverage CORPUS --out DIR --json` on a tiny corpus of parsed verbs (runs beside the test)."""
+    corpus = tmp_path / 'verbs.jsonl'
+    corpus.write_text('\n'.join(json.dumps(r) for r in [
+        {'id': 'a', 'verbs': [{'lemma': 'add'}, {'lemma': 'mix'}, {'lemma': 'bake'}, {'lemma': 'add'}]},
+        {'id': 'b', 'verbs': [{'lemma': 'whisk'}, {'lemma': 'soften'}, {'lemma': 'slice'}]}]) + '\n')
+    out = tmp_path / 'coverage'
+    proc = processes.start('akg_coverage', [sys.executable, '-m', 'akg_reasoner.coverage', str(corpus),
+                                            '--out', str(out), '--json'])
+    return proc, out
 
 
 def chrome(user_data_dir: Path):
@@ -329,7 +325,7 @@ def test_page_runs_a_recipe_with_help_in_headless_chromium(rclpy_context, proces
     from pr2_sim_bridge.robot_model import pr2_urdf_path
     graph = FakeGraph(rclpy_context, pr2_urdf_path().read_text())
     port = free_port()
-    cov = make_coverage_dir(tmp_path / 'coverage')
+    cov_proc, cov = start_coverage(processes, tmp_path)
     web = processes.start('bakebot_web', [sys.executable, '-m', 'bakebot_web.server', '--coverage-dir', str(cov),
                                           '--ros-args', '--params-file', str(ROOT / 'config' / 'bakebot_web.yaml'),
                                           '-p', f'port:={port}'])
@@ -434,13 +430,20 @@ def test_page_runs_a_recipe_with_help_in_headless_chromium(rclpy_context, proces
         assert not driver.find_elements(By.CSS_SELECTOR, '.help-card.pending')
         assert len(graph.goals) == 2 and graph.help_answers == [(request_id, 'done')]
 
-        # the coverage page: Table 1 and the plot
+        # the coverage page: Table 1 and the plots of the real akg-coverage output
+        wait_until(lambda: cov_proc.poll() is not None, 60, 'akg-coverage done')
+        assert cov_proc.returncode == 0, processes.log('akg_coverage')
+        summary = json.loads((cov / 'summary.json').read_text())
         driver.get(base + '/coverage')
         wait_until(lambda: driver.find_elements(By.CSS_SELECTOR, '#table1 tbody tr'), 10, 'Table 1 shown')
         t1 = [r.text for r in driver.find_elements(By.CSS_SELECTOR, '#table1 tbody tr')]
-        assert t1 == ['direct 54 0.54', 'similarity 77 0.77']
-        img = find(By.CSS_SELECTOR, '#plots img')
-        wait_until(lambda: driver.execute_script('return arguments[0].naturalWidth', img) > 0, 10, 'plot loaded')
+        assert len(t1) == len(summary['table1']) and t1[0].startswith('1 add ')
+        assert str(summary['table1'][0]['action_core']) in t1[0]
+        imgs = driver.find_elements(By.CSS_SELECTOR, '#plots img')
+        assert len(imgs) == len([p for p in cov.iterdir() if p.suffix == '.png']) >= 1
+        wait_until(lambda: all(driver.execute_script('return arguments[0].naturalWidth', i) > 0 for i in imgs),
+                   10, 'plots loaded')
+        assert 'summary: stages' in text_of('#tables')
         screenshot(driver, tmp_path / 'web_coverage.png')
     finally:
         if driver is not None:

@@ -53,6 +53,13 @@ def _table_from(title: str, value) -> dict | None:
     if isinstance(value, dict) and value and all(_is_scalar(v) for v in value.values()):
         return {'title': title, 'columns': ['key', 'value'], 'rows': [[k, v] for k, v in value.items()],
                 'truncated': False}
+    if isinstance(value, dict) and value and all(isinstance(v, dict) and all(_is_scalar(x) for x in v.values())
+                                                 for v in value.values()):
+        inner: list[str] = []
+        for v in value.values():
+            inner += [k for k in v if k not in inner]
+        rows = [[k] + [v.get(c) for c in inner] for k, v in list(value.items())[:MAX_ROWS]]
+        return {'title': title, 'columns': [''] + inner, 'rows': rows, 'truncated': len(value) > MAX_ROWS}
     return None
 
 
@@ -66,7 +73,7 @@ def tables_of(data, source: str) -> tuple[dict | None, list[dict]]:
                 break
         summary = {k: v for k, v in data.items() if _is_scalar(v)}
         if summary:
-            others.append({'title': f'{source}: summary', 'columns': ['key', 'value'],
+            others.append({'title': f'{source}: totals', 'columns': ['key', 'value'],
                            'rows': [[k, v] for k, v in summary.items()], 'truncated': False})
         for key, value in data.items():
             if key in _TABLE1_KEYS or _is_scalar(value):

@@ -60,7 +60,7 @@ def server(tmp_path):
     (cov / 'coverage.json').write_text(json.dumps({
         'corpus': 'x', 'verb_tokens': 10,
         'table1': [{'stage': 'direct', 'tokens': 5, 'share': 0.5}, {'stage': 'similarity', 'tokens': 8, 'share': 0.8}],
-        'verbs': [{'verb': 'mix', 'count': 3}]}))
+        'verbs': [{'verb': 'mix', 'count': 3}], 'per_core': {'Mixing': {'direct': 3}, 'Cutting': {'synonym': 1}}}))
     (cov / 'coverage_by_stage.png').write_bytes(b'\x89PNG\r\n\x1a\nfake')
     (cov / 'notes.txt').write_text('secret')
     backend = ScriptedBackend()
@@ -173,7 +173,11 @@ def test_coverage_table1_and_plots(server, tmp_path):
     assert data['table1']['columns'] == ['stage', 'tokens', 'share']
     assert data['table1']['rows'][1] == ['similarity', 8, 0.8]
     assert data['plots'] == ['coverage_by_stage.png']
-    assert any(t['title'] == 'coverage: verbs' for t in data['tables'])
+    titles = {t['title']: t for t in data['tables']}
+    assert titles['coverage: totals']['rows'] == [['corpus', 'x'], ['verb_tokens', 10]]
+    assert titles['coverage: verbs']['rows'] == [['mix', 3]]
+    assert titles['coverage: per_core']['columns'] == ['', 'direct', 'synonym']
+    assert titles['coverage: per_core']['rows'] == [['Mixing', 3, None], ['Cutting', None, 1]]
     code, ctype, body = request(srv, 'GET', '/coverage/plots/coverage_by_stage.png')
     assert code == 200 and ctype == 'image/png' and body.startswith(b'\x89PNG')
     for bad in ['notes.txt', '..%2Fcov%2Fnotes.txt', '%2Fetc%2Fpasswd']:

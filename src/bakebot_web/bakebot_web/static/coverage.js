@@ -33,8 +33,9 @@ async function loadCoverage() {
   }
   const tables = document.getElementById('tables');
   for (const t of data.tables || []) {
-    tables.appendChild(el('h4', {}, t.title));
-    tables.appendChild(renderTable(t));
+    const box = el('details', {open: t.rows.length <= 20}, el('summary', {}, t.title + ' (' + t.rows.length + ' rows)'));
+    box.appendChild(renderTable(t));
+    tables.appendChild(box);
   }
 }
 
