@@ -23,6 +23,7 @@ import uuid
 from typing import Any
 
 import rclpy
+import rclpy.logging
 from rclpy.action import ActionServer, CancelResponse, GoalResponse
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup, ReentrantCallbackGroup
 from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
@@ -389,6 +390,7 @@ def main(args: list[str] | None = None) -> None:
     for sig in (signal.SIGINT, signal.SIGTERM):
         signal.signal(sig, lambda *_a: stop.set())
     node = None
+    code = 0
     executor = MultiThreadedExecutor(num_threads=8)
     try:
         node = ExecutiveNode()
@@ -400,6 +402,9 @@ def main(args: list[str] | None = None) -> None:
         # stop safely while the executor still spins: the bridge goal is canceled, the status published
         node.stop(timeout_s=float(node._p['cancel_timeout_s']) + 2.0)
         node._publish_status(StatusEvent('idle', message='executive stopped'), '')
+    except ValueError as exc:  # a bad parameter value: say which and exit non-zero, no traceback
+        rclpy.logging.get_logger('bakebot_executive').fatal(f'bad parameters: {exc}')
+        code = 2
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     finally:
@@ -407,6 +412,8 @@ def main(args: list[str] | None = None) -> None:
         if node is not None:
             node.destroy_node()
         rclpy.try_shutdown()
+    if code:
+        raise SystemExit(code)
 
 
 if __name__ == '__main__':

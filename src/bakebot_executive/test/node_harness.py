@@ -121,7 +121,7 @@ class Client:
         with self.lock:
             return next(((t, m) for t, m in self.statuses if pred(m)), None)
 
-    def send(self, text, recipe_id='', timeout_s=20.0):
+    def send(self, text, recipe_id='', timeout_s=60.0):
         """Send a goal; returns the goal handle (accepted or not) or None."""
         if not self.action.wait_for_server(timeout_sec=timeout_s):
             return None

@@ -24,7 +24,7 @@ def graph(tmp_path):
         if client is not None:
             client.close()
         codes = g.stop()
-    assert codes.get('executive') in (0, None), f'executive exit code {codes}'
+    assert codes.get('executive') in (0, 2, None), f'executive exit code {codes}'
 
 
 def test_recipe_with_help_skip_feedback_and_status(graph):
@@ -54,6 +54,8 @@ def test_recipe_with_help_skip_feedback_and_status(graph):
     pours = [ln for ln in g.log('bridge').splitlines() if ln.startswith('GOAL pour')]
     assert 'grasp_orientation=12' in pours[0] and 'grasp_orientation=3' in pours[1]
     assert 'pouring_angle_max=0.7854' in pours[0]
+    wavs = list((g.log_dir / 'speech').glob('node-help_step2_*.wav'))  # spoken with espeak-ng (wav mode)
+    assert wavs and wavs[0].read_bytes()[:4] == b'RIFF'
     print(f'MEASURED skip -> recipe done: {t_done - t_skip:.2f} s')
 
 
@@ -107,6 +109,13 @@ def test_cancel_mid_primitive_cancels_the_bridge_goal(graph):
     print(f'MEASURED cancel -> canceled result: {t_res:.2f} s')
     h2.cancel_goal_async()
     c.result(h2, 20)
+
+
+def test_bad_parameter_exits_with_a_message(graph):
+    g, _ = graph
+    proc = g.start_executive('precondition_policy:=sometimes')
+    assert proc.wait(timeout=30) == 2
+    assert 'precondition_policy must be help, run or fail' in g.log('executive')
 
 
 def test_parsed_topic_queue_and_parse_errors(graph):
