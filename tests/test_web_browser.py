@@ -98,6 +98,13 @@ class FakeGraph:
                              durability=DurabilityPolicy.TRANSIENT_LOCAL)
         self.node.create_publisher(String, '/robot_description', latched).publish(String(data=urdf))
         self._joints = self.node.create_publisher(JointState, '/joint_states', 10)
+        from rclpy.qos import qos_profile_sensor_data
+        from sensor_msgs.msg import Image
+        self._camera = self.node.create_publisher(Image, '/fake_head_camera/image', qos_profile_sensor_data)
+        self._image = Image(height=48, width=64, encoding='rgb8', step=64 * 3,
+                            data=bytes((x * 4) % 256 if c == 0 else (y * 5) % 256 if c == 1 else 128
+                                       for y in range(48) for x in range(64) for c in range(3)))
+        self.node.create_timer(0.5, lambda: self._camera.publish(self._image), callback_group=group)
         self._t0 = time.monotonic()
         self.node.create_timer(0.05, self._publish_joints, callback_group=group)
         from rclpy.action import CancelResponse
@@ -327,6 +334,7 @@ def test_page_runs_a_recipe_with_help_in_headless_chromium(rclpy_context, proces
     port = free_port()
     cov_proc, cov = start_coverage(processes, tmp_path)
     web = processes.start('bakebot_web', [sys.executable, '-m', 'bakebot_web.server', '--coverage-dir', str(cov),
+                                          '--camera-topic', '/fake_head_camera/image',
                                           '--ros-args', '--params-file', str(ROOT / 'config' / 'bakebot_web.yaml'),
                                           '-p', f'port:={port}'])
     base = f'http://127.0.0.1:{port}'
@@ -400,6 +408,10 @@ def test_page_runs_a_recipe_with_help_in_headless_chromium(rclpy_context, proces
         assert [b.text for b in card.find_elements(By.TAG_NAME, 'button')] == ['done', 'skip', 'abort']
         wait_until(lambda: int(find(By.ID, 'robot-canvas').get_attribute('data-segments') or 0) > 40, 10,
                    'PR2 drawn from /joint_states + /robot_description')
+        camera = find(By.ID, 'camera')
+        wait_until(lambda: camera.is_displayed()
+                   and driver.execute_script('return arguments[0].naturalWidth', camera) == 64, 10,
+                   'camera image from the sensor_msgs/Image topic')
         screenshot(driver, tmp_path / 'web_help_request.png')
         request_id = card.get_attribute('data-request-id')
         card.find_element(By.CSS_SELECTOR, 'button[data-answer="done"]').click()

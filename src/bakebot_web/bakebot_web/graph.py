@@ -6,7 +6,6 @@ Everything the page learns comes from the graph's public interfaces: /recipe/par
 """
 from __future__ import annotations
 
-import io
 import threading
 import time
 import uuid
@@ -19,6 +18,7 @@ from std_msgs.msg import String
 from bakebot_interfaces.srv import PlanRecipe, WorldState
 
 from bakebot_web import convert, run_state
+from bakebot_web.images import image_to_png
 from bakebot_web.robot_view import RobotModel
 from bakebot_web.run_state import RunMeta
 
@@ -47,27 +47,6 @@ class GraphSettings:
 def _stamp_s(msg_dict: dict) -> float:
     st = (msg_dict.get('header') or {}).get('stamp') or {}
     return float(st.get('sec', 0)) + float(st.get('nanosec', 0)) * 1e-9
-
-
-def image_to_png(msg: Image) -> bytes:
-    """PNG bytes of a sensor_msgs/Image (rgb8, bgr8, rgba8, bgra8, mono8); ValueError otherwise."""
-    from PIL import Image as PILImage
-    modes = {'rgb8': ('RGB', 3), 'bgr8': ('RGB', 3), 'rgba8': ('RGBA', 4), 'bgra8': ('RGBA', 4), 'mono8': ('L', 1)}
-    if msg.encoding not in modes:
-        raise ValueError(f'unsupported image encoding {msg.encoding!r}')
-    mode, channels = modes[msg.encoding]
-    w, h, step = int(msg.width), int(msg.height), int(msg.step)
-    data = bytes(msg.data)
-    if w <= 0 or h <= 0 or step < w * channels or len(data) < step * h:
-        raise ValueError('image size does not match its data')
-    rows = b''.join(data[r * step:r * step + w * channels] for r in range(h))
-    img = PILImage.frombytes(mode, (w, h), rows)
-    if msg.encoding in ('bgr8', 'bgra8'):
-        bands = img.split()
-        img = PILImage.merge(mode, (bands[2], bands[1], bands[0]) + tuple(bands[3:]))
-    out = io.BytesIO()
-    img.save(out, format='PNG')
-    return out.getvalue()
 
 
 class RosGraphBackend:

@@ -269,11 +269,18 @@ function renderGraph(g) {
   box.appendChild(el('span', {class: g.robot_description ? 'up' : 'down'}, '/robot_description'));
   const fresh = g.joint_states_age_s !== null && g.joint_states_age_s < 2;
   box.appendChild(el('span', {class: fresh ? 'up' : 'down'}, '/joint_states'));
+  if (g.camera && !state.cameraOn) startCamera();
+}
+
+function startCamera() {
+  /* the next frame is asked for once the previous one has loaded (at most 2 per second) */
   const cam = $('camera');
-  if (g.camera) {
-    cam.hidden = false;
-    cam.src = '/api/camera.png?t=' + Date.now();
-  }
+  state.cameraOn = true;
+  cam.hidden = false;
+  const next = () => setTimeout(() => { cam.src = '/api/camera.png?t=' + Date.now(); }, 500);
+  cam.addEventListener('load', next);
+  cam.addEventListener('error', () => setTimeout(next, 2000));
+  cam.src = '/api/camera.png?t=' + Date.now();
 }
 
 /* ---- the robot, drawn from the link origins (FK of /robot_description at /joint_states) ----- */
