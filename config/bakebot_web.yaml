@@ -5,7 +5,7 @@ bakebot_web:
     port: 8765               # TCP port (0 = any free port)
     coverage_dir: ""         # output directory of `akg-coverage CORPUS --out DIR --json` (empty = none)
     recipes_dir: ""          # example recipes (*.txt); empty = the project's recipes/
-    camera_topic: ""         # sensor_msgs/Image topic for the camera view; empty = robot drawn from /joint_states
+    camera_topic: /head_camera/rgb/image_raw   # sensor_msgs/Image (rgb8) of the bridge, subscribed while a page is open; "" = none
     plan_service: /bakebot/plan_recipe   # PlanRecipe of the executive (plan before running); "" = none
     plan_timeout_s: 30.0     # s, one plan call
     world_state_service: /pr2/world_state   # WorldState of the bridge for the kitchen view; "" = none

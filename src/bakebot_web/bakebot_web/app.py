@@ -182,7 +182,22 @@ class WebApp:
 
     # -- server-sent events -------------------------------------------------------------------
     def events(self, write) -> None:
-        """Stream 'run', 'robot' and 'graph' events until the client goes away or the server stops."""
+        """Stream 'run', 'robot' and 'graph' events until the client goes away or the server stops.
+
+        The backend hears of each viewer (optional `viewer_joined()` / `viewer_left()`), e.g. to subscribe to the
+        camera only while someone watches.
+        """
+        joined = getattr(self.backend, 'viewer_joined', None)
+        left = getattr(self.backend, 'viewer_left', None)
+        if joined is not None:
+            joined()
+        try:
+            self._stream(write)
+        finally:
+            if left is not None:
+                left()
+
+    def _stream(self, write) -> None:
         cfg = self.config
         last_run = last_graph = None
         next_robot = next_graph = 0.0

@@ -74,8 +74,8 @@ class RosGraphBackend:
                              durability=DurabilityPolicy.TRANSIENT_LOCAL)
         self.node.create_subscription(String, '/robot_description', self._on_description, latched)
         self.node.create_subscription(JointState, '/joint_states', self._on_joints, qos_profile_sensor_data)
-        if settings.camera_topic:
-            self.node.create_subscription(Image, settings.camera_topic, self._on_image, qos_profile_sensor_data)
+        self._viewers = 0
+        self._camera_sub = None
         self._plan = self.node.create_client(PlanRecipe, settings.plan_service) if settings.plan_service else None
         self._world: dict | None = None
         self._world_wall = 0.0
@@ -105,6 +105,22 @@ class RosGraphBackend:
     def _on_image(self, msg: Image) -> None:
         with self._lock:
             self._image = msg
+
+    def viewer_joined(self) -> None:
+        """A page opened the event stream: subscribe to the camera (the bridge renders only for subscribers)."""
+        with self._lock:
+            self._viewers += 1
+            if self._camera_sub is None and self.settings.camera_topic:
+                self._camera_sub = self.node.create_subscription(Image, self.settings.camera_topic, self._on_image,
+                                                                 qos_profile_sensor_data)
+
+    def viewer_left(self) -> None:
+        """A page closed its event stream: drop the camera subscription when nobody watches."""
+        with self._lock:
+            self._viewers = max(0, self._viewers - 1)
+            if self._viewers == 0 and self._camera_sub is not None:
+                self.node.destroy_subscription(self._camera_sub)
+                self._camera_sub, self._image, self._png = None, None, None
 
     def _poll_world(self) -> None:
         """Timer: ask the bridge for the kitchen (non-blocking; the answer arrives in a done-callback)."""

@@ -47,8 +47,8 @@ PARAMS = {
     'port': (8765, 'TCP port of the page (0 = any free port)', IntegerRange(from_value=0, to_value=65535, step=1)),
     'coverage_dir': ('', 'output directory of `akg-coverage CORPUS --out DIR --json` shown on /coverage', None),
     'recipes_dir': ('', 'directory of the bundled example recipes (*.txt); empty = the project recipes/', None),
-    'camera_topic': ('', 'sensor_msgs/Image topic shown as the live camera view; empty = none (robot drawn '
-                         'from /joint_states + /robot_description)', None),
+    'camera_topic': ('/head_camera/rgb/image_raw', 'sensor_msgs/Image topic shown as the live camera view, '
+                     'subscribed only while a page is open; empty = none', None),
     'plan_service': ('/bakebot/plan_recipe', 'PlanRecipe service of the executive (the plan per sentence before '
                      'running); empty = none', None),
     'plan_timeout_s': (30.0, 'time-out of a plan service call (s)', FloatingPointRange(
