@@ -177,7 +177,6 @@ class ExecutiveNode(Node):
         self._cv = threading.Condition()
         self._queue: deque[_Job] = deque()
         self._current: _Job | None = None
-        self._own_texts: dict[str, float] = {}
         self._running = True
         self._worker = threading.Thread(target=self._work, name='bakebot_recipes', daemon=True)
         self._worker.start()
@@ -290,11 +289,6 @@ class ExecutiveNode(Node):
 
     # -- /recipe/parsed ----------------------------------------------------------------------
     def _on_parsed(self, msg: ParsedRecipe) -> None:
-        now = time.monotonic()
-        self._own_texts = {t: s for t, s in self._own_texts.items() if now - s < 120.0}
-        if msg.text in self._own_texts:
-            self.get_logger().debug(f'ignoring /recipe/parsed {msg.recipe_id}: parsed for an action goal')
-            return
         rid = msg.recipe_id or f'recipe-{uuid.uuid4().hex[:8]}'
         if not msg.ok:
             # a parse error is a status "error" with the parser's message (the recipe never runs)
@@ -326,7 +320,6 @@ class ExecutiveNode(Node):
     def _execute(self, goal_handle: Any) -> ExecuteRecipe.Result:
         req = goal_handle.request
         rid = req.recipe_id or f'recipe-{time.strftime("%Y%m%d-%H%M%S")}-{uuid.uuid4().hex[:6]}'
-        self._own_texts[req.recipe_text] = time.monotonic()
         job = _Job(RecipeJob(rid, req.recipe_text, source='action'), goal_handle)
         why = self._enqueue(job)
         if why:
