@@ -164,7 +164,7 @@ def _wait_future(future: Any, timeout_s: float, cancel: threading.Event | None =
     done = threading.Event()
     future.add_done_callback(lambda _f: done.set())
     deadline = time.monotonic() + timeout_s
-    while not done.is_set():
+    while not done.is_set() and not future.done():
         remaining = deadline - time.monotonic()
         if remaining <= 0:
             return 'timeout'
