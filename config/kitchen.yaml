@@ -99,9 +99,9 @@ spatula:
 
 utensil_stand_height_m: 0.05    # spatula / knife hang upright from a small stand
 
-discard_bin:
-  position_xy: [0.30, -0.62]
-  size_m: [0.25, 0.3, 0.35]
+discard_bin:                     # beside the right end of the table
+  position_xy: [0.55, -1.45]
+  size_m: [0.3, 0.3, 0.55]
 
 oven:
   front_x_m: 0.56                # x of the oven front face (door plane when closed), at the counter edge

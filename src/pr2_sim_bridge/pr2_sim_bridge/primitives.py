@@ -63,7 +63,8 @@ class Settings:
     bowl_error_target_m: float = 0.01
     handle_error_target_m: float = 0.02
     lift_height_m: float = 0.12
-    carry_clearance_m: float = 0.10          # bowl bottom above the destination rim while carrying
+    carry_clearance_m: float = 0.07          # bowl bottom above the destination rim while pouring
+    pour_aim_offset_m: float = 0.035         # bowl axis offset against the pouring direction
     max_preheat_s: float = 3600.0
     min_temperature_c: float = 50.0
     max_temperature_c: float = 290.0
@@ -467,7 +468,11 @@ class Primitives:
         rim = dc[2] + dest.geometry.get('height', dest.geometry.get('rim_height', 0.02))
         rg = g['inner_radius'] + g['wall'] + g['flange_width'] * 0.5
         u = np.array([*CLOCK_DIR[clock], 0.0])
-        over = np.array([dc[0], dc[1], rim + self.s.carry_clearance_m + g['height']]) + u * rg
+        # rolling about the gripper axis a (= -u) opens the mouth towards a x z: aim the stream at the
+        # destination's centre by holding the bowl a little to the other side
+        mouth = np.cross(-u, [0.0, 0.0, 1.0])
+        over = np.array([dc[0], dc[1], rim + self.s.carry_clearance_m + g['height']]) + u * rg \
+            - mouth * self.s.pour_aim_offset_m
         tp, tq = self.w.tool_pose(arm)
         up = tp.copy()
         up[2] = max(up[2], over[2])
@@ -535,8 +540,11 @@ class Primitives:
         u[2] = 0
         u /= np.linalg.norm(u)
         drop = np.array([bp[0], bp[1], b.geometry['top_z'] + 0.12 + g['height']]) + u * rg
+        self._ok(self.m.move_cartesian(arm, [tp[0], tp[1], max(tp[2], drop[2])], tq), 'rise')
+        self._carry_base(arm, drop[1])
         r = self.m.move_cartesian(arm, drop, tq, step_m=0.03)
         if not r.ok:   # bin out of reach from here: put the bowl back on its slot instead
+            self._carry_base(arm, g['home_xy'][1] + u[1] * rg)
             home = np.array(g['home_xy'] + [self.w.cfg['table']['height_m'] + g['height'] + 0.01]) + u * rg
             self._ok(self.m.move_cartesian(arm, home + [0, 0, 0.05], tq), 'return empty bowl')
             self._ok(self.m.move_cartesian(arm, home, tq), 'set down empty bowl')

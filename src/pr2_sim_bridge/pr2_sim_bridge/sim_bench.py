@@ -36,6 +36,12 @@ AFGHAN_BISCUITS = [
 ]
 
 
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    """Options of ``pr2-bench sim``."""
+    parser.add_argument('--json', action='store_true', help='last line: one JSON object')
+    parser.add_argument('--gui', action='store_true', help='show the PyBullet GUI')
+
+
 def run(args) -> int:
     """Run the sequence; print a table (and the JSON line with --json). Returns the exit code."""
     from .primitives import Primitives
@@ -99,8 +105,7 @@ def run(args) -> int:
 def main(argv=None) -> int:
     """Stand-alone entry (``python -m pr2_sim_bridge.sim_bench``)."""
     ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
-    ap.add_argument('--json', action='store_true')
-    ap.add_argument('--gui', action='store_true')
+    add_arguments(ap)
     return run(ap.parse_args(argv))
 
 

@@ -586,12 +586,14 @@ class World:
                                                         physicsClientId=self.client)
         if pt.body >= 0:
             p.removeBody(pt.body, physicsClientId=self.client)
+        # maximal coordinates: a plain rigid body (cheaper than a multibody, and CCD applies)
         pt.body = p.createMultiBody(float(pc['mass_kg']), self._particle_col, self._vis(pt.colour), list(pos),
-                                    physicsClientId=self.client)
+                                    useMaximalCoordinates=True, physicsClientId=self.client)
         liquid = pt.consistency == 'liquid'
         p.changeDynamics(pt.body, -1, lateralFriction=float(pc['lateral_friction']) * (0.3 if liquid else 1.0),
                          rollingFriction=float(pc['rolling_friction']) * (0.2 if liquid else 1.0),
-                         restitution=0.0, physicsClientId=self.client)
+                         restitution=0.0, ccdSweptSphereRadius=float(pc["radius_m"]) * 0.8,
+                         physicsClientId=self.client)
         pt.active = True
         pt.container = None
         pt.local = None

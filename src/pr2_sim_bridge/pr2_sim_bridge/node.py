@@ -1,0 +1,294 @@
+"""ROS 2 shell of the simulated PR2 (node ``pr2_sim_bridge``).
+
+Wires the world core (``world``, ``motion``, ``perception``, ``primitives``) to:
+
+* action ``/pr2/run_primitive`` (bakebot_interfaces/RunPrimitive): feedback per motion step, cancel;
+* topic ``/joint_states`` (sensor_msgs/JointState) from a timer (``joint_state_rate_hz``, every PR2 joint);
+* topic ``/robot_description`` (std_msgs/String, transient local: late subscribers get it);
+* service ``/pr2/world_state`` (bakebot_interfaces/WorldState) and ``/pr2/reset`` (std_srvs/Trigger);
+* head camera topics ``/head_camera/rgb/image_raw``, ``/head_camera/depth/image_raw`` (32FC1, m),
+  ``/head_camera/rgb/camera_info`` and ``/head_camera/points`` (PointCloud2 in ``world_frame``) at
+  ``camera_rate_hz`` (low by default: rendering costs CPU).
+
+The simulation runs as fast as the CPU allows while a primitive executes; between goals nothing is stepped.
+"""
+from __future__ import annotations
+
+import json
+import threading
+
+import numpy as np
+import rclpy
+from bakebot_interfaces.action import RunPrimitive
+from bakebot_interfaces.msg import ObjectState
+from bakebot_interfaces.srv import WorldState
+from geometry_msgs.msg import Pose
+from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor
+from rclpy.action import ActionServer, CancelResponse, GoalResponse
+from rclpy.callback_groups import MutuallyExclusiveCallbackGroup, ReentrantCallbackGroup
+from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from sensor_msgs.msg import CameraInfo, Image, JointState, PointCloud2, PointField
+from std_msgs.msg import String
+from std_srvs.srv import Trigger
+
+from .motion import Motion
+from .perception import HeadCamera
+from .primitives import Primitives, Settings
+from .world import World, load_kitchen_config
+
+
+def _pose(position, orientation) -> Pose:
+    msg = Pose()
+    if position is not None:
+        msg.position.x, msg.position.y, msg.position.z = (float(v) for v in position)
+    if orientation is not None:
+        (msg.orientation.x, msg.orientation.y, msg.orientation.z,
+         msg.orientation.w) = (float(v) for v in orientation)
+    return msg
+
+
+def params_to_dict(parameters) -> dict:
+    """ActionParameter[] -> {name: float or str} (numeric values win when set)."""
+    out = {}
+    for prm in parameters:
+        out[prm.name] = float(prm.numeric_value) if prm.has_numeric else prm.value
+    return out
+
+
+class Pr2SimBridge(Node):
+    """The simulated PR2 as a ROS 2 node."""
+
+    def __init__(self):
+        super().__init__('pr2_sim_bridge')
+        d = self._declare
+        self.kitchen_config = d('kitchen_config', '', 'path of kitchen.yaml ("" = config/kitchen.yaml)')
+        self.gui = d('gui', False, 'show the PyBullet GUI (needs a display)')
+        self.js_rate = d('joint_state_rate_hz', 50.0, '/joint_states publish rate (Hz)', (1.0, 500.0))
+        self.cam_rate = d('camera_rate_hz', 2.0, 'head camera publish rate (Hz); 0 disables', (0.0, 30.0))
+        self.publish_cloud = d('publish_point_cloud', True, 'publish /head_camera/points')
+        self.cloud_stride = d('point_cloud_stride', 2, 'use every n-th pixel in the point cloud')
+        self.world_frame = d('world_frame', 'odom', 'frame of poses and of the point cloud')
+        self.planner = d('planner', 'RRTConnect', 'OMPL planner of the arm motions')
+        defaults = Settings()
+        settings = {}
+        for name, val in vars(defaults).items():
+            settings[name] = d(name, val, f'primitive setting {name} (see primitives.Settings)')
+        cfg = load_kitchen_config(self.kitchen_config or None)
+        self.world = World(cfg, gui=self.gui)
+        self.motion = Motion(self.world, planner_name=self.planner)
+        self.camera = HeadCamera(self.world)
+        self.prims = Primitives(self.world, self.motion, self.camera, Settings(**settings))
+        self._busy = threading.Lock()
+
+        latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL,
+                             reliability=ReliabilityPolicy.RELIABLE)
+        self.desc_pub = self.create_publisher(String, '/robot_description', latched)
+        self.desc_pub.publish(String(data=self.world.robot_description))
+        self.js_pub = self.create_publisher(JointState, '/joint_states', 10)
+        self.rgb_pub = self.create_publisher(Image, '/head_camera/rgb/image_raw', 2)
+        self.depth_pub = self.create_publisher(Image, '/head_camera/depth/image_raw', 2)
+        self.info_pub = self.create_publisher(CameraInfo, '/head_camera/rgb/camera_info', 2)
+        self.cloud_pub = self.create_publisher(PointCloud2, '/head_camera/points', 2)
+
+        self.fast_group = ReentrantCallbackGroup()
+        self.action_group = MutuallyExclusiveCallbackGroup()
+        self.cam_group = MutuallyExclusiveCallbackGroup()
+        self.create_timer(1.0 / self.js_rate, self._publish_joint_states, callback_group=self.fast_group)
+        if self.cam_rate > 0:
+            self.create_timer(1.0 / self.cam_rate, self._publish_camera, callback_group=self.cam_group)
+        self.create_service(WorldState, '/pr2/world_state', self._world_state, callback_group=self.fast_group)
+        self.create_service(Trigger, '/pr2/reset', self._reset, callback_group=self.fast_group)
+        self.action = ActionServer(self, RunPrimitive, '/pr2/run_primitive', self._execute,
+                                   goal_callback=self._goal, cancel_callback=self._cancel,
+                                   callback_group=self.action_group)
+        self.get_logger().info(f'pr2_sim_bridge ready: {len(self.world.joint_names)} joints, '
+                               f'IK {self.motion.ik_backend}, gui={self.gui}')
+
+    def _declare(self, name, default, description, fp_range=None):
+        desc = ParameterDescriptor(description=description)
+        if fp_range is not None:
+            desc.floating_point_range = [FloatingPointRange(from_value=fp_range[0], to_value=fp_range[1])]
+        return self.declare_parameter(name, default, desc).value
+
+    # ------------------------------------------------------------------ topics
+    def _publish_joint_states(self) -> None:
+        names, pos, vel, _ = self.world.joint_snapshot()
+        if not names:
+            return
+        msg = JointState()
+        msg.header.stamp = self.get_clock().now().to_msg()
+        msg.name = names
+        msg.position = [float(v) for v in pos]
+        msg.velocity = [float(v) for v in vel]
+        self.js_pub.publish(msg)
+
+    def _publish_camera(self) -> None:
+        subs = (self.rgb_pub.get_subscription_count() + self.depth_pub.get_subscription_count() +
+                self.info_pub.get_subscription_count() + self.cloud_pub.get_subscription_count())
+        if subs == 0:
+            return   # rendering is the expensive part: only when someone listens
+        cap = self.camera.capture(stride=1)
+        stamp = self.get_clock().now().to_msg()
+        h, w = cap['depth'].shape
+        rgb = Image()
+        rgb.header.stamp = stamp
+        rgb.header.frame_id = 'head_camera_optical_frame'
+        rgb.height, rgb.width, rgb.encoding, rgb.step = h, w, 'rgb8', 3 * w
+        rgb.data = np.ascontiguousarray(cap['rgb']).tobytes()
+        self.rgb_pub.publish(rgb)
+        depth = Image()
+        depth.header = rgb.header
+        depth.height, depth.width, depth.encoding, depth.step = h, w, '32FC1', 4 * w
+        depth.data = np.ascontiguousarray(cap['depth'].astype(np.float32)).tobytes()
+        self.depth_pub.publish(depth)
+        info = CameraInfo()
+        info.header = rgb.header
+        info.height, info.width = h, w
+        info.distortion_model = 'plumb_bob'
+        info.d = [0.0] * 5
+        info.k = [cap['fx'], 0.0, cap['cx'], 0.0, cap['fy'], cap['cy'], 0.0, 0.0, 1.0]
+        info.r = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]
+        info.p = [cap['fx'], 0.0, cap['cx'], 0.0, 0.0, cap['fy'], cap['cy'], 0.0, 0.0, 0.0, 1.0, 0.0]
+        self.info_pub.publish(info)
+        if self.publish_cloud:
+            pts = cap['points_world'][::max(1, int(self.cloud_stride))].astype(np.float32)
+            cloud = PointCloud2()
+            cloud.header.stamp = stamp
+            cloud.header.frame_id = self.world_frame
+            cloud.height, cloud.width = 1, len(pts)
+            cloud.fields = [PointField(name=n, offset=4 * i, datatype=PointField.FLOAT32, count=1)
+                            for i, n in enumerate('xyz')]
+            cloud.is_bigendian = False
+            cloud.point_step = 12
+            cloud.row_step = 12 * len(pts)
+            cloud.is_dense = True
+            cloud.data = np.ascontiguousarray(pts).tobytes()
+            self.cloud_pub.publish(cloud)
+
+    # ------------------------------------------------------------------ services
+    def _world_state(self, request, response):
+        try:
+            st = self.world.state()
+        except Exception as exc:  # noqa: BLE001 - a query must never kill the node
+            response.ok = False
+            response.error = f'{type(exc).__name__}: {exc}'
+            return response
+        response.ok = True
+        response.sim_time_s = float(st['sim_time_s'])
+        response.base_location = st['base_location']
+        for o in st['objects']:
+            msg = ObjectState()
+            msg.name, msg.kind = o['name'], o['kind']
+            msg.pose = _pose(o['position'], o['orientation'])
+            msg.perceived = bool(o['perceived'])
+            if o['perceived']:
+                msg.perceived_pose = _pose(o['perceived_position'], o['perceived_orientation'])
+            msg.contents = list(o['contents'])
+            msg.particle_count = int(o['particle_count'])
+            msg.holder = o['holder'] or ''
+            response.objects.append(msg)
+        oven = st['oven']
+        response.oven_temperature_c = float(oven['temperature_c'])
+        response.oven_setpoint_c = float(oven['setpoint_c'])
+        response.oven_door_angle_rad = float(oven['door_angle_rad'])
+        response.oven_contents = list(oven['contents'])
+        st['perception_errors_m'] = dict(self.prims.perception_errors)
+        st['metrics'] = self.prims.metrics
+        response.json = json.dumps(st)
+        return response
+
+    def _reset(self, request, response):
+        if not self._busy.acquire(blocking=False):
+            response.success = False
+            response.message = 'busy: a primitive is running (cancel it first)'
+            return response
+        try:
+            self.world.reset()
+            self.motion.planner = None
+            self.prims.perception_errors.clear()
+            response.success = True
+            response.message = 'kitchen reset (no ingredients: run mise_en_place)'
+            self.get_logger().info('world reset')
+        except Exception as exc:  # noqa: BLE001
+            response.success = False
+            response.message = f'reset failed: {exc}'
+        finally:
+            self._busy.release()
+        return response
+
+    # ------------------------------------------------------------------ action
+    def _goal(self, goal_request) -> GoalResponse:
+        if self._busy.locked():
+            self.get_logger().warn(f'rejecting {goal_request.primitive}: busy')
+            return GoalResponse.REJECT
+        return GoalResponse.ACCEPT
+
+    def _cancel(self, goal_handle) -> CancelResponse:
+        return CancelResponse.ACCEPT
+
+    def _execute(self, goal_handle):
+        goal = goal_handle.request
+        result = RunPrimitive.Result()
+        if not self._busy.acquire(blocking=False):
+            result.success = False
+            result.failure_reason = 'busy: another primitive is running'
+            goal_handle.abort()
+            return result
+        try:
+            self.get_logger().info(f'primitive {goal.primitive}({goal.target} -> {goal.destination})')
+
+            def feedback(i, n, motion, detail):
+                fb = RunPrimitive.Feedback()
+                fb.motion_index, fb.motion_total, fb.motion, fb.detail = int(i), int(n), motion, detail
+                goal_handle.publish_feedback(fb)
+
+            res = self.prims.run(goal.primitive, goal.target, goal.destination,
+                                 params_to_dict(goal.parameters), feedback=feedback,
+                                 cancelled=lambda: goal_handle.is_cancel_requested)
+        finally:
+            self._busy.release()
+        result.success = res.success
+        result.failure_reason = res.failure_reason
+        result.detail = res.detail
+        result.sim_duration_s = float(res.sim_duration_s)
+        result.motion_steps_done = int(res.motion_steps_done)
+        if goal_handle.is_cancel_requested and not res.success:
+            goal_handle.canceled()
+            self.get_logger().info(f'{goal.primitive} cancelled')
+        elif res.success:
+            goal_handle.succeed()
+            self.get_logger().info(f'{goal.primitive}: {res.detail}')
+        else:
+            goal_handle.abort()
+            self.get_logger().error(f'{goal.primitive} failed: {res.failure_reason}')
+        return result
+
+    def destroy_node(self):
+        """Stop the simulation too."""
+        try:
+            self.world.close()
+        finally:
+            super().destroy_node()
+
+
+def main(args=None) -> None:
+    """Entry point ``pr2_sim_bridge``."""
+    rclpy.init(args=args)
+    node = None
+    try:
+        node = Pr2SimBridge()
+        executor = MultiThreadedExecutor(num_threads=4)
+        executor.add_node(node)
+        executor.spin()
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
+
+
+if __name__ == '__main__':
+    main()
