@@ -252,8 +252,11 @@ class PlanExecutor:
                 res = self.bridge.run_primitive(motion, cancel)
                 if res.ok:
                     continue
-                if res.status is PrimitiveStatus.CANCELED:
+                if res.status is PrimitiveStatus.CANCELED and cancel.is_set():
                     return STEP_CANCELED, res.reason, attempts + 1
+                if res.status is PrimitiveStatus.CANCELED:  # not asked for: e.g. the bridge shutting down
+                    res = replace(res, status=PrimitiveStatus.FAILED,
+                                  reason=f'the bridge canceled the goal itself ({res.reason})')
                 if res.status is PrimitiveStatus.UNSUPPORTED:
                     self.unsupported.add(motion.primitive)
                     return 'human', res.reason, attempts + 1

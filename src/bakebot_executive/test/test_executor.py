@@ -151,3 +151,10 @@ def test_world_state_errors_count_as_tries():
             return WorldView(ok=False, error='simulator exploded')
     rep, _, person, _ = _run(Broken(), 'skip')
     assert rep.steps[0].outcome == 'skipped' and 'world state error' in rep.steps[0].detail
+
+
+def test_a_cancel_the_executive_did_not_ask_for_is_a_failure_and_replanned():
+    b = FakeBridge(script={'mix': [PrimitiveResult(PrimitiveStatus.CANCELED, 'bridge shutting down')]})
+    rep, _, _, _ = _run(b)
+    assert rep.success and rep.steps[2].outcome == 'succeeded' and rep.steps[2].attempts == 2
+    assert 'canceled the goal itself' in rep.steps[2].detail
