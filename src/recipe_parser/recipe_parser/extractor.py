@@ -619,13 +619,14 @@ class Extractor:
                     manner.append((k, k + 1))
                 k += 1
                 continue
-            if t.pos_ in ('VERB', 'ADV') and (t.lower_ in CONTAINERS or t.lower_ in TOOLS):
+            if t.pos_ in ('VERB', 'ADV', 'ADJ') and (t.lower_ in CONTAINERS or t.lower_ in TOOLS):
                 # "Preheat oven": a container the tagger read as a verb or adverb
                 nps.append((prep, k, k + 1))
                 k += 1
                 continue
             if t.pos_ == 'VERB' and t.tag_ in ('VB', 'VBP', 'VBZ') and k > lo and \
-                    toks[k - 1].lower_ in (',', 'and', 'or') and nps:
+                    toks[k - 1].lower_ in (',', 'and', 'or') and nps and \
+                    self._candidate_lemma(t) not in NON_ACTION | COOKING_VERBS:
                 # a noun the tagger read as a verb inside a list: "sugar, vanilla, and syrup"
                 nps.append((nps[-1][0], k, k + 1))
                 k += 1
