@@ -13,6 +13,7 @@ import uuid
 from typing import Any, Dict, List
 
 from .data import ArgumentData, ParsedRecipeData, VerbData
+from .ingredients import ingredient_names
 
 
 def new_recipe_id() -> str:
@@ -115,7 +116,7 @@ def verb_from_msg(m) -> Dict[str, Any]:
 
 
 def _verb_dict(m) -> Dict[str, Any]:
-    return {'index': int(m.index), 'sentence_index': int(m.sentence_index),
+    return {'recipe_id': m.recipe_id, 'index': int(m.index), 'sentence_index': int(m.sentence_index),
             'step_index': int(m.step_index), 'surface': m.surface, 'lemma': m.lemma,
             'lemma_untrimmed': m.lemma_untrimmed, 'particle': m.particle,
             'start': int(m.start), 'end': int(m.end),
@@ -125,10 +126,15 @@ def _verb_dict(m) -> Dict[str, Any]:
 
 
 def parsed_from_msg(m) -> Dict[str, Any]:
-    """Return the ``recipe-parse --json`` dict of a ParsedRecipe message (+ ``recipe_id``)."""
+    """Return the ``recipe-parse --json`` dict of a ParsedRecipe message.
+
+    Plus ``recipe_id`` (top level and per verb); ``ingredient_names`` are recomputed from the
+    ingredient lines (the message does not carry them).
+    """
     return {
         'recipe_id': m.recipe_id, 'text': m.text, 'ok': bool(m.ok), 'error': m.error,
         'ingredients': list(m.ingredients),
+        'ingredient_names': ingredient_names(m.ingredients),
         'sentences': [{'index': int(s.index), 'step_index': int(s.step_index), 'text': s.text,
                        'start': int(s.start), 'end': int(s.end)} for s in m.sentences],
         'verbs': [verb_from_msg(v) for v in m.verbs],

@@ -18,6 +18,8 @@ def test_roundtrip(parser):
     back = parsed_from_msg(m)
     assert back['recipe_id'] == m.recipe_id
     assert [v['lemma'] for v in back['verbs']] == [v.lemma for v in d.verbs]
+    assert back['ingredient_names'] == d.ingredient_names
+    assert back['verbs'][0]['recipe_id'] == m.recipe_id
     d2 = data_from_msg(m)
     assert d2.verbs == d.verbs and d2.sentences == d.sentences
 
