@@ -5,7 +5,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import PYTHON, ROOT, wait_until
+from graph_testing import PYTHON, ROOT, wait_until
 
 pytestmark = pytest.mark.integration
 

@@ -3,7 +3,7 @@ wrong, memory stays bounded, and afterwards the graph still resolves and execute
 import time
 
 import pytest
-from conftest import PYTHON, ROOT, wait_until
+from graph_testing import PYTHON, ROOT, wait_until
 from hostile_inputs import HOSTILE_QUERIES, hostile_texts, hostile_verbs
 
 pytestmark = pytest.mark.integration

@@ -3,7 +3,7 @@ import signal
 import time
 
 import pytest
-from conftest import PYTHON, wait_until
+from graph_testing import PYTHON, wait_until
 
 pytestmark = pytest.mark.integration
 
