@@ -25,7 +25,7 @@ import urllib.request
 
 import pytest
 
-from conftest import ROOT, wait_until
+from graph_testing import ROOT, wait_until
 
 ARTIFACTS = ROOT / 'artifacts'
 
@@ -238,3 +238,71 @@ def test_web_on_the_real_parser_reasoner_and_executive(rclpy_context, processes,
         processes.stop(executive)
         bridge.close()
     assert processes.stop(web) == 0, processes.log('bakebot_web')
+
+
+def test_web_on_bakebot_up(ros_domain, processes, tmp_path):
+    """The whole real graph (`bakebot-up`: parser, reasoner, PyBullet bridge, executive, recorder) from the page."""
+    pytest.importorskip('pr2_sim_bridge.node')
+    from test_web_browser import By, Select, chrome, screenshot
+    bags = tmp_path / 'bags'
+    up = processes.start('bakebot_up', [sys.executable, '-m', 'bakebot_bringup.up', '--bag-dir', str(bags),
+                                        '--log-dir', str(tmp_path / 'logs'), '--no-respawn', '--quiet'])
+    port = free_port()
+    web = start_web(processes, port)
+    base = f'http://127.0.0.1:{port}'
+
+    def graph_ready():
+        for name, proc in (('bakebot_up', up), ('bakebot_web', web)):
+            if proc.poll() is not None:
+                pytest.fail(f'{name} exited:\n' + processes.log(name))
+        try:
+            g = call(base, '/api/graph')[1]
+        except OSError:
+            return False
+        return g['ready'] and g['robot_description'] and g['joint_states_age_s'] is not None
+    wait_until(graph_ready, 90, 'bakebot-up graph ready and seen by bakebot-web')
+    driver = chrome(tmp_path / 'chrome-profile')
+    try:
+        driver.set_page_load_timeout(20)
+        driver.get(base + '/')
+
+        def text_of(css):
+            return driver.find_element(By.CSS_SELECTOR, css).text
+        select = Select(driver.find_element(By.ID, 'recipe-select'))
+        wait_until(lambda: len(select.options) > 1, 10, 'bundled recipes listed')
+        select.select_by_value('short_test')
+        driver.find_element(By.ID, 'btn-analyze').click()
+        wait_until(lambda: len(driver.find_elements(By.CSS_SELECTOR, '#verbs-table tbody tr')) >= 3, 30,
+                   'verbs of the real parse with the real reasoner')
+        assert 'Mixing' in text_of('#verbs-table') and 'Cook and cool' in text_of('#verbs-table')
+        driver.find_element(By.ID, 'btn-run').click()
+        answered = set()
+
+        def finished():
+            for card in driver.find_elements(By.CSS_SELECTOR, '.help-card.pending'):
+                rid = card.get_attribute('data-request-id')
+                if rid not in answered:
+                    answered.add(rid)
+                    card.find_element(By.CSS_SELECTOR, 'button[data-answer="done"]').click()
+            return text_of('#outcome-summary').startswith('outcome: ')
+        wait_until(finished, 150, 'the outcome of short_test on the simulated PR2', interval_s=0.5)
+        rows = driver.find_elements(By.CSS_SELECTOR, '#outcome-steps tbody tr')
+        # the robot drawn from the bridge's /joint_states + /robot_description, the kitchen, the head camera
+        assert int(driver.find_element(By.ID, 'robot-canvas').get_attribute('data-segments')) > 40
+        assert 'mixing_bowl' in text_of('#kitchen-objects')
+        camera = driver.find_element(By.ID, 'camera')
+        wait_until(lambda: driver.execute_script('return arguments[0].naturalWidth', camera) > 0, 15,
+                   'a head camera frame')
+        screenshot(driver, tmp_path / 'web_bakebot_up.png')
+        summary = text_of('#outcome-summary')
+        assert rows and any('bake' in r.text for r in rows), summary
+        bag = text_of('#bag-path')
+        assert bag.startswith(str(bags)) and '/web-' in bag, bag
+        assert summary.split()[1] in ('done', 'failed', 'aborted'), summary
+    finally:
+        driver.quit()
+        if (tmp_path / 'web_bakebot_up.png').exists():
+            ARTIFACTS.mkdir(exist_ok=True)
+            shutil.copy2(tmp_path / 'web_bakebot_up.png', ARTIFACTS / 'web_bakebot_up.png')
+    assert processes.stop(web) == 0, processes.log('bakebot_web')
+    assert processes.stop(up, timeout=30) == 0, processes.log('bakebot_up')
