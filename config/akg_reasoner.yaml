@@ -27,3 +27,4 @@ akg_reasoner:
     query_max_rows: 1000              # rows; a request may ask for fewer
     query_timeout_s: 2.0              # s; a request may ask for less
     cache_size: 4096                  # verbs whose placement is memoized
+    executor_threads: 1               # 1 = single-threaded (lowest resolve latency); 2 = resolve and query in parallel

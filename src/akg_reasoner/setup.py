@@ -27,6 +27,9 @@ setup(
             'akg_reasoner = akg_reasoner.node:main',
             'akg-resolve = akg_reasoner.cli:main',
             'akg-coverage = akg_reasoner.coverage:main',
+            'akg-eval = akg_reasoner.evaluate:main',
+            'akg-bench = akg_reasoner.bench:main',
+            'akg-paper-tables = akg_reasoner.paper_tables:main',
         ],
     },
 )

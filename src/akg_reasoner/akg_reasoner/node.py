@@ -12,7 +12,7 @@ from bakebot_interfaces.msg import ActionParameter, QueryRow
 from bakebot_interfaces.srv import QueryGraph, ResolveAction
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor, SetParametersResult
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
-from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
+from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor, SingleThreadedExecutor
 from rclpy.node import Node
 
 from .reasoner import Reasoner, ReasonerConfig
@@ -82,6 +82,10 @@ class AkgReasonerNode(Node):
                 desc.integer_range = [IntegerRange(from_value=1, to_value=100000)]
             value = self.declare_parameter(f.name, default, desc).value
             values[f.name] = list(value) if isinstance(value, (list, tuple)) else value
+        self.executor_threads = int(self.declare_parameter('executor_threads', 1, ParameterDescriptor(
+            description='1: single-threaded executor (lowest latency; a query may delay resolves up to '
+                        'query_timeout_s); >1: resolve and query served in parallel', read_only=True,
+            integer_range=[IntegerRange(from_value=1, to_value=8)])).value)
         t0 = time.perf_counter()
         self.reasoner = Reasoner.from_default_graph(**values)
         self.add_on_set_parameters_callback(self._validate)
@@ -143,7 +147,8 @@ def main(args=None) -> None:
     node = None
     try:
         node = AkgReasonerNode()
-        executor = MultiThreadedExecutor(num_threads=2)
+        executor = (SingleThreadedExecutor() if node.executor_threads <= 1
+                    else MultiThreadedExecutor(num_threads=node.executor_threads))
         executor.add_node(node)
         executor.spin()
     except (KeyboardInterrupt, ExternalShutdownException):

@@ -13,7 +13,23 @@ _OBJECT_STOP = frozenset(
     'a an the some of to into in on onto with and or your its their this that these those all remaining '
     'cup cups tablespoon tablespoons tbsp teaspoon teaspoons tsp gram grams g kg ml l oz ounce ounces pound '
     'pounds lb lbs pinch dash handful piece pieces slice slices large small medium fresh chopped sliced diced '
-    'softened melted ground whole half'.split())
+    'softened melted ground whole half it them they everything'.split())
+_DEST_RE = re.compile(r"\b(?:into|onto|in|on|to)\s+((?:[a-z\-]+\s?){1,4}?)(?=\s*(?:[,.;:()]|$|\b(?:and|then|with|for|until|till|at|by|over|to|in|into)\b))")
+_NOT_PLACES = frozenset('taste cool boil room temperature top pieces piece halves half cubes slices a'.split())
+
+
+def destination_from(context: str, is_verb: Callable[[str], bool] = lambda w: False) -> str:
+    """Return the symbol of the place a sentence puts something ('put into a blender' -> 'blender'), or ''.
+
+    is_verb(word) rejects 'to <verb>' ('to cover them').
+    """
+    for m in _DEST_RE.finditer(context or ''):
+        if is_verb(m.group(1).split(' ')[0]):
+            continue
+        sym = object_symbol(m.group(1))
+        if sym and not set(sym.split('_')) & _NOT_PLACES:
+            return sym
+    return ''
 
 
 class InputError(ValueError):

@@ -22,8 +22,8 @@ from rdflib.namespace import RDF, XSD
 from . import quantities
 from .graph import AKG, PROV, AkgGraph, FoodInfo, GroupInfo, Parameter, format_number
 from .llm import LlmClassifier, LlmError
-from .normalize import (InputError, NormalizedVerb, clean_text, normalize_verb, object_candidates,
-                        object_symbol, trim_prefix)
+from .normalize import (InputError, NormalizedVerb, clean_text, destination_from, normalize_verb,
+                        object_candidates, object_symbol, trim_prefix)
 from .query import BoundedQueryRunner, QueryResult
 
 log = logging.getLogger(__name__)
@@ -374,6 +374,8 @@ class Reasoner:
                 else:
                     value = food.symbol if food is not None else object_symbol(obj)
                 out.append(Parameter(slot, value, '', None, 'recipe' if value else 'unfilled'))
+            elif slot == 'destination' and destination_from(context, self._known):
+                out.append(Parameter(slot, destination_from(context, self._known), '', None, 'recipe'))
             else:
                 out.append(Parameter(slot, '', '', None, 'unfilled'))
         out.extend(params[k] for k in sorted(params))

@@ -9,27 +9,7 @@ from akg_reasoner.reasoner import ReasonerConfig
 
 CORES = {'Cutting', 'Pouring', 'Mixing', 'Pick and place', 'Cook and cool', 'Preparing'}
 
-# The AKG paper's Table 1: verb -> core as the paper names it; None = not an action.
-TABLE1 = [('add', 'mix'), ('stir', 'mix'), ('cook', 'cook'), ('heat', 'cook'), ('serve', 'pick and place'),
-          ('place', 'pick and place'), ('mix', 'mix'), ('cover', 'pick and place'), ('bake', 'cook'),
-          ('move', 'pick and place'), ('combine', 'mix'), ('use', 'pick and place'), ('pour', 'pour'),
-          ('cool', 'cool'), ('remain', None), ('set', 'pick and place'), ('cut', 'cut'), ('make', None),
-          ('turn', 'pick and place'), ('sprinkle', 'pour')]
-
-# The AKG paper's Table 4: (verb, object, core, action parameters).
-TABLE4 = [('put', 'the almonds', 'Pick and place', ['object', 'destination']),
-          ('add in', 'boiling water', 'Mixing', ['ingredient', 'destination']),
-          ('cover', 'them', 'Pick and place', ['object', 'destination']),
-          ('set aside', '', 'Pick and place', ['object', 'destination']),
-          ('drain', 'the almonds', 'Pouring', ['object', 'tool']),
-          ('put into', 'a blender', 'Pick and place', ['object', 'destination']),
-          ('peel', 'the apple', 'Preparing', ['object', 'tool']),
-          ('core', 'the apple', 'Preparing', ['object', 'tool']),
-          ('chop', 'it', 'Cutting', ['object', 'tool', 'position', 'repetitions']),
-          ('mix', 'the lemon juice', 'Mixing', ['ingredients', 'motion', 'tool']),
-          ('add in', 'the remaining ingredients', 'Mixing', ['ingredient', 'destination']),
-          ('blend', '', 'Mixing', ['ingredients', 'tool', 'duration']),
-          ('refrigerate', '', 'Cook and cool', ['destination', 'duration'])]
+from akg_reasoner.paper_tables import TABLE1, TABLE4, check  # noqa: E402
 
 
 def test_six_cores_and_groups(reasoner):
@@ -66,11 +46,16 @@ def test_table1(reasoner, verb, paper_core):
         assert res.action_core == reasoner.index.core_names[paper_core]
 
 
-@pytest.mark.parametrize('verb,obj,core,names', TABLE4)
-def test_table4(reasoner, verb, obj, core, names):
-    res = reasoner.resolve(verb, object=obj)
+@pytest.mark.parametrize('step,verb,obj,sentence,core,names', TABLE4)
+def test_table4(reasoner, step, verb, obj, sentence, core, names):
+    res = reasoner.resolve(verb, object=obj, context=sentence)
     assert res.action_core == core
     assert [p.name for p in res.parameters][:len(names)] == names
+
+
+def test_paper_tables_command(reasoner):
+    res = check(reasoner)
+    assert res['table1_ok'] == 20 and res['table4_ok'] == 13
 
 
 def test_table4_values(reasoner):
