@@ -8,6 +8,9 @@
    executive's own FakeBridge world model, /joint_states, the PR2 /robot_description), and headless chromium runs
    Afghan Biscuits (BakeBot Fig. 4) from the page: the help request for "Soften butter." is answered "done"
    and the page shows the executive's outcome per step and the bag path. Screenshot: artifacts/web_real_graph.png.
+
+`test_web_on_bakebot_up` (opt-in, BAKEBOT_WEB_FULL_GRAPH=1): the same from the page on the whole `bakebot-up` graph
+with the PyBullet bridge (robot, kitchen and head camera views). Screenshot: artifacts/web_bakebot_up.png.
 """
 from __future__ import annotations
 
@@ -241,7 +244,13 @@ def test_web_on_the_real_parser_reasoner_and_executive(rclpy_context, processes,
 
 
 def test_web_on_bakebot_up(ros_domain, processes, tmp_path):
-    """The whole real graph (`bakebot-up`: parser, reasoner, PyBullet bridge, executive, recorder) from the page."""
+    """The whole real graph (`bakebot-up`: parser, reasoner, PyBullet bridge, executive, recorder) from the page.
+
+    Opt-in (BAKEBOT_WEB_FULL_GRAPH=1): it takes 45-70 s on 2 busy cores (graph start ~15 s, short_test on the
+    simulated PR2 ~18 s, shutdown), more than the one minute the default suite allows it.
+    """
+    if os.environ.get('BAKEBOT_WEB_FULL_GRAPH') != '1':
+        pytest.skip('set BAKEBOT_WEB_FULL_GRAPH=1 to run the web view on the whole bakebot-up graph (~1 min)')
     pytest.importorskip('pr2_sim_bridge.node')
     from test_web_browser import By, Select, chrome, screenshot
     bags = tmp_path / 'bags'

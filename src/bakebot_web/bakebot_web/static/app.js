@@ -134,6 +134,9 @@ async function run() {
   showError('');
   busy(true);
   const text = $('recipe-text').value;
+  $('outcome-summary').textContent = 'starting…';
+  $('outcome-summary').className = 'hint';
+  $('outcome-steps').hidden = true;
   analyze();  // the verb table fills in while the robot starts
   const res = await api('POST', '/api/run', {text});
   busy(false);
@@ -164,7 +167,7 @@ function renderProgress(snap) {
   }
   const total = p.step_total || 0;
   const shown = Math.min(p.step_index + 1, Math.max(total, p.step_index + 1));
-  $('progress-step').textContent = 'step ' + shown + ' of ' + total;
+  $('progress-step').textContent = total ? 'step ' + shown + ' of ' + total : (p.state || 'starting') + '…';
   $('progress-state').textContent = p.state || '-';
   $('progress-primitive').textContent = p.primitive || '-';
   $('progress-params').textContent = (p.parameters || []).map(paramText).join(', ');
