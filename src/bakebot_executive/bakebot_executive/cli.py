@@ -50,11 +50,18 @@ def plan_main(argv: Sequence[str] | None = None) -> int:
 def plan_text(text: str, ingredients: Sequence[str] | None = None, use_akg: bool = True,
               weights: str | None = None) -> I.RecipePlan:
     """Split off title/ingredient lines, parse, and infer (the whole bakebot-plan pipeline)."""
-    _title, lines, instructions = I.split_recipe_text(text)
-    ingredients = list(ingredients) if ingredients else (lines or None)
-    if not instructions.strip():
+    if I.parser_available():
+        # recipe_parser separates title / ingredient section / instructions itself
+        parsed, _ = I.parse(text, ingredients)
+        if parsed.get('ok') is False:
+            raise ValueError(f"recipe_parser refused the text: {parsed.get('error', '')}")
+        ingredients = list(ingredients) if ingredients else (parsed.get('ingredients') or None)
+    else:
+        _title, lines, instructions = I.split_recipe_text(text)
+        ingredients = list(ingredients) if ingredients else (lines or None)
+        parsed, _ = I.parse(instructions, ingredients)
+    if not any(str(s.get('text', '')).strip() for s in parsed.get('sentences') or []):
         raise ValueError('the text has no instructions')
-    parsed, _ = I.parse(instructions, ingredients)
     core_of = I.default_core_of()[0] if use_akg else None
     return I.PlanInferencer.load_default(weights).infer(parsed, core_of=core_of, ingredients=ingredients)
 
@@ -103,16 +110,37 @@ def _mins(seconds) -> str:
 
 # --- shared corpus plumbing ------------------------------------------------------------------------
 
-def recipe_contexts(recipe: C.Recipe, core_of) -> list:
+_PARSES: dict[tuple, dict] = {}
+
+
+def parse_recipe(recipe: C.Recipe) -> dict:
+    """The parser's view of the recipe's instruction text (cached per process)."""
+    key = (recipe.text, tuple(recipe.ingredients))
+    if key not in _PARSES:
+        _PARSES[key] = I.parse(recipe.text, recipe.ingredients)[0]
+    return _PARSES[key]
+
+
+def verb_lemmas(recipe: C.Recipe) -> set[str]:
+    return {str(v.get('lemma') or '').lower() for v in parse_recipe(recipe).get('verbs') or []} - {''}
+
+
+def recipe_contexts(recipe: C.Recipe, core_of, known_verbs: frozenset | None = None) -> list:
     """Parse the recipe's instruction text and build gold-aligned sentence contexts."""
-    parsed, _ = I.parse(recipe.text, recipe.ingredients)
-    return C.gold_contexts(recipe, parsed.get('verbs') or [], core_of)
+    return C.gold_contexts(recipe, parse_recipe(recipe).get('verbs') or [], core_of, known_verbs)
 
 
 def training_data(recipes: Sequence[C.Recipe], core_of) -> list[list[M.TrainingSentence]]:
+    """Training sentences.  With cores, each recipe gets core features only for verbs that no
+    *other* training recipe uses (jackknife), matching inference, where cores back off for verbs
+    unseen in training."""
+    lemmas = [verb_lemmas(r) for r in recipes]
     data = []
-    for r in recipes:
-        ctxs = recipe_contexts(r, core_of)
+    for i, r in enumerate(recipes):
+        known = None
+        if core_of is not None:
+            known = frozenset(set().union(*(lemmas[:i] + lemmas[i + 1:])))
+        ctxs = recipe_contexts(r, core_of, known)
         golds = C.gold_plans(r, ctxs)
         st = K.KitchenState.initial(r.world_ingredients)
         sents = []
@@ -123,15 +151,18 @@ def training_data(recipes: Sequence[C.Recipe], core_of) -> list[list[M.TrainingS
     return data
 
 
+TRAIN_DEFAULTS = {'epochs': 6, 'lr': 0.3, 'l2': 1e-4}
+
+
 # --- bakebot-plan-train ------------------------------------------------------------------------------
 
 def train_main(argv: Sequence[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog='bakebot-plan-train',
                                  description='Learn the log-linear plan model from data/annotations/train.')
     ap.add_argument('--out', default=str(I.WEIGHTS_FILE), help='weights file to write')
-    ap.add_argument('--epochs', type=int, default=12)
-    ap.add_argument('--lr', type=float, default=0.3)
-    ap.add_argument('--l2', type=float, default=1e-4)
+    ap.add_argument('--epochs', type=int, default=TRAIN_DEFAULTS['epochs'])
+    ap.add_argument('--lr', type=float, default=TRAIN_DEFAULTS['lr'])
+    ap.add_argument('--l2', type=float, default=TRAIN_DEFAULTS['l2'])
     ap.add_argument('--seed', type=int, default=0)
     ap.add_argument('--limit', type=int, default=0, help='train on the first N recipes only')
     ap.add_argument('-q', '--quiet', action='store_true')
@@ -155,13 +186,17 @@ def train_main(argv: Sequence[str] | None = None) -> int:
         log(f'training {name} on {len(recipes)} recipes (parser: {parser_name}, cores: '
             f'{core_name if fn else "off"})')
         data = training_data(recipes, fn)
+        meta = {'variant': name}
+        if fn is not None:
+            meta['known_verbs'] = sorted(set().union(*(verb_lemmas(r) for r in recipes)))
         models[name] = M.train(data, epochs=args.epochs, lr=args.lr, l2=args.l2, seed=args.seed,
-                               meta={'variant': name}, log=log)
+                               meta=meta, log=log)
         log(f'  {models[name].n_weights()} weights')
     meta = {'train_recipes': len(recipes), 'train_sentences': sum(len(r.sentences) for r in recipes),
             'parser': parser_name, 'core_source': core_name if core_of else 'none', 'epochs': args.epochs,
             'lr': args.lr, 'l2': args.l2, 'seed': args.seed,
-            'command': 'bakebot-plan-train' + (f' --epochs {args.epochs}' if args.epochs != 12 else '')}
+            'command': 'bakebot-plan-train' + (f' --epochs {args.epochs}'
+                                               if args.epochs != TRAIN_DEFAULTS['epochs'] else '')}
     M.save(models, Path(args.out), meta)
     print(f'wrote {args.out}: {", ".join(models)} ({time.time() - t0:.1f} s)')
     return 0
@@ -174,7 +209,8 @@ def evaluate(inferencer: I.PlanInferencer, recipes: Sequence[C.Recipe], variant:
     n_sent = n_sent_ok = n_rec_ok = n_nohuman = n_gold_nohuman = 0
     per_recipe = []
     for r in recipes:
-        ctxs = recipe_contexts(r, core_of if variant == 'with_akg' else None)
+        ctxs = recipe_contexts(r, core_of if variant == 'with_akg' else None,
+                               inferencer.known_verbs(variant) if variant == 'with_akg' else None)
         golds = C.gold_plans(r, ctxs)
         plan = inferencer.decode(ctxs, r.world_ingredients, variant)
         ok_all = True
@@ -206,7 +242,12 @@ def eval_main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument('--weights', help='weights file (default: the committed one)')
     ap.add_argument('--split', default='test', help="annotation split to evaluate (default: test)")
     ap.add_argument('-v', '--verbose', action='store_true', help='show every wrong sentence')
+    ap.add_argument('--cv', type=int, default=0, metavar='K',
+                    help='instead: K-fold cross-validation on the training split (for model development)')
+    ap.add_argument('--epochs', type=int, default=TRAIN_DEFAULTS['epochs'], help='epochs for --cv')
     args = ap.parse_args(argv)
+    if args.cv:
+        return cross_validate(args.cv, args.epochs, args.json)
     try:
         inferencer = I.PlanInferencer.load_default(args.weights)
         recipes = C.load_split(args.split)
@@ -240,6 +281,42 @@ def eval_main(argv: Sequence[str] | None = None) -> int:
                 print(f"  {mark} {s['text']}\n      pred: {'; '.join(s['pred']) or '-'}")
                 if not s['ok']:
                     print(f"      gold: {'; '.join(s['gold']) or '-'}")
+    return 0
+
+
+def cross_validate(k: int, epochs: int, as_json: bool) -> int:
+    """K-fold cross-validation on the training split only (the test split is never touched)."""
+    recipes = C.load_split('train')
+    core_of, core_name = I.default_core_of()
+    variants = {'without_akg': None}
+    if core_of is not None:
+        variants['with_akg'] = core_of
+    totals: dict[str, dict] = {}
+    for name, fn in variants.items():
+        agg = {'sentences': 0, 'sentence_exact_n': 0, 'recipes': 0, 'recipe_exact_n': 0, 'nohuman': 0}
+        for fold in range(k):
+            held = [r for i, r in enumerate(recipes) if i % k == fold]
+            train = [r for i, r in enumerate(recipes) if i % k != fold]
+            meta = {'known_verbs': sorted(set().union(*(verb_lemmas(r) for r in train)))} if fn else {}
+            m = M.train(training_data(train, fn), epochs=epochs, lr=TRAIN_DEFAULTS['lr'],
+                        l2=TRAIN_DEFAULTS['l2'], seed=0, meta=meta)
+            inf = I.PlanInferencer({'without_akg': m, 'with_akg': m})
+            r = evaluate(inf, held, name, fn)
+            for key in ('sentences', 'sentence_exact_n', 'recipes', 'recipe_exact_n'):
+                agg[key] += r[key]
+            agg['nohuman'] += round(r['no_human_share'] * r['sentences'])
+            print(f'{name} fold {fold + 1}/{k}: sentence {r["sentence_exact"]:.1%} recipe '
+                  f'{r["recipe_exact"]:.1%}', file=sys.stderr)
+        totals[name] = {'sentence_exact': agg['sentence_exact_n'] / agg['sentences'],
+                        'recipe_exact': agg['recipe_exact_n'] / agg['recipes'],
+                        'no_human_share': agg['nohuman'] / agg['sentences'], **agg}
+    if as_json:
+        print(json.dumps({'cv': k, 'epochs': epochs, 'core_source': core_name, 'results': totals}, indent=2))
+    else:
+        for name, t in totals.items():
+            print(f"{k}-fold CV on train, {name}: sentence exact {t['sentence_exact']:.1%} "
+                  f"({t['sentence_exact_n']}/{t['sentences']}), recipe exact {t['recipe_exact']:.1%} "
+                  f"({t['recipe_exact_n']}/{t['recipes']}), no-human {t['no_human_share']:.1%}")
     return 0
 
 

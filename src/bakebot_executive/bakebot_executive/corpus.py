@@ -164,7 +164,8 @@ def check(recipes: Sequence[Recipe]) -> list[str]:
     return problems
 
 
-def gold_contexts(recipe: Recipe, verbs: Sequence[dict], core_of=None) -> list[F.SentenceContext]:
+def gold_contexts(recipe: Recipe, verbs: Sequence[dict], core_of=None,
+                  known_verbs: frozenset | None = None) -> list[F.SentenceContext]:
     """Sentence contexts on the gold sentence spans of `recipe.text`, with the parser's `verbs`
     (parsed from `recipe.text`) assigned to the sentence containing their start offset."""
     names = recipe.world_ingredients
@@ -172,7 +173,7 @@ def gold_contexts(recipe: Recipe, verbs: Sequence[dict], core_of=None) -> list[F
     vs = [dict(v, index=v.get('index', i)) for i, v in enumerate(verbs)]
     for i, (s, (a, b)) in enumerate(zip(recipe.sentences, recipe.spans())):
         sv = [v for v in vs if a <= int(v.get('start', -1)) < b]
-        out.append(F.build_context(i, s.text, a, b, sv, names, core_of))
+        out.append(F.build_context(i, s.text, a, b, sv, names, core_of, known_verbs))
     F.add_neighbor_features(out)
     return out
 

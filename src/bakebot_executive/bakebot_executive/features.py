@@ -103,6 +103,25 @@ def stem(word: str) -> str:
     return _STEM.stem(word)
 
 
+def singular(word: str) -> str:
+    """Plural-only normalization used to match ingredient names ("floured" stays "floured")."""
+    w = word.lower().strip("'")
+    if w.endswith("'s"):
+        w = w[:-2]
+    if len(w) > 4 and w.endswith('ies'):
+        return w[:-3] + 'y'
+    if len(w) > 4 and (w.endswith('oes') or w.endswith(('ches', 'shes', 'sses', 'xes'))):
+        return w[:-2]
+    if len(w) > 3 and w.endswith('s') and not w.endswith(('ss', 'us', 'is')):
+        return w[:-1]
+    return w
+
+
+def name_tokens(text: str) -> list[tuple[str, int, int]]:
+    """(singular form, start, end) of each word, for ingredient matching."""
+    return [(singular(m.group()), m.start(), m.end()) for m in _WORD.finditer(text.lower())]
+
+
 def tokenize(text: str) -> list[tuple[str, int, int]]:
     """(stem, start, end) for each word or number of `text` (offsets relative to `text`)."""
     return [(stem(m.group()), m.start(), m.end()) for m in _WORD.finditer(text.lower())]
@@ -120,14 +139,14 @@ class Mention:
 
 def find_mentions(text: str, ingredients: Sequence[str]) -> list[Mention]:
     """Ingredients named in `text`: longest full-name matches first, then head-noun matches."""
-    toks = tokenize(text)
+    toks = name_tokens(text)
     stems = [t[0] for t in toks]
     claimed = [False] * len(toks)
     found: dict[str, Mention] = {}
     phrases = []
     for ing in ingredients:
-        parts = [stem(p) for p in ing.split('_') if p]
-        alias_parts = [[stem(w) for w in k.split()] for k, v in _ALIASES.items() if v == ing]
+        parts = [singular(p) for p in ing.split('_') if p]
+        alias_parts = [[singular(w) for w in k.split()] for k, v in _ALIASES.items() if v == ing]
         for p in [parts] + alias_parts:
             phrases.append((len(p), ing, p))
     phrases.sort(key=lambda x: -x[0])
@@ -140,10 +159,20 @@ def find_mentions(text: str, ingredients: Sequence[str]) -> list[Mention]:
                     claimed[j] = True
                 found[ing] = Mention(ing, 'full', toks[i][1], toks[i + n - 1][2])
                 break
+    # a plural head ("both sugars") refers to every ingredient with that head
+    surface = [m.group() for m in _WORD.finditer(text.lower())]
+    for i, s in enumerate(stems):
+        if surface[i] != s and surface[i].endswith('s'):
+            sharing = [g for g in ingredients if singular(g.split('_')[-1]) == s]
+            if len(sharing) > 1:
+                for g in sharing:
+                    if g not in found:
+                        found[g] = Mention(g, 'head', toks[i][1], toks[i][2])
+                claimed[i] = True
     for ing in ingredients:
         if ing in found:
             continue
-        head = stem(ing.split('_')[-1])
+        head = singular(ing.split('_')[-1])
         for i, s in enumerate(stems):
             if s == head and not claimed[i]:
                 found[ing] = Mention(ing, 'head', toks[i][1], toks[i][2])
@@ -229,6 +258,8 @@ class SentenceContext:
     duration_s: float | None
     context: list[str] = field(default_factory=list)     # context features C(d_j)
     cores: list[tuple[int, str]] = field(default_factory=list)  # (verb index, core) pairs
+    source_index: int | None = None         # the parser's sentence index it came from
+    roles: dict[str, str] = field(default_factory=dict)  # ingredient -> parser argument role
 
     @property
     def mentioned(self) -> tuple[str, ...]:
@@ -260,9 +291,20 @@ def normalize_core(core: str | None) -> str | None:
 
 
 def build_context(index: int, text: str, start: int, end: int, verbs: list[dict],
-                  ingredients: Sequence[str], core_of: CoreOf | None) -> SentenceContext:
+                  ingredients: Sequence[str], core_of: CoreOf | None,
+                  known_verbs: frozenset | None = None) -> SentenceContext:
     """Compute mentions, numbers and the context features of one sentence."""
     mentions = find_mentions(text, ingredients)
+    # a word the parser reads as the verb ("butter a loaf pan", "flour the tin") is no mention
+    vspans = [(int(v.get('start', -1)) - start, int(v.get('end', -1)) - start) for v in verbs]
+    mentions = [m for m in mentions if not any(a <= m.start < b for a, b in vspans)]
+    roles: dict[str, str] = {}
+    for m in mentions:
+        for v in verbs:
+            for arg in v.get('arguments') or []:
+                a, b = int(arg.get('start', -1)) - start, int(arg.get('end', -1)) - start
+                if a <= m.start < b and m.ingredient not in roles:
+                    roles[m.ingredient] = str(arg.get('role') or 'other')
     temp = option_from_arguments(verbs, 'temperature')
     temps = temperatures_c(text)
     if temps:
@@ -274,12 +316,18 @@ def build_context(index: int, text: str, start: int, end: int, verbs: list[dict]
     ctx = SentenceContext(index, text, start, end, verbs, mentions,
                           None if temp is None else float(round(temp)),
                           None if dur is None else float(dur))
-    ctx.context = context_features(ctx, core_of)
+    ctx.roles = roles
+    ctx.context = context_features(ctx, core_of, known_verbs)
     return ctx
 
 
-def context_features(ctx: SentenceContext, core_of: CoreOf | None) -> list[str]:
-    """C(d_j): bias, words and bigrams (ingredient words folded to <ing>), verbs, cores, numbers."""
+def context_features(ctx: SentenceContext, core_of: CoreOf | None,
+                     known_verbs: frozenset | None = None) -> list[str]:
+    """C(d_j): bias, words and bigrams (ingredient words folded to <ing>), verbs, cores, numbers.
+
+    AKG cores are a back-off: with `known_verbs` given, a verb whose lemma is in it contributes its
+    lemma features only (its core is still recorded in ctx.cores for the plan output).
+    """
     toks = tokenize(ctx.text)
     spans = [(m.start, m.end) for m in ctx.mentions]
     words: list[str] = []
@@ -317,9 +365,13 @@ def context_features(ctx: SentenceContext, core_of: CoreOf | None) -> list[str]:
         if k == 0:
             feats.add('v0=' + stem(lemma))
         if core_of is not None:
-            core = normalize_core(_safe_core(core_of, verb.get('lemma') or lemma))
+            key = (verb.get('lemma') or lemma).lower()
+            core = normalize_core(_safe_core(core_of, key))
             if core:
                 ctx.cores.append((int(verb.get('index', k)), core))
+            if known_verbs is not None and key in known_verbs:
+                continue
+            if core:
                 feats.add('core=' + core)
                 if k == 0:
                     feats.add('core0=' + core)
@@ -371,6 +423,7 @@ def action_descriptors(ctx: SentenceContext, state: K.KitchenState, action: K.Ac
                 d.append(f'{p}:list_out_of_order')
         else:
             d.append(f'{p}:mentioned_{m.kind}')
+            d.append(f"{p}:role={ctx.roles.get(ing, 'none')}")
             prev_pos = [ctx.mention(x.arg.get('ingredient')).start for x in prev
                         if x.arg.get('ingredient') and ctx.mention(x.arg.get('ingredient'))]
             if prev_pos and m.start < max(prev_pos):
@@ -379,6 +432,9 @@ def action_descriptors(ctx: SentenceContext, state: K.KitchenState, action: K.Ac
             gov = _governing_verb(ctx, m.start)
             if gov is not None:
                 d.append(f"{p}:gov={stem(gov.get('lemma_untrimmed') or gov.get('lemma') or '')}")
+                core = dict(ctx.cores).get(int(gov.get('index', -1)))
+                if core:
+                    d.append(f'{p}:govcore={core}')
         if p in K.CUT_PRIOR or p in ('peel', 'core'):
             d.append(f'{p}:ing_{"dry" if is_dry(ing) else "wet"}')
     if p == 'mix':
@@ -432,6 +488,8 @@ def stop_descriptors(ctx: SentenceContext, start_state: K.KitchenState, state: K
     if missed:
         d.append('missed_mentioned')
         d.append(f'missed_mentioned_n={min(len(missed), 3)}')
+        for role in sorted({ctx.roles.get(x, 'none') for x in missed}):
+            d.append(f'missed_role={role}')
     if 'human' in types and len(types) > 1:
         d.append('human_with_others')
     if state.bowl and not state.bowl_mixed and 'pour' in types:

@@ -60,6 +60,7 @@ class SentencePlan:
     start: int
     end: int
     actions: list[PlannedAction] = field(default_factory=list)
+    parser_sentence_index: int | None = None   # the parser's sentence this one comes from
 
     @property
     def needs_human(self) -> bool:
@@ -67,6 +68,7 @@ class SentencePlan:
 
     def to_dict(self) -> dict:
         return {'index': self.index, 'text': self.text, 'start': self.start, 'end': self.end,
+                'parser_sentence_index': self.parser_sentence_index,
                 'actions': [a.to_dict() for a in self.actions]}
 
 
@@ -117,12 +119,18 @@ class PlanInferencer:
         models, meta = M.load(p)
         return PlanInferencer(models, meta)
 
+    def known_verbs(self, model_name: str) -> frozenset | None:
+        """Verb lemmas seen in training (cores are a back-off for the others), if recorded."""
+        known = self.models[model_name].meta.get('known_verbs')
+        return frozenset(known) if known is not None else None
+
     def model_for(self, core_of) -> tuple[str, M.LogLinearModel]:
         if core_of is not None and 'with_akg' in self.models:
             return 'with_akg', self.models['with_akg']
         return 'without_akg', self.models['without_akg']
 
-    def contexts(self, parsed: dict, names: Sequence[str], core_of=None) -> list[F.SentenceContext]:
+    def contexts(self, parsed: dict, names: Sequence[str], core_of=None,
+                 known_verbs: frozenset | None = None) -> list[F.SentenceContext]:
         """Sentence contexts of the instruction sentences of `parsed`."""
         verbs = [dict(v, index=v.get('index', i)) for i, v in enumerate(parsed.get('verbs') or [])]
         out = []
@@ -131,9 +139,17 @@ class PlanInferencer:
             idx = int(s.get('index', k))
             if not text.strip() or is_ingredient_line_block(text):
                 continue
+            start = int(s.get('start', 0))
             sv = [v for v in verbs if int(v.get('sentence_index', -1)) == idx]
-            out.append(F.build_context(idx, text, int(s.get('start', 0)), int(s.get('end', len(text))),
-                                       sv, names, core_of))
+            pieces = split_sentences(text)
+            for a, b in pieces:
+                # verbs by offset when the parser's sentence holds several of ours
+                pv = sv if len(pieces) == 1 else \
+                    [v for v in sv if a <= int(v.get('start', -1)) - start < b]
+                ctx = F.build_context(len(out), text[a:b], start + a, start + b, pv, names, core_of,
+                                      known_verbs)
+                ctx.source_index = idx
+                out.append(ctx)
         F.add_neighbor_features(out)
         return out
 
@@ -144,7 +160,8 @@ class PlanInferencer:
             raise ValueError("parsed recipe must be a dict with a 'sentences' list")
         names = resolve_ingredients(parsed, ingredients)
         name, model = self.model_for(core_of)
-        ctxs = self.contexts(parsed, names, core_of)
+        ctxs = self.contexts(parsed, names, core_of if name == 'with_akg' else None,
+                             self.known_verbs(name))
         return self.decode(ctxs, names, name)
 
     def decode(self, ctxs: Sequence[F.SentenceContext], names: Sequence[str],
@@ -160,7 +177,8 @@ class PlanInferencer:
         sentences, states, st = [], [], state0
         for ctx, acts in zip(ctxs, best.plans):
             planned = [attribute(ctx, a) for a in acts]
-            sentences.append(SentencePlan(ctx.index, ctx.text, ctx.start, ctx.end, planned))
+            sentences.append(SentencePlan(ctx.index, ctx.text, ctx.start, ctx.end, planned,
+                                          getattr(ctx, 'source_index', ctx.index)))
             st = K.run(st, acts)
             states.append(st)
         model.clear_cache()
@@ -192,6 +210,19 @@ def attribute(ctx: F.SentenceContext, action: K.Action) -> PlannedAction:
     vi = int(verb['index']) if verb is not None and 'index' in verb else None
     core = dict(ctx.cores).get(vi) if vi is not None else None
     return PlannedAction(action.primitive, action.arg, vi, core)
+
+
+_BOUNDARY = re.compile(r'(?<=[A-Za-z0-9°)][.!?])\s+(?=[A-Z])')
+
+
+def split_sentences(text: str) -> list[tuple[int, int]]:
+    """(start, end) of the sentences in `text`: a parser sentence that still holds '. X' is cut."""
+    spans, pos = [], 0
+    for m in _BOUNDARY.finditer(text):
+        spans.append((pos, m.start()))
+        pos = m.end()
+    spans.append((pos, len(text.rstrip())))
+    return [(a, b) for a, b in spans if text[a:b].strip()]
 
 
 _QTY = re.compile(r'^\s*(?:\d|½|¼|¾|⅓|⅔|a pinch|a dash|pinch|one |two |three |half )', re.I)
@@ -237,9 +268,19 @@ def resolve_ingredients(parsed: dict, ingredients: Sequence[str] | None) -> list
         names = F.ingredient_names(lines)
         if names:
             return names
-    text = ' '.join(str(s.get('text', '')) for s in parsed.get('sentences') or []) or \
-        str(parsed.get('text', ''))
-    return [m.ingredient for m in F.find_mentions(text, BASIC_INGREDIENTS)]
+    # no list: known ingredient names written out in full in the instructions, skipping the
+    # imperative verb position ("Cream the butter", "Butter a pan") and the parser's verb spans
+    names: list[str] = []
+    verbs = parsed.get('verbs') or []
+    for s in parsed.get('sentences') or []:
+        text, start = str(s.get('text', '')), int(s.get('start', 0))
+        spans = [(int(v.get('start', -1)) - start, int(v.get('end', -1)) - start) for v in verbs]
+        for m in F.find_mentions(text, BASIC_INGREDIENTS):
+            if m.kind != 'full' or m.start == 0 or any(a <= m.start < b for a, b in spans):
+                continue
+            if m.ingredient not in names:
+                names.append(m.ingredient)
+    return names
 
 
 def simple_parse(text: str) -> dict:

@@ -139,6 +139,17 @@ class ActionOptions:
     human: Mapping[str, str] | None = None  # {instruction, verb, reason} for the human action
 
 
+_POWDER_OR_LIQUID = frozenset('''flour sugar soda powder salt cocoa cinnamon nutmeg ginger allspice cloves
+spice spices cornstarch cornmeal yeast bran oats semolina milk buttermilk water oil juice extract essence
+syrup honey molasses cream yogurt eggs whites yolk yolks vinegar sauce puree applesauce'''.split())
+
+
+def cuttable(ingredient: str) -> bool:
+    """Only solids can be cut, peeled or cored (powders and liquids cannot; AKG consistency)."""
+    parts = ingredient.split('_')
+    return parts[-1] not in _POWDER_OR_LIQUID and parts[0] not in ('ground',)
+
+
 def cool_target(state: KitchenState) -> str | None:
     """What cool/refrigerate act on: the sheet once it holds food, else a non-empty bowl."""
     if state.sheet:
@@ -231,10 +242,11 @@ def applicable(state: KitchenState, action: Action) -> bool:
     if p in CUT_PRIOR:
         ing = a.get('ingredient')
         prior = CUT_PRIOR[p]
-        return ing in state.unused and not state.done(ing, p) and (prior is None or state.done(ing, prior))
+        return ing in state.unused and cuttable(ing) and not state.done(ing, p) and \
+            (prior is None or state.done(ing, prior))
     if p in ('peel', 'core', 'drain'):
         ing = a.get('ingredient')
-        return ing in state.unused and not state.done(ing, p)
+        return ing in state.unused and not state.done(ing, p) and (p == 'drain' or cuttable(ing))
     if p == 'sprinkle':
         return a.get('ingredient') in state.unused
     if p == 'place':

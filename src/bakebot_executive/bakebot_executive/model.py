@@ -22,6 +22,7 @@ from . import features as F
 from . import kitchen as K
 
 FORMAT = 'bakebot-plan-loglinear/1'
+PRUNE = 1e-3  # weights smaller than this are not written
 
 
 class LogLinearModel:
@@ -67,7 +68,7 @@ class LogLinearModel:
     # --- persistence -----------------------------------------------------------------------------
     def to_json(self) -> dict:
         return {'format': FORMAT, 'meta': self.meta,
-                'weights': {d: {c: round(v, 5) for c, v in sorted(row.items()) if abs(v) >= 1e-4}
+                'weights': {d: {c: round(v, 4) for c, v in sorted(row.items()) if abs(v) >= PRUNE}
                             for d, row in sorted(self.w.items())}}
 
     @staticmethod
@@ -186,7 +187,7 @@ def save(models: dict[str, LogLinearModel], path: Path, meta: dict | None = None
     """Write several named models (e.g. with_akg / without_akg) into one JSON file."""
     payload = {'format': 'bakebot-plan-weights/1', 'meta': meta or {},
                'models': {k: m.to_json() for k, m in models.items()}}
-    Path(path).write_text(json.dumps(payload, indent=0, sort_keys=True) + '\n')
+    Path(path).write_text(json.dumps(payload, separators=(',', ':'), sort_keys=True) + '\n')
 
 
 def load(path: Path) -> tuple[dict[str, LogLinearModel], dict]:
