@@ -423,6 +423,15 @@ class Motion:
         """Track a list of world tool poses (IK per waypoint, each seeded by the previous)."""
         q = self.arm_q(arm)
         path = [q]
+        prev, prev_q = self.world.tool_pose(arm)
+        dense = []   # subdivide long segments so consecutive IK solutions stay close
+        for pos, quat in waypoints:
+            pos = np.asarray(pos, float)
+            n = max(1, int(math.ceil(float(np.linalg.norm(pos - prev)) / 0.02)))
+            for k in range(1, n + 1):
+                dense.append((prev + (pos - prev) * k / n, slerp(prev_q, quat, k / n)))
+            prev, prev_q = pos, np.asarray(quat, float)
+        waypoints = dense
         prev = self.world.tool_pose(arm)[0]
         v = tool_speed or self.tool_speed
         mins = []

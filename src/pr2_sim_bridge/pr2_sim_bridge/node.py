@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import json
 import threading
+import time
 
 import numpy as np
 import rclpy
@@ -95,7 +96,11 @@ class Pr2SimBridge(Node):
         self.fast_group = ReentrantCallbackGroup()
         self.action_group = MutuallyExclusiveCallbackGroup()
         self.cam_group = MutuallyExclusiveCallbackGroup()
-        self.create_timer(1.0 / self.js_rate, self._publish_joint_states, callback_group=self.fast_group)
+        # /joint_states from a dedicated thread on a fixed-rate schedule (executor timers in Python drift
+        # below their rate when the simulation keeps the CPU busy)
+        self._stop = threading.Event()
+        self._js_thread = threading.Thread(target=self._joint_state_loop, name='joint_states', daemon=True)
+        self._js_thread.start()
         if self.cam_rate > 0:
             self.create_timer(1.0 / self.cam_rate, self._publish_camera, callback_group=self.cam_group)
         self.create_service(WorldState, '/pr2/world_state', self._world_state, callback_group=self.fast_group)
@@ -113,6 +118,22 @@ class Pr2SimBridge(Node):
         return self.declare_parameter(name, default, desc).value
 
     # ------------------------------------------------------------------ topics
+    def _joint_state_loop(self) -> None:
+        period = 1.0 / self.js_rate
+        next_t = time.monotonic()
+        while not self._stop.is_set():
+            try:
+                self._publish_joint_states()
+            except Exception:  # noqa: BLE001 - shutting down
+                if self._stop.is_set() or not rclpy.ok():
+                    return
+            next_t += period
+            delay = next_t - time.monotonic()
+            if delay < -period:        # fell behind: do not burst
+                next_t = time.monotonic()
+                delay = 0.0
+            self._stop.wait(max(0.0, delay))
+
     def _publish_joint_states(self) -> None:
         names, pos, vel, _ = self.world.joint_snapshot()
         if not names:
@@ -267,6 +288,8 @@ class Pr2SimBridge(Node):
 
     def destroy_node(self):
         """Stop the simulation too."""
+        self._stop.set()
+        self._js_thread.join(timeout=1.0)
         try:
             self.world.close()
         finally:

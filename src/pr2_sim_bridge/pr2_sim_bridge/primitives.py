@@ -477,6 +477,8 @@ class Primitives:
         up = tp.copy()
         up[2] = max(up[2], over[2])
         self._ok(self.m.move_cartesian(arm, up, tq), 'carry upright (rise)')
+        if abs(over[1] - self.w.base_xy[1]) > 0.3:   # far to the side: step over with the base
+            self._carry_base(arm, over[1])
         self._ok(self.m.move_cartesian(arm, over, tq), 'carry upright')
         tilt = math.pi / 2 + angle
         self._step('pour', f'tilt {math.degrees(tilt):.0f} deg')
@@ -705,7 +707,7 @@ class Primitives:
         self._step('press_flat', 'spatula passes over the sheet')
         sp = self.w.objects['spatula'].geometry
         hang = sp['length'] - 0.04
-        quat = quat_from_axes([0, 0, -1], [0, 1, 0])
+        quat = quat_from_axes([math.sin(0.25), 0, -math.cos(0.25)], [0, 1, 0])   # pitched: no wrist singularity
         sg = self.w.objects[destination].geometry
         z = sc[2] + sg['thickness'] + 0.022 + hang
         lanes = [sc[1] - sg['size'][1] * 0.25, sc[1] + sg['size'][1] * 0.25]
@@ -1119,11 +1121,11 @@ class Primitives:
         self._step('perceive', target)
         self.perceive([target])
         sc = self._perceived(target)
-        self._drive_for_arm('r', sc[1])
         self.grasp_utensil('r', 'spatula')
+        self._drive_for_arm('r', sc[1])
         sp = self.w.objects['spatula'].geometry
         hang = sp['length'] - 0.04
-        quat = quat_from_axes([0, 0, -1], [0, 1, 0])
+        quat = quat_from_axes([math.sin(0.25), 0, -math.cos(0.25)], [0, 1, 0])   # pitched: no wrist singularity
         sg = self.w.objects[target].geometry
         z = sc[2] + sg['thickness'] + 0.004 + hang
         self._step('spread_grease', 'three lanes')
@@ -1141,17 +1143,20 @@ class Primitives:
         finally:
             self.m.step_cb = None
         self._ok(self.m.move_cartesian('r', self.w.tool_pose('r')[0] + [0, 0, 0.08], quat), 'lift spatula')
+        self._home_base()
         self.return_utensil('r', 'spatula')
         self._home_arm('r')
-        self._home_base()
         tips = np.array(tips) if tips else np.zeros((0, 3))
         on = self.w.inside_bowl(target, tips) if len(tips) else np.zeros(0, bool)
         covered = 0.0
-        if on.any():
-            spos, _ = self.w.pose(target)
-            cells = set(map(tuple, np.floor((tips[on][:, :2] - spos[:2]) / 0.04).astype(int)))
-            total = math.ceil(sg['size'][0] / 0.04) * math.ceil(sg['size'][1] / 0.04)
-            covered = min(1.0, len(cells) * 1.2 / total)
+        if on.any():   # share of the sheet within half a blade width of the blade's path
+            spos, sorn = self.w.pose(target)
+            local = (tips[on][::3] - spos) @ quat_matrix(sorn)
+            gx, gy = np.meshgrid(np.arange(-sg['size'][0] / 2, sg['size'][0] / 2, 0.01) + 0.005,
+                                 np.arange(-sg['size'][1] / 2, sg['size'][1] / 2, 0.01) + 0.005)
+            cells = np.column_stack([gx.ravel(), gy.ravel()])
+            d = np.min(np.linalg.norm(cells[:, None, :] - local[None, :, :2], axis=2), axis=1)
+            covered = float(np.mean(d <= sp['blade'][0] / 2 + 0.005))
         self.w.objects[target].state = 'greased'
         detail = f'spatula covered ~{covered * 100:.0f}% of {target}' + ('' if r.ok else f' ({r.reason})')
         if covered < 0.5:

@@ -669,11 +669,17 @@ class World:
         half = [s['size_m'][0] / 2, s['size_m'][1] / 2, s['size_m'][2] / 2]
         b = self._box(half, [bpos[0], bpos[1], board.geometry['top_z'] + half[2] + 0.001], s['mass_kg'],
                       colour=(0.9, 0.2, 0.2, 1))
+        self._knife_passes(b)
         obj = WorldObject(name, 'solid_ingredient', b, {'size': list(s['size_m'])}, holder='cutting_board',
                           ingredient=name, consistency='solid', state='whole')
         obj.geometry['pieces'] = [b]
         self.objects[name] = obj
         return obj
+
+    def _knife_passes(self, body: int) -> None:
+        """The knife blade goes through solid food (the cut is made by :meth:`split_solid`)."""
+        if 'knife' in self.objects:
+            p.setCollisionFilterPair(self.objects['knife'].body, body, -1, -1, 0, physicsClientId=self.client)
 
     def pose_of_body(self, body: int) -> np.ndarray:
         """World position of a PyBullet body."""
@@ -696,6 +702,7 @@ class World:
                         nb = self._box([hx, half[1], half[2]], [(a0 + a1) / 2, pos[1], pos[2]],
                                        self.cfg['solid_ingredient']['mass_kg'] * hx / half[0] / 2,
                                        colour=(0.9, 0.2, 0.2, 1))
+                        self._knife_passes(nb)
                         obj.geometry['pieces'].append(nb)
                     obj.body = obj.geometry['pieces'][0]
                     return 1

@@ -1,0 +1,31 @@
+# pr2_sim_bridge: the simulated PR2 (PyBullet kitchen, perception, baking primitives)
+pr2_sim_bridge:
+  ros__parameters:
+    kitchen_config: ""                 # kitchen layout file; "" = config/kitchen.yaml
+    gui: false                         # PyBullet GUI (needs a display); headless by default
+    joint_state_rate_hz: 50.0          # /joint_states publish rate, Hz
+    camera_rate_hz: 2.0                # head camera topics, Hz (0 = off); rendered only with subscribers
+    publish_point_cloud: true          # /head_camera/points (PointCloud2, world frame)
+    point_cloud_stride: 2              # every n-th point of the depth image
+    world_frame: odom                  # frame of object poses and of the point cloud
+    planner: RRTConnect                # OMPL planner of the arm motions
+    # primitive checks and defaults (see pr2_sim_bridge.primitives.Settings)
+    min_pour_transfer: 0.9             # fraction of a bowl that must reach the destination
+    min_mix_containment: 0.97          # fraction that must stay in the bowl while mixing
+    min_scrape_transfer: 0.85          # fraction of the batter that must reach the sheet
+    default_pouring_angle_rad: 0.7854  # AKG angle when none is given (lip below horizontal), rad
+    default_pouring_duration_s: 2.0    # s
+    default_radius_fraction: 0.7       # mixing radius / bowl radius (AKG orbital motion 0.7)
+    default_repetitions: 3             # mixing circles when none is given
+    grasp_tolerance_m: 0.012           # tool point vs. the real rim when the fingers close, m
+    perception_gate_m: 0.08            # largest distance cluster <-> expected layout position, m
+    bowl_error_target_m: 0.01          # perception target (reported), m
+    handle_error_target_m: 0.02        # perception target (reported), m
+    lift_height_m: 0.12                # m
+    carry_clearance_m: 0.07            # bowl bottom above the destination rim while pouring, m
+    pour_aim_offset_m: 0.035           # bowl axis offset against the pouring direction, m
+    max_preheat_s: 3600.0              # s
+    min_temperature_c: 50.0            # degC
+    max_temperature_c: 290.0           # degC
+    door_open_push_rad: 0.9            # the arm pulls the door this far, gravity does the rest, rad
+    wait_max_s: 86400.0                # longest wait/cool/refrigerate, s
