@@ -13,6 +13,7 @@ bakebot_executive:
     robot_primitives: [pour, mix, scrape, preheat, bake, cut, slice, dice, halve, quarter, julienne,
                        grease, place, sprinkle, drain, cool, refrigerate, wait]
     human_on_akg_none: true         # actions of verbs the AKG does not know -> ask a person
+    mise_en_place_consistency: true # send consistency_<ingredient> (from the AKG) with mise_en_place
     # faults: never hang
     unavailable_wait_s: 60.0        # s a recipe pauses (status "paused") for a missing bridge/reasoner/parser
     availability_poll_s: 0.5        # s between checks while paused
@@ -31,7 +32,7 @@ bakebot_executive:
     speech_voice: en
     speech_speed_wpm: 160           # words per minute
     # parameter defaults when neither the recipe nor the AKG give one
-    default_pouring_angle_max_rad: 1.5708
+    default_pouring_angle_max_rad: 1.5      # rad, inside the bridge's (0, pi/2]
     default_pouring_duration_s: 3.0
     default_mix_motion: circular
     default_mix_radius_fraction_max: 0.7    # 1 (fraction of the bowl radius; AKG stirring bound)

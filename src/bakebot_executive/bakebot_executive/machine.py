@@ -33,6 +33,7 @@ class AssemblyConfig:
     robot_primitives: tuple[str, ...] = ROBOT_PRIMITIVES
     human_on_akg_none: bool = True
     unsupported: frozenset = frozenset()   # primitives the bridge reported unsupported at run time
+    consistency: bool = True               # send the AKG consistency of each ingredient with mise_en_place
 
 
 @dataclass(frozen=True)
@@ -208,7 +209,7 @@ def assemble(plan: Mapping[str, Any], parsed: Mapping[str, Any] | None = None,
             # the recipe's own numbers (temperature_c, duration) win over the AKG's defaults
             rec = recipe_parameters(name, args)
             params = rec + tuple(p for p in akg_params if p.name not in {q.name for q in rec})
-            if name in ('pour', 'sprinkle') and res is not None:
+            if name in ('pour', 'sprinkle') and res is not None and cfg.consistency:
                 cons = next((p.value for p in akg_params if p.name == 'consistency'), '')
                 if cons and args.get('ingredient'):
                     consistencies.setdefault(norm_name(args['ingredient']), cons)

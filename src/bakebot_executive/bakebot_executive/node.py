@@ -80,7 +80,9 @@ PARAMETERS: dict[str, tuple[Any, str, tuple | None]] = {
     'plan_weights': ('', 'plan model weights file passed to the inferencer factory ("" = its packaged default)',
                      None),
     'grasp_orientations': (['12', '3', '6', '9'], 'bowl grasp orientations, tried in order on failure', None),
-    'default_pouring_angle_max_rad': (1.5708, 'rad, pour tilt when the AKG gives none', (0.0, 3.1416)),
+    'default_pouring_angle_max_rad': (1.5, 'rad, pour tilt when the AKG gives none (bridge: (0, pi/2])',
+                                      (0.01, 1.5707)),
+    'mise_en_place_consistency': (True, 'send consistency_<ingredient> (AKG) with mise_en_place', None),
     'default_pouring_duration_s': (3.0, 's, pour duration when the AKG gives none', (0.0, 600.0)),
     'default_mix_motion': ('circular', 'mix motion when the AKG gives none', None),
     'default_mix_radius_fraction_max': (0.7, '1, mixing radius / bowl radius when the AKG gives none',
@@ -165,7 +167,8 @@ class ExecutiveNode(Node):
         self.executor_core = PlanExecutor(self.bridge, self.help_desk, exec_cfg, self._on_event, self._log)
         self.runner = RecipeRunner(self.parser, self.reasoner, self._inferencer_factory(p['inferencer'], str(p['plan_weights'])),
                                    self.executor_core,
-                                   AssemblyConfig(tuple(p['robot_primitives']), bool(p['human_on_akg_none'])),
+                                   AssemblyConfig(tuple(p['robot_primitives']), bool(p['human_on_akg_none']),
+                                                  consistency=bool(p['mise_en_place_consistency'])),
                                    self._on_event, self._log)
         self.create_service(HelpResponse, '/bakebot/help_response', self._on_help_response,
                             callback_group=self._help_group)
@@ -254,13 +257,21 @@ class ExecutiveNode(Node):
         self.get_logger().warning(f'HELP [{q.request_id}] step {q.step_index}: {q.question}')
 
     # -- queue --------------------------------------------------------------------------------
+    def _queue_full(self) -> bool:
+        """True when queue_limit recipes already wait behind the running (or about to run) one."""
+        pending = len(self._queue)
+        busy = self._current is not None or pending > 0
+        waiting = pending if self._current is not None else max(pending - 1, 0)
+        return busy and waiting >= self._queue_limit
+
     def _enqueue(self, job: _Job) -> str:
         """'' when queued, else why not."""
         with self._cv:
             if not self._running:
                 return 'the executive is shutting down'
-            if self._current is not None and len(self._queue) >= self._queue_limit:
-                return f'queue full ({self._queue_limit} waiting behind {self._current.job.recipe_id})'
+            if self._queue_full():
+                running = self._current.job.recipe_id if self._current else self._queue[0].job.recipe_id
+                return f'queue full ({self._queue_limit} waiting behind {running})'
             self._queue.append(job)
             self._cv.notify_all()
             return ''
@@ -308,7 +319,7 @@ class ExecutiveNode(Node):
     # -- /bakebot/execute_recipe -------------------------------------------------------------
     def _on_goal(self, goal: ExecuteRecipe.Goal) -> GoalResponse:
         with self._cv:
-            full = self._current is not None and len(self._queue) >= self._queue_limit
+            full = self._queue_full()
         if full or not self._running:
             self._refuse(goal.recipe_id, 'queue full' if full else 'shutting down')
             return GoalResponse.REJECT

@@ -180,7 +180,7 @@ class WorldView:
 class Defaults:
     """Parameter defaults used when neither the recipe nor the AKG give one (all configurable)."""
 
-    pouring_angle_max_rad: float = 1.5708
+    pouring_angle_max_rad: float = 1.5         # inside the bridge's (0, pi/2]
     pouring_duration_s: float = 3.0
     mix_motion: str = 'circular'
     mix_radius_fraction_max: float = 0.7
@@ -351,6 +351,9 @@ def _mise_op(ingredients: Sequence[str], consistencies: Mapping[str, str]) -> Mo
     params: list[Param] = []
     for ing in ingredients:
         params.append(Param.symbol('ingredient', ing, 'recipe'))
+        # the same again under a unique name, for readers that index parameters by name (a dict
+        # keeps only the last 'ingredient'); pr2_sim_bridge reads 'ingredient' and 'ingredient_*'
+        params.append(Param.symbol(f'ingredient_{ing}', ing, 'recipe'))
         if consistencies.get(ing):
             params.append(Param.symbol(f'consistency_{ing}', consistencies[ing], 'akg'))
     motion = MotionPrimitive('mise_en_place', '', '', tuple(params))
@@ -366,6 +369,18 @@ def mise_en_place(ingredients: Iterable[str], consistencies: Mapping[str, str] |
         if n and n not in seen and n not in FIXED_OBJECTS:
             seen.append(n)
     return _mise_op(seen, consistencies or {}).motion
+
+
+def _world_was_reset(ing: str, world: WorldView) -> bool:
+    """True when ing's bowl is missing and nothing was prepared yet (e.g. the simulator restarted).
+
+    Only then may the planner insert a mise_en_place: it resets the kitchen, so it must never run
+    while the mixing bowl or the cookie sheet hold something.
+    """
+    if ing in world.objects:
+        return False
+    prepared = [world.objects[n] for n in (MIXING_BOWL, COOKIE_SHEET) if n in world.objects]
+    return not any(o.nonempty for o in prepared) and not world.oven_contents
 
 
 def _restock(ing: str, ctx: PlanContext) -> MotionOp:
@@ -394,7 +409,7 @@ def motion_model(bp: BakingPrimitive, world: WorldView, ctx: PlanContext) -> tup
         p = _override(p, Param.symbol('grasp_orientation', orient, 'planner'))
         ops = [MotionOp(MotionPrimitive('pour', ing, dst, p),
                         Strips(pre=frozenset({('present', ing)}), add=frozenset({('contains', dst, ing)})))]
-        if ('present', ing) not in world_facts(world, d):
+        if _world_was_reset(ing, world):
             ops.append(_restock(ing, ctx))
         return ops, frozenset({('contains', dst, ing)})
     if name == 'mix':
@@ -447,7 +462,7 @@ def motion_model(bp: BakingPrimitive, world: WorldView, ctx: PlanContext) -> tup
         bridge_name = 'cut' if name in ('chop', 'mince') else name
         ops = [MotionOp(MotionPrimitive(bridge_name, ing, '', p),
                         Strips(pre=frozenset({('present', ing)}), add=frozenset({(name + '_done', ing)})))]
-        if ('present', ing) not in world_facts(world, d):
+        if _world_was_reset(ing, world):
             ops.append(_restock(ing, ctx))
         return ops, frozenset({(name + '_done', ing)})
     if name == 'sprinkle':
@@ -455,7 +470,7 @@ def motion_model(bp: BakingPrimitive, world: WorldView, ctx: PlanContext) -> tup
         dst = norm_name(_arg(a, 'destination', COOKIE_SHEET))
         ops = [MotionOp(MotionPrimitive('sprinkle', ing, dst, tuple(params)),
                         Strips(pre=frozenset({('present', ing)}), add=frozenset({('contains', dst, ing)})))]
-        if ('present', ing) not in world_facts(world, d):
+        if _world_was_reset(ing, world):
             ops.append(_restock(ing, ctx))
         return ops, frozenset({('contains', dst, ing)})
     if name == 'grease':

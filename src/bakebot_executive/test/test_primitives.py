@@ -128,6 +128,13 @@ def test_scrape_goal_is_read_from_the_world():
     assert plan_motions(bp, done).motions == ()
 
 
+def test_missing_bowl_never_resets_a_kitchen_in_progress():
+    bp = make_baking_primitive('pour', {'ingredient': 'flour'})
+    w = world(mixing_bowl=(['butter'], 10), sugar=(['sugar'], 10))  # flour's bowl missing, butter poured
+    plan = plan_motions(bp, w, PlanContext(unused_ingredients=('flour',)))
+    assert not plan.found and 'present(flour)' in plan.note
+
+
 def test_cut_family_gets_default_tool_and_position():
     bp = make_baking_primitive('dice', {'ingredient': 'onion'})
     m = plan_motions(bp, world(onion=(['onion'], 1))).motions[0]
@@ -151,7 +158,10 @@ def test_mise_en_place_deduplicates_and_drops_fixed_objects():
     m = mise_en_place(['Butter', 'butter', 'mixing_bowl', 'Brown Sugar'], {'butter': 'solid'})
     assert m.primitive == 'mise_en_place'
     assert [(p.name, p.value) for p in m.parameters] == [
-        ('ingredient', 'butter'), ('consistency_butter', 'solid'), ('ingredient', 'brown_sugar')]
+        ('ingredient', 'butter'), ('ingredient_butter', 'butter'), ('consistency_butter', 'solid'),
+        ('ingredient', 'brown_sugar'), ('ingredient_brown_sugar', 'brown_sugar')]
+    by_name = {p.name: p.value for p in m.parameters}  # what a dict-based reader keeps
+    assert {v for k, v in by_name.items() if k.startswith('ingredient')} == {'butter', 'brown_sugar'}
 
 
 def test_defaults_are_configurable():
