@@ -1,0 +1,80 @@
+"""Baking primitives in the world (no ROS): bad input, oven, a real pour, checked in the world."""
+import math
+
+import pytest
+
+from pr2_sim_bridge.primitives import SUPPORTED, Primitives
+from pr2_sim_bridge.world import World
+
+
+@pytest.fixture(scope='module')
+def prims():
+    w = World()
+    p = Primitives(w)
+    yield p
+    w.close()
+
+
+def test_unsupported_and_bad_input_fail_with_reasons(prims):
+    r = prims.run('juggle', 'egg')
+    assert not r.success and r.failure_reason == "unsupported primitive 'juggle'"
+    r = prims.run('pour', 'unicorn_milk', 'mixing_bowl')
+    assert not r.success and "no object 'unicorn_milk'" in r.failure_reason
+    r = prims.run('preheat', 'oven', '', {'temperature_c': 900})
+    assert not r.success and 'outside' in r.failure_reason
+    r = prims.run('preheat', 'oven', '', {'temperature_c': 'hot'})
+    assert not r.success and 'not a number' in r.failure_reason
+    r = prims.run('mix', 'mixing_bowl', '', {'radius_fraction_max': 2.0})
+    assert not r.success
+    r = prims.run('mise_en_place', '', '', {})
+    assert not r.success and 'ingredient' in r.failure_reason
+    r = prims.run('bake', 'cookie_sheet', 'oven', {'duration': -5})
+    assert not r.success and 'duration' in r.failure_reason
+    assert 'pour' in SUPPORTED and 'bake' in SUPPORTED
+
+
+def test_preheat_reaches_the_temperature_and_wait_advances_the_clock(prims):
+    w = prims.w
+    t0 = w.sim_time
+    r = prims.run('preheat', 'oven', '', {'temperature_c': 180.0})
+    assert r.success, r.failure_reason
+    assert w.oven.temperature_c >= 180.0 - w.cfg['oven']['preheat_tolerance_c']
+    assert 200.0 < w.sim_time - t0 < 900.0          # a real warm-up, not instant
+    steps = w.physics_steps
+    r = prims.run('wait', '', '', {'duration': 600.0})
+    assert r.success and r.sim_duration_s == pytest.approx(600.0, abs=1.0)
+    assert w.physics_steps == steps                  # nothing moved: the clock advanced
+    assert abs(w.oven.temperature_c - 180.0) < 5.0   # the thermostat holds it
+
+
+def test_mise_en_place_then_pour_moves_the_particles(prims):
+    fb = []
+    r = prims.run('mise_en_place', '', '', {'ingredient': 'butter', 'ingredient_2': 'Brown Sugar'},
+                  feedback=lambda i, n, m, d: fb.append(m))
+    assert r.success, r.failure_reason
+    assert {'butter', 'brown_sugar'} <= set(prims.w.objects)
+    assert max(r.data['perception_error_m'].values()) <= 0.01
+    assert fb == ['reset_kitchen', 'lay_out_bowls', 'perceive_table']
+    n0 = sum(prims.w.contents('butter').values())
+    steps = []
+    r = prims.run('pour', 'butter', 'mixing_bowl', {'pouring_angle_max': math.radians(45)},
+                  feedback=lambda i, n, m, d: steps.append(m))
+    assert r.success, r.failure_reason
+    assert prims.w.contents('mixing_bowl').get('butter', 0) >= 0.9 * n0   # checked in the world
+    assert prims.w.contents('butter') == {}
+    assert steps[0] == 'perceive' and any(s.startswith('grasp_rim_') for s in steps) and 'pour' in steps
+    assert r.data['grasp'] in ('12', '3', '6', '9')
+    # the bowl is empty now: a second pour is refused with a reason
+    r = prims.run('pour', 'butter', 'mixing_bowl')
+    assert not r.success and ('empty' in r.failure_reason or 'not on the table' in r.failure_reason)
+
+
+def test_cancel_stops_a_primitive(prims):
+    calls = {'n': 0}
+
+    def cancelled():
+        calls['n'] += 1
+        return calls['n'] > 3
+    r = prims.run('pour', 'brown_sugar', 'mixing_bowl', cancelled=cancelled)
+    assert not r.success and r.failure_reason == 'cancelled'
+    assert prims.w.held('r') is None and prims.w.held('l') is None
