@@ -133,6 +133,8 @@ class Extractor:
         self.speller = SpellFixer(enabled=self.config.spell_check)
         self._norm_cache: Dict[str, Tuple[str, str]] = {}
         self._cand_cache: Dict[str, str] = {}
+        self._intro_key: Tuple[int, int] = (0, -1)
+        self._intro_idx = -1
 
     # ------------------------------------------------------------------ normalisation
     def normalize(self, surface: str) -> Tuple[str, str]:
@@ -213,16 +215,8 @@ class Extractor:
         if p.lower_ in ('and', 'or', ',', '&'):
             if j > 0 and toks[j - 1].lower_ == 'then':
                 return 'start'
-            if p.text == ',':
-                first = next((x for x in toks[:j] if not x.is_space and not x.is_punct), None)
-                subord = first is not None and first.lower_ in (
-                    'when', 'once', 'after', 'while', 'using', 'if', 'as', 'before', 'working')
-                if first is not None and (first.pos_ in ('ADP', 'SCONJ') or first.lower_ in (
-                        'meanwhile', 'when', 'once', 'after', 'while', 'using', 'if', 'for')) and \
-                        not any(x.text == ',' or (x.pos_ == 'VERB' and x.tag_ != 'VBN' and not subord
-                                                  and x.dep_ not in ('amod', 'compound'))
-                                for x in toks[:j]):
-                    return 'start'
+            if p.text == ',' and j == self._intro_comma(toks):
+                return 'start'
             return 'conj'
         if p.lower_ in ('gently', 'carefully', 'quickly', 'slowly', 'lightly', 'roughly', 'finely',
                         'also', 'again', 'thoroughly', 'immediately', 'just', 'first',
@@ -233,6 +227,25 @@ class Extractor:
                         'covered', 'alternately', 'always', 'occasionally', 'together'):
             return self._clause_position(toks, j)
         return ''
+
+    def _intro_comma(self, toks) -> int:
+        """Index of the comma closing an introductory phrase ("In a bowl, cream ..."), or -1."""
+        key = (id(toks), len(toks))
+        if self._intro_key == key:
+            return self._intro_idx
+        idx = -1
+        j = next((k for k, x in enumerate(toks) if x.text == ','), -1)
+        if j > 0:
+            first = next((x for x in toks[:j] if not x.is_space and not x.is_punct), None)
+            subord = first is not None and first.lower_ in (
+                'when', 'once', 'after', 'while', 'using', 'if', 'as', 'before', 'working')
+            if first is not None and (first.pos_ in ('ADP', 'SCONJ') or first.lower_ in (
+                    'meanwhile', 'when', 'once', 'after', 'while', 'using', 'if', 'for')) and \
+                    not any(x.pos_ == 'VERB' and x.tag_ != 'VBN' and not subord
+                            and x.dep_ not in ('amod', 'compound') for x in toks[:j]):
+                idx = j
+        self._intro_key, self._intro_idx = key, idx
+        return idx
 
     def _is_clause_initial(self, toks, i: int) -> bool:
         return self._clause_position(toks, i) != ''
@@ -382,6 +395,7 @@ class Extractor:
         n = len(toks)
         if n == 0:
             return []
+        self._intro_key = (0, -1)  # per-sentence cache of _intro_comma
         cond_spans = self._marker_spans(toks, CONDITION_MARKERS)
         first_tok = next((k for k, t in enumerate(toks) if not t.is_space), None)
         if first_tok is not None and toks[first_tok].lower_ == 'once':
