@@ -1,0 +1,161 @@
+"""The real pr2_sim_bridge node as a subprocess: topics, services, action with feedback and cancel."""
+import os
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import pytest
+
+rclpy = pytest.importorskip('rclpy')
+from rclpy.action import ActionClient  # noqa: E402
+from rclpy.executors import SingleThreadedExecutor  # noqa: E402
+from rclpy.node import Node  # noqa: E402
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy  # noqa: E402
+
+from action_msgs.msg import GoalStatus  # noqa: E402
+from bakebot_interfaces.action import RunPrimitive  # noqa: E402
+from bakebot_interfaces.msg import ActionParameter  # noqa: E402
+from bakebot_interfaces.srv import WorldState  # noqa: E402
+from sensor_msgs.msg import JointState  # noqa: E402
+from std_msgs.msg import String  # noqa: E402
+from std_srvs.srv import Trigger  # noqa: E402
+
+DOMAIN = '143'
+ROOT = Path(__file__).resolve().parents[3]
+PARAMS = ROOT / 'config' / 'pr2_sim_bridge.yaml'
+
+
+def _wait(fn, timeout, what):
+    t_end = time.monotonic() + timeout
+    while time.monotonic() < t_end:
+        if fn():
+            return
+        time.sleep(0.05)
+    raise AssertionError(f'timed out waiting for {what}')
+
+
+@pytest.fixture(scope='module')
+def bridge():
+    env = dict(os.environ, ROS_DOMAIN_ID=DOMAIN, ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST',
+               PYTHONUNBUFFERED='1')
+    proc = subprocess.Popen([sys.executable, '-m', 'pr2_sim_bridge.node', '--ros-args', '--params-file',
+                             str(PARAMS)], env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    os.environ['ROS_DOMAIN_ID'] = DOMAIN
+    os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
+    rclpy.init()
+    node = Node('pr2_sim_bridge_probe')
+    ex = SingleThreadedExecutor()
+    ex.add_node(node)
+    stop = threading.Event()
+    spin = threading.Thread(target=lambda: [ex.spin_once(timeout_sec=0.05) for _ in iter(stop.is_set, True)],
+                            daemon=True)
+    spin.start()
+    try:
+        yield node, proc
+    finally:
+        stop.set()
+        spin.join(timeout=2)
+        node.destroy_node()
+        rclpy.try_shutdown()
+        proc.terminate()
+        try:
+            rc = proc.wait(timeout=15)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            rc = proc.wait(timeout=5)
+        assert rc in (0, -15), proc.stdout.read().decode(errors='replace')[-2000:]
+
+
+def _call(node, srv_type, name, req, timeout=20.0):
+    cli = node.create_client(srv_type, name)
+    assert cli.wait_for_service(timeout_sec=timeout), f'{name} not available'
+    fut = cli.call_async(req)
+    _wait(fut.done, timeout, name)
+    return fut.result()
+
+
+def test_joint_states_every_joint_at_50hz(bridge):
+    node, _ = bridge
+    stamps, names = [], []
+
+    def cb(msg):
+        stamps.append(msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9)
+        names.append(set(msg.name))
+    node.create_subscription(JointState, '/joint_states', cb, 50)
+    _wait(lambda: len(stamps) >= 60, 60.0, '/joint_states')
+    rate = (len(stamps) - 1) / (stamps[-1] - stamps[0])
+    assert rate >= 45.0, rate       # 50 Hz nominal (publisher stamps; the machine is shared)
+    assert {'torso_lift_joint', 'r_wrist_roll_joint', 'l_shoulder_pan_joint', 'head_tilt_joint'} <= names[-1]
+    assert len(names[-1]) == 30
+
+
+def test_robot_description_is_latched(bridge):
+    node, _ = bridge
+    got = []
+    qos = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL, reliability=ReliabilityPolicy.RELIABLE)
+    node.create_subscription(String, '/robot_description', lambda m: got.append(m.data), qos)
+    _wait(lambda: got, 20.0, '/robot_description')
+    assert '<robot' in got[0] and 'r_gripper_tool_frame' in got[0] and 'package://' not in got[0]
+
+
+def test_world_state_and_reset(bridge):
+    node, _ = bridge
+    res = _call(node, WorldState, '/pr2/world_state', WorldState.Request())
+    assert res.ok and res.base_location == 'table'
+    assert {'mixing_bowl', 'cookie_sheet', 'oven'} <= {o.name for o in res.objects}
+    assert res.oven_door_angle_rad == pytest.approx(0.0, abs=0.01) and '"oven"' in res.json
+    res = _call(node, Trigger, '/pr2/reset', Trigger.Request())
+    assert res.success, res.message
+
+
+def _goal(primitive, target='', destination='', **params):
+    g = RunPrimitive.Goal()
+    g.primitive, g.target, g.destination = primitive, target, destination
+    for k, v in params.items():
+        p = ActionParameter(name=k, value=str(v))
+        if isinstance(v, (int, float)):
+            p.has_numeric, p.numeric_value = True, float(v)
+        g.parameters.append(p)
+    return g
+
+
+def _run(client, goal, feedback=None, timeout=120.0):
+    fut = client.send_goal_async(goal, feedback_callback=feedback)
+    _wait(fut.done, 20.0, 'goal acceptance')
+    handle = fut.result()
+    assert handle.accepted
+    res = handle.get_result_async()
+    _wait(res.done, timeout, f'result of {goal.primitive}')
+    return handle, res.result()
+
+
+def test_run_primitive_feedback_failure_and_cancel(bridge):
+    node, _ = bridge
+    client = ActionClient(node, RunPrimitive, '/pr2/run_primitive')
+    assert client.wait_for_server(timeout_sec=20.0)
+    _, res = _run(client, _goal('juggle', 'egg'))
+    assert not res.result.success and res.result.failure_reason == "unsupported primitive 'juggle'"
+    fb = []
+    _, res = _run(client, _goal('preheat', 'oven', temperature_c=180.0), feedback=lambda m: fb.append(m.feedback))
+    assert res.status == GoalStatus.STATUS_SUCCEEDED and res.result.success, res.result.failure_reason
+    assert [f.motion for f in fb] == ['set_thermostat', 'wait_preheat'] and fb[-1].motion_total == 2
+    ws = _call(node, WorldState, '/pr2/world_state', WorldState.Request())
+    assert ws.oven_setpoint_c == 180.0 and ws.oven_temperature_c > 170.0
+    _, res = _run(client, _goal('mise_en_place', ingredient='butter'))
+    assert res.result.success, res.result.failure_reason
+    # cancel a pour after its first motion step
+    fb = []
+    fut = client.send_goal_async(_goal('pour', 'butter', 'mixing_bowl'), feedback_callback=lambda m: fb.append(m))
+    _wait(fut.done, 20.0, 'pour accepted')
+    handle = fut.result()
+    _wait(lambda: len(fb) >= 2, 60.0, 'pour feedback')
+    handle.cancel_goal_async()
+    res = handle.get_result_async()
+    _wait(res.done, 60.0, 'cancelled pour')
+    assert res.result().status == GoalStatus.STATUS_CANCELED
+    assert res.result().result.failure_reason == 'cancelled'
+    ws = _call(node, WorldState, '/pr2/world_state', WorldState.Request())
+    butter = [o for o in ws.objects if o.name == 'butter'][0]
+    assert butter.particle_count > 0 and not butter.holder.endswith('gripper')
