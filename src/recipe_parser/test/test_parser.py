@@ -134,6 +134,11 @@ def test_sentence_limit(parser):
     assert not d.ok and 'sentences' in d.error
 
 
+def test_far_too_many_sentences_refused_before_parsing(parser):
+    d = parser.parse('Stir well. ' * 3000)
+    assert not d.ok and 'sentences' in d.error
+
+
 def test_text_without_verbs_is_an_empty_result(parser):
     d = parser.parse('Delicious and easy!')
     assert d.ok and d.verbs == []
