@@ -276,7 +276,7 @@ class PlanExecutor:
                 continue  # the bridge is back: re-read the state and replan, no try used up
             attempts += 1
             ctx = retry_context(ctx, failed)
-        return 'human', f'{attempts} tries failed: ' + '; '.join(history[-3:]), attempts
+        return 'human', f'{attempts} tries failed: ' + '; '.join(dict.fromkeys(history[-3:])), attempts
 
     def _gave_up(self, cancel: threading.Event, history: list[str], attempts: int) -> tuple[str, str, int]:
         if cancel.is_set():
