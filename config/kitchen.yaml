@@ -32,8 +32,8 @@ camera:
   mount_offset_m: [0.07, 0.0, 0.11]   # camera origin in head_tilt_link
 
 table:
-  center_xy: [0.85, 0.0]
-  size_m: [0.8, 2.4]
+  center_xy: [0.85, -0.1]
+  size_m: [0.8, 3.0]
   height_m: 0.72
 
 counter:                          # second surface, carries the toaster oven
@@ -52,6 +52,7 @@ ingredient_bowl:
   inner_radius_m: 0.055
   wall_height_m: 0.06
   wall_thickness_m: 0.006
+  floor_thickness_m: 0.012
   flange_width_m: 0.03
   flange_thickness_m: 0.006
   segments: 12
@@ -62,6 +63,7 @@ mixing_bowl:
   inner_radius_m: 0.10
   wall_height_m: 0.09
   wall_thickness_m: 0.006
+  floor_thickness_m: 0.02
   flange_width_m: 0.03
   flange_thickness_m: 0.006
   segments: 15
@@ -72,8 +74,8 @@ ingredient_grid:
   origin_xy: [0.58, -0.28]       # slot 0
   row_step_m: [0.22, 0.0]        # next row (further from the robot)
   col_step_m: [0.0, -0.22]       # next column (to the right)
-  rows: 2
-  cols: 4
+  rows: 1                        # one row: a back row would be reached over the front bowls
+  cols: 6
 
 cookie_sheet:
   position_xy: [0.62, 0.42]
@@ -100,7 +102,7 @@ spatula:
 utensil_stand_height_m: 0.05    # spatula / knife hang upright from a small stand
 
 discard_bin:                     # beside the right end of the table
-  position_xy: [0.55, -1.45]
+  position_xy: [0.55, -1.8]
   size_m: [0.3, 0.3, 0.55]
 
 oven:

@@ -492,12 +492,14 @@ class Motion:
         yaw0 = w.base_yaw
         yaw = yaw0 if yaw is None else yaw
         dist = math.hypot(x - x0, y - y0)
-        n = max(1, int(math.ceil(max(dist / speed, abs(yaw - yaw0) / 0.8) / w.dt)))
+        # smooth start and stop (carried bowls must not slosh): 1.5x the constant-speed time
+        n = max(1, int(math.ceil(1.5 * max(dist / speed, abs(yaw - yaw0) / 0.8) / w.dt)))
         steps = 0
         for k in range(1, n + 1):
             if self.cancelled():
                 return MotionResult(False, 'cancelled', steps)
             s = k / n
+            s = s * s * (3 - 2 * s)
             w.set_base_pose(x0 + (x - x0) * s, y0 + (y - y0) * s, yaw0 + (yaw - yaw0) * s)
             w.step()
             steps += 1

@@ -195,11 +195,16 @@ class Primitives:
             self.m.set_torso(torso)
             self.w.step(int(0.2 / self.w.dt))
 
-    def _drive_for_arm(self, arm: str, y: float) -> None:
-        """Stand at the table so ``arm``'s shoulder is in line with world y."""
+    def _drive_for_arm(self, arm: str, y: float, x: float | None = None) -> None:
+        """Stand at the table so ``arm``'s shoulder is in line with world y (and closer for far objects)."""
         by = y + (0.19 if arm == 'r' else -0.19)
-        if abs(by - self.w.base_xy[1]) > 0.03 or self.w.base_location != 'table':
-            self._drive(self._table_x(), by, 'table')
+        bx = self._table_x()
+        if x is not None:   # step in towards the table edge for the back row (the base front stays clear)
+            edge = self.w.cfg['table']['center_xy'][0] - self.w.cfg['table']['size_m'][0] / 2
+            bx = float(np.clip(x - 0.66, bx, edge - 0.35))
+        if abs(by - self.w.base_xy[1]) > 0.03 or abs(bx - self.w.base_xy[0]) > 0.03 \
+                or self.w.base_location != 'table':
+            self._drive(bx, by, 'table')
 
     def _carry_base(self, arm: str, target_y: float) -> None:
         """Shift the base sideways so ``arm``'s tool can reach world ``target_y`` without reaching across."""
@@ -314,7 +319,7 @@ class Primitives:
             clock = order[(i0 + k) % 4]
             self._step(f'grasp_rim_{clock}_oclock', f'{arm} arm, {name}')
             pos, quat, u = self._rim_grasp_pose(name, clock)
-            pre = pos + u * 0.07
+            pre = pos + u * 0.07 + np.array([0, 0, 0.03])   # above the table: the fingers clear it
             r = self.m.move_arm_to_pose(arm, pre, quat)
             if r.reason == 'cancelled':
                 raise Cancelled()
@@ -452,7 +457,7 @@ class Primitives:
         self._step('perceive', f'{target}, {destination}')
         self.perceive([target])
         arm = 'r' if self._perceived(target)[1] < 0 else 'l'
-        self._drive_for_arm(arm, self._perceived(target)[1])
+        self._drive_for_arm(arm, self._perceived(target)[1], self._perceived(target)[0])
         clock = self.grasp_bowl(arm, target, start)
         self.w.wake(target)
         self._step('lift', f'{self.s.lift_height_m:.2f} m')
@@ -585,7 +590,7 @@ class Primitives:
         above = np.array([c[0], c[1], top + g['height'] + 0.03 + hang])
         self._step('spatula_over_bowl', '')
         self._ok(self.m.move_cartesian(self.arm_spatula(), above, quat), 'spatula over the bowl')
-        depth = np.array([c[0], c[1], top + g['wall'] + 0.012 + hang])
+        depth = np.array([c[0], c[1], top + g['floor'] + 0.012 + hang])
         self._step('plunge', '')
         self._ok(self.m.move_cartesian('r', depth, quat, step_m=0.01), 'plunge spatula')
         rho = frac * g['inner_radius'] - sp['blade'][0] / 2

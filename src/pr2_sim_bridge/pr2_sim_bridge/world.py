@@ -428,15 +428,17 @@ class World:
     def _bowl_parts(self, g: dict) -> list:
         r, h, wt = g['inner_radius_m'], g['wall_height_m'], g['wall_thickness_m']
         fw, ft, n = g['flange_width_m'], g['flange_thickness_m'], int(g['segments'])
-        parts = [([r + wt, r + wt, wt / 2], [0, 0, wt / 2], (0, 0, 0, 1))]   # square-ish bottom plate
+        fl = float(g.get('floor_thickness_m', wt))
+        # a square bottom plate, thick enough that a pile of grains cannot be pressed through it
+        parts = [([r + wt, r + wt, fl / 2], [0, 0, fl / 2], (0, 0, 0, 1))]
         # the bottom as n rotated boxes would be rounder; a square plate under a round wall is fine
         for i in range(n):
             a = 2 * math.pi * i / n
             q = p.getQuaternionFromEuler([0, 0, a])
             rr = r + wt / 2
             # walls start above the plate's underside so only the plate touches the table (fewer contacts)
-            parts.append(([wt / 2, math.pi * (r + wt) / n * 1.05, (h - wt / 2) / 2],
-                          [rr * math.cos(a), rr * math.sin(a), wt / 2 + (h - wt / 2) / 2], q))
+            parts.append(([wt / 2, math.pi * (r + wt) / n * 1.05, (h - fl / 2) / 2],
+                          [rr * math.cos(a), rr * math.sin(a), fl / 2 + (h - fl / 2) / 2], q))
             rf = r + wt + fw / 2
             parts.append(([fw / 2, math.pi * (r + wt + fw) / n * 1.05, ft / 2],
                           [rf * math.cos(a), rf * math.sin(a), h - ft / 2], q))
@@ -452,6 +454,7 @@ class World:
         obj = WorldObject(name, kind, b, {
             'inner_radius': geom['inner_radius_m'], 'height': geom['wall_height_m'],
             'wall': geom['wall_thickness_m'], 'flange_width': geom['flange_width_m'],
+            'floor': float(geom.get('floor_thickness_m', geom['wall_thickness_m'])),
             'flange_thickness': geom['flange_thickness_m'],
             'outer_radius': geom['inner_radius_m'] + geom['wall_thickness_m'] + geom['flange_width_m'],
             'home_xy': list(xy)})
@@ -561,7 +564,7 @@ class World:
         pts = []
         layer = 0
         while len(pts) < n:
-            z = pos[2] + obj.geometry['wall'] + rad * 1.05 + layer * rad * 2.02
+            z = pos[2] + obj.geometry['floor'] + rad * 1.05 + layer * rad * 2.02
             off = (layer % 2) * rad
             k = int(rin / (2.05 * rad)) + 1
             for i in range(-k, k + 1):
