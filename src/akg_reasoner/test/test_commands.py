@@ -1,0 +1,79 @@
+"""The commands: akg-resolve (JSON contract) and akg-coverage over the three corpus formats."""
+import json
+
+import pytest
+
+from akg_reasoner import cli, coverage
+
+
+def test_resolve_json(capsys):
+    rc = cli.main(['chop', '--object', 'the onions', '--json'])
+    d = json.loads(capsys.readouterr().out)
+    assert rc == 0
+    assert d['verb'] == 'chop' and d['action_core'] == 'Cutting' and d['action_group'] == 'Dicing'
+    assert d['match_kind'] == 'direct' and d['score'] == 1.0 and d['prior_tasks'] == ['Slicing', 'Julienning']
+    assert {'name': 'tool', 'value': 'knife', 'unit': ''}.items() <= d['parameters'][1].items()
+    assert d['explanation']
+
+
+def test_resolve_text_and_exit_codes(capsys):
+    assert cli.main(['set', 'aside']) == 0
+    assert 'Pick and place / Placing' in capsys.readouterr().out
+    assert cli.main(['think']) == 1
+    assert 'no action' in capsys.readouterr().out
+    assert cli.main(['stir"};DROP']) == 2
+
+
+@pytest.fixture()
+def corpora(tmp_path):
+    brat = tmp_path / 'brat' / 'train'
+    brat.mkdir(parents=True)
+    (brat / 'r1.ann').write_text('T1\tAC 0 4\tStir\nT2\tFOOD 5 10\tflour\nT3\tAC 12 16\tbake\n', encoding='utf-8')
+    (brat / 'r2.ann').write_text('T1\tAC 0 5\tthink\nT2\tAC 6 12\tstir in\n', encoding='utf-8')
+    parsed = tmp_path / 'parsed.jsonl'
+    parsed.write_text('\n'.join(json.dumps(r) for r in [
+        {'id': 'a', 'verbs': [{'lemma': 'heat', 'lemma_untrimmed': 'preheat', 'particle': ''}, {'lemma': 'bake'}]},
+        {'id': 'b', 'verbs': [{'lemma': 'set', 'particle': 'aside'}, {'lemma': 'wonder'}]}]) + '\n', encoding='utf-8')
+    texts = tmp_path / 'texts.jsonl'
+    texts.write_text(json.dumps({'id': 't1', 'text': 'Preheat the oven to 180 C. Stir the flour into the butter. '
+                                 'Bake for 15 minutes.'}) + '\n', encoding='utf-8')
+    return tmp_path
+
+
+def test_coverage_brat(reasoner, corpora):
+    recipes, name = coverage.read_corpus(corpora / 'brat')
+    assert 'brat' in name and sorted(r.id for r in recipes) == ['train/r1', 'train/r2']
+    s = coverage.analyse(reasoner, recipes)
+    assert s['verb_tokens'] == 4 and s['none_tokens'] == 1
+    assert s['stages'][0]['tokens'] == 3
+    assert s['recipes_fully_covered']['direct']['recipes'] == 1
+    assert s['table1'][0]['count'] == 1
+
+
+def test_coverage_parsed_output(reasoner, corpora):
+    recipes, _ = coverage.read_corpus(corpora / 'parsed.jsonl')
+    assert recipes[0].verbs == ['preheat', 'bake'] and recipes[1].verbs == ['set aside', 'wonder']
+    s = coverage.analyse(reasoner, recipes)
+    assert s['verb_tokens'] == 4
+    assert len(s['sweep']) > 10 and s['sweep'][0]['tokens_cascade'] >= s['sweep'][-1]['tokens_cascade']
+
+
+def test_coverage_command_with_plots(corpora, capsys):
+    out = corpora / 'out'
+    rc = coverage.main([str(corpora / 'texts.jsonl'), '--out', str(out), '--no-progress'])
+    text = capsys.readouterr().out
+    assert rc == 0 and 'Table 1' in text
+    for name in ('summary.json', 'table1.csv', 'fig5_threshold_tokens.png', 'fig6_threshold_recipes.png',
+                 'fig7_per_core.png'):
+        assert (out / name).stat().st_size > 0, name
+    s = json.loads((out / 'summary.json').read_text())
+    verbs = {r['verb'] for r in s['table1']}
+    assert {'preheat', 'bake'} <= verbs
+    assert (out / 'fig5_threshold_tokens.png').read_bytes()[:4] == b'\x89PNG'
+
+
+def test_coverage_bad_corpus(tmp_path, capsys):
+    bad = tmp_path / 'bad.jsonl'
+    bad.write_text('{"id": 1}\nnot json\n', encoding='utf-8')
+    assert coverage.main([str(bad), '--no-progress']) == 2
+    assert coverage.main([str(tmp_path / 'missing.jsonl')]) == 2
