@@ -3,9 +3,10 @@
 Every arm motion of the primitives goes through :class:`Motion`:
 
 * :meth:`Motion.move_arm_to_pose` - IK (Pinocchio, ``kinematics.PR2Kinematics``) for a world-frame tool
-  pose, then a joint-space path (OMPL through ``planning`` when available, else the straight joint
-  segment), time-parameterised within the URDF velocity limits (``trajectory`` when available) and
-  executed with PyBullet position control, stepping the physics;
+  pose (re-seeded until the goal configuration is collision free), then a collision-free joint-space
+  path (OMPL, ``planning.ArmPlanner`` over ``collision.CollisionChecker`` mirroring the world),
+  time-parameterised within the URDF velocity limits (``trajectory.time_parameterize``) and executed
+  with PyBullet position control, stepping the physics;
 * :meth:`Motion.move_cartesian` - a straight tool path (orientation held or interpolated) as IK
   waypoints seeded one from the other (lifting, carrying upright, mixing circles, cutting strokes);
 * :meth:`Motion.move_joints` - a joint-space goal (pour tilt = wrist roll, shake);
@@ -97,7 +98,7 @@ class Motion:
         self.planner_name = planner_name
         self.planning_time_s = planning_time_s
         self.planner = None
-        self.ik_backend = 'pinocchio' if self.kin is not None else 'pybullet'
+        self.ik_backend = 'pinocchio'
         self.speed = float(world.cfg['robot']['arm_speed_rad_s'])
         self.step_cb: Callable[[], None] | None = None    # called every physics step (cancel checks)
         self.cancelled: Callable[[], bool] = lambda: False
@@ -107,11 +108,8 @@ class Motion:
 
     @staticmethod
     def _load_kinematics():
-        try:
-            from .kinematics import PR2Kinematics
-            return PR2Kinematics(seed_table_size=3000)
-        except Exception:  # noqa: BLE001 - fall back to PyBullet IK
-            return None
+        from .kinematics import PR2Kinematics
+        return PR2Kinematics(seed_table_size=3000)
 
     # ------------------------------------------------------------------ frames
     def world_to_base(self, pos, quat) -> tuple[np.ndarray, np.ndarray]:
@@ -146,35 +144,7 @@ class Motion:
             for i in (4, 6):
                 q[i] = seed[i] + (q[i] - seed[i] + math.pi) % (2 * math.pi) - math.pi
             return q
-        return self._pybullet_ik(arm, pos, quat, seed)
-
-    def _pybullet_ik(self, arm, pos, quat, seed):
-        """Temporary fallback when Pinocchio is unavailable: PyBullet damped least squares on the wrist."""
-        w = self.world
-        rot = quat_matrix(quat)
-        wrist = np.asarray(pos) - rot[:, 0] * 0.18
-        link = w.link_index[f'{arm}_wrist_roll_link']
-        names = w.arm_joint_names(arm)
-        q = p.calculateInverseKinematics(w.robot, link, wrist.tolist(), list(quat), maxNumIterations=200,
-                                         residualThreshold=1e-5, physicsClientId=w.client)
-        movable = [n for n in w.joint_names]
-        q7 = np.array([q[movable.index(n)] for n in names])
-        tp, _ = self._fk_pybullet(arm, q7)
-        if np.linalg.norm(tp - np.asarray(pos)) > 0.01:
-            self.stats['ik_failures'] += 1
-            return None
-        return q7
-
-    def _fk_pybullet(self, arm, q7):
-        w = self.world
-        names = w.arm_joint_names(arm)
-        old = w.joint_positions(names)
-        for n, v in zip(names, q7):
-            p.resetJointState(w.robot, w.joint_index[n], v, physicsClientId=w.client)
-        tp = w.tool_pose(arm)
-        for n, v in zip(names, old):
-            p.resetJointState(w.robot, w.joint_index[n], v, physicsClientId=w.client)
-        return tp
+        raise RuntimeError('no IK: pr2_sim_bridge.kinematics (Pinocchio) is required')
 
     # ------------------------------------------------------------------ execution
     def _segment_time(self, arm: str, qa, qb) -> float:

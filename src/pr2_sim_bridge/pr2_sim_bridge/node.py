@@ -51,10 +51,14 @@ def _pose(position, orientation) -> Pose:
 
 
 def params_to_dict(parameters) -> dict:
-    """ActionParameter[] -> {name: float or str} (numeric values win when set)."""
-    out = {}
+    """ActionParameter[] -> {name: float or str} (numeric values win; repeated 'ingredient' -> list)."""
+    out: dict = {}
     for prm in parameters:
-        out[prm.name] = float(prm.numeric_value) if prm.has_numeric else prm.value
+        value = float(prm.numeric_value) if prm.has_numeric else prm.value
+        if prm.name in ('ingredient', 'ingredients'):   # repeated: one per ingredient (mise_en_place)
+            out.setdefault('ingredients', []).append(prm.value)
+            continue
+        out[prm.name] = value
     return out
 
 

@@ -386,15 +386,21 @@ class Primitives:
 
     # ================================================================== mise en place
     def _p_mise_en_place(self, name, target, destination, params):
-        ingredients = [normalize_name(v) for k, v in params.items() if k == 'ingredient' or k.startswith('ingredient_')]
-        if isinstance(params.get('ingredients'), (list, tuple)):
-            ingredients += [normalize_name(v) for v in params['ingredients']]
+        ingredients = []
+        for k, v in params.items():
+            if k in ('ingredient', 'ingredients') or (k.startswith('ingredient_') and not k.startswith('ingredients')):
+                for item in (v if isinstance(v, (list, tuple)) else str(v).split(',')):
+                    ingredients.append(normalize_name(str(item)))
         ingredients = [i for i in dict.fromkeys(ingredients) if i]
         if target and target not in ingredients:
             ingredients.insert(0, target)
         if not ingredients:
             raise StepFailed('mise_en_place needs at least one ingredient parameter')
         slots = int(self.w.cfg['ingredient_grid']['rows']) * int(self.w.cfg['ingredient_grid']['cols'])
+        # consistency_<name> may use the raw name ("brown sugar") or the world name ("brown_sugar")
+        for k in list(params):
+            if k.startswith('consistency_'):
+                params['consistency_' + normalize_name(k[len('consistency_'):])] = params[k]
         bowls = [i for i in ingredients if params.get(f'consistency_{i}', 'powder') != 'solid']
         if len(bowls) > slots:
             raise StepFailed(f'{len(bowls)} ingredient bowls do not fit the {slots} table slots')
@@ -1217,10 +1223,14 @@ class Primitives:
             ztop = dest.geometry.get('top_z', dpos[2] + 0.01)
         goal = np.array([xy[0], xy[1], ztop + g['height'] + 0.005]) + u * rg
         self._step('carry', f'to {destination or "table"}')
+        tp, tq = self.w.tool_pose(arm)
+        self._ok(self.m.move_cartesian(arm, [tp[0], tp[1], max(tp[2], goal[2] + 0.06)], tq), 'rise')
+        self._carry_base(arm, goal[1])
         self._ok(self.m.move_cartesian(arm, goal + [0, 0, 0.06], tq), 'carry')
         self._ok(self.m.move_cartesian(arm, goal, tq, step_m=0.01), 'set down')
         self.release(arm, retreat=u * 0.06)
         self._home_arm(arm)
+        self._home_base()
         self.w.step(int(0.3 / self.w.dt))
         pos, _ = self.w.pose(target)
         err = float(np.linalg.norm(pos[:2] - xy))
