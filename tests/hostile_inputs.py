@@ -54,7 +54,12 @@ def hostile_verbs(seed: int = 0) -> list[str]:
     """Arguments for /akg/resolve_action verb/object fields."""
     rng = random.Random(seed)
     return ['', ' ', 'x' * 10_000, '\x00', 'stir\x00; DROP', '🍪', 'rühren', '搅拌', 'a' * 257] + INJECTIONS + \
-        [''.join(chr(rng.randint(0x20, 0xFFFF)) for _ in range(40)) for _ in range(10)]
+        [''.join(_no_surrogate(rng.randint(0x20, 0xFFFF)) for _ in range(40)) for _ in range(10)]
+
+
+def _no_surrogate(code: int) -> str:
+    """A character for `code`, moved out of the surrogate block (ROS strings must be valid UTF-8)."""
+    return chr(code + 0x800 if 0xD800 <= code <= 0xDFFF else code)
 
 
 HOSTILE_QUERIES = [

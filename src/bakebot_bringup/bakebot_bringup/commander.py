@@ -78,7 +78,7 @@ class BakebotCommander:
     def _on_status(self, msg: ExecutionStatus) -> None:
         with self._lock:
             self.statuses.append(msg)
-            del self.statuses[:-2000]
+            del self.statuses[:-20000]
 
     def _on_help(self, msg: HelpRequest) -> None:
         with self._lock:

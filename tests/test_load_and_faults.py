@@ -1,0 +1,127 @@
+"""Load and dead nodes on the real graph: 100 recipes back to back are executed in order or refused with a
+reason (none silently dropped); a SIGKILLed bridge is noticed within 10 s, respawned by bakebot-up, and the recipe
+goes on."""
+import os
+import re
+import signal
+import time
+
+import pytest
+from graph_testing import PYTHON, wait_until
+
+pytestmark = pytest.mark.integration
+
+QUICK_RECIPE = 'Preheat the oven to 180°C.'
+
+
+def _start_graph(tmp_path, processes, extra=()):
+    from bakebot_bringup.commander import BakebotCommander
+    up = processes.start('bakebot-up', [PYTHON, '-m', 'bakebot_bringup.up', '--bag-dir', str(tmp_path / 'bags'),
+                                        '--log-dir', str(tmp_path / 'logs'), *extra])
+    commander = BakebotCommander('load_test')
+    missing = commander.wait_for_graph(timeout_s=240.0)
+    if missing:
+        commander.close()
+        pytest.fail(f'graph not up: {missing}\n{processes.log("bakebot-up")}')
+    return up, commander
+
+
+def _node_pid(name: str, domain: int) -> int | None:
+    for entry in os.listdir('/proc'):
+        if not entry.isdigit():
+            continue
+        try:
+            cmd = open(f'/proc/{entry}/cmdline', 'rb').read().decode(errors='replace')
+            env = open(f'/proc/{entry}/environ', 'rb').read().split(b'\0')
+        except OSError:
+            continue
+        if f'__node:={name}' in cmd and f'ROS_DOMAIN_ID={domain}'.encode() in env:
+            return int(entry)
+    return None
+
+
+def test_hundred_recipes_back_to_back_are_executed_in_order_or_refused(tmp_path, processes, ros_domain):
+    up, commander = _start_graph(tmp_path, processes)
+    try:
+        n = 100
+        parsed_before = len(commander.parsed)
+        for i in range(n):
+            commander.publish_text(f'{QUICK_RECIPE} Wait {i + 1} seconds.')
+        wait_until(lambda: len(commander.parsed) - parsed_before >= n, 120, f'{n} ParsedRecipe messages')
+        ids = [p.recipe_id for p in commander.parsed[parsed_before:parsed_before + n]]
+        assert len(set(ids)) == n
+
+        def fate():
+            done, refused = {}, {}
+            for order, s in enumerate(list(commander.statuses)):
+                if s.recipe_id in ids and s.state in ('done', 'failed', 'canceled'):
+                    done.setdefault(s.recipe_id, order)
+                if s.state == 'error' and s.message.startswith('refused'):
+                    for rid in ids:
+                        if rid in s.message:
+                            refused[rid] = s.message
+            return done, refused
+        wait_until(lambda: len(fate()[0]) + len(fate()[1]) >= n, 400,
+                   'every recipe executed or refused')
+        done, refused = fate()
+        assert set(done) | set(refused) == set(ids), 'a recipe was silently dropped'
+        assert not set(done) & set(refused)
+        assert all(re.search(r'queue full|shutting down', m) for m in refused.values()), refused
+        executed_in_order = sorted(done, key=done.get)
+        assert executed_in_order == [i for i in ids if i in done], 'recipes not executed in order'
+        assert len(done) >= 1
+        # the action path: goals beyond the queue are rejected, the accepted ones all finish
+        from bakebot_bringup.commander import BakebotCommander
+        clients = [BakebotCommander(f'load_goal_{k}') for k in range(6)]
+        try:
+            accepted = [c.execute(QUICK_RECIPE) for c in clients]
+            assert any(accepted)
+            for c, ok in zip(clients, accepted):
+                if ok:
+                    assert c.wait_for_result(300), 'an accepted goal did not finish'
+                else:
+                    assert c.error
+        finally:
+            for c in clients:
+                c.close()
+        print(f'recipes queued: {n}; executed: {len(done)}; refused with a reason: {len(refused)}')
+    finally:
+        commander.close()
+
+
+def test_killed_bridge_is_noticed_respawned_and_the_recipe_goes_on(tmp_path, processes, ros_domain):
+    up, commander = _start_graph(tmp_path, processes)
+    try:
+        recipe = 'Add the sugar and the butter and mix. Bake for 10 minutes at 180°C.'
+        assert commander.execute(recipe)
+        wait_until(lambda: (commander.get_feedback() is not None
+                            and commander.get_feedback().primitive not in ('', 'mise_en_place')),
+                   120, 'the first robot primitive')
+        pid = _node_pid('pr2_sim_bridge', ros_domain)
+        assert pid is not None
+        n_status = len(commander.statuses)
+        killed_at = time.monotonic()
+        os.kill(pid, signal.SIGKILL)
+
+        def noticed():
+            return [s for s in commander.statuses[n_status:]
+                    if s.state in ('paused', 'failed', 'error') or 'bridge' in s.message.lower()]
+        wait_until(noticed, 10, 'a status that says the bridge is gone')
+        notice_s = time.monotonic() - killed_at
+        wait_until(lambda: _node_pid('pr2_sim_bridge', ros_domain) not in (None, pid), 30,
+                   'bakebot-up to respawn the bridge')
+        for request in list(commander.help_requests):
+            commander.answer_help('done', request_id=request.request_id)
+        deadline = time.monotonic() + 300
+        while not commander.is_task_complete() and time.monotonic() < deadline:
+            for request in list(commander.help_requests):
+                commander.answer_help('done', request_id=request.request_id)
+                commander.help_requests.remove(request)
+            time.sleep(0.2)
+        result = commander.get_result()
+        assert result is not None, 'the recipe hung after the bridge died'
+        assert result.outcome in ('done', 'failed', 'aborted'), result.outcome
+        print(f'killed bridge noticed after {notice_s:.2f} s; outcome {result.outcome}: {result.message}')
+        assert notice_s <= 10.0
+    finally:
+        commander.close()
