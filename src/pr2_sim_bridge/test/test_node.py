@@ -159,3 +159,11 @@ def test_run_primitive_feedback_failure_and_cancel(bridge):
     ws = _call(node, WorldState, '/pr2/world_state', WorldState.Request())
     butter = [o for o in ws.objects if o.name == 'butter'][0]
     assert butter.particle_count > 0 and not butter.holder.endswith('gripper')
+
+
+def test_params_to_dict_collects_repeated_ingredients():
+    from pr2_sim_bridge.node import params_to_dict
+    d = params_to_dict([ActionParameter(name='ingredient', value='butter'),
+                        ActionParameter(name='ingredient', value='brown sugar'),
+                        ActionParameter(name='repetitions', value='3', has_numeric=True, numeric_value=3.0)])
+    assert d == {'ingredients': ['butter', 'brown sugar'], 'repetitions': 3.0}

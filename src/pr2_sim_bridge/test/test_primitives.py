@@ -78,3 +78,14 @@ def test_cancel_stops_a_primitive(prims):
     r = prims.run('pour', 'brown_sugar', 'mixing_bowl', cancelled=cancelled)
     assert not r.success and r.failure_reason == 'cancelled'
     assert prims.w.held('r') is None and prims.w.held('l') is None
+
+
+def test_halve_cuts_the_solid_in_the_world(prims):
+    r = prims.run('mise_en_place', '', '', {'ingredients': ['apple'], 'consistency_apple': 'solid'})
+    assert r.success, r.failure_reason
+    r = prims.run('halve', 'apple', '', {'repetitions': 1, 'position': 'halving_position', 'tool': 'knife'})
+    assert r.success, r.failure_reason
+    assert len(prims.w.objects['apple'].geometry['pieces']) == 2
+    assert prims.w.objects['knife'].holder == 'stand'      # put back
+    r = prims.run('slice', 'apple', '', {'tool': 'spoon'})
+    assert not r.success and 'spoon' in r.failure_reason
