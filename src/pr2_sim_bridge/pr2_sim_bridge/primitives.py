@@ -31,6 +31,10 @@ CLOCK_DIR = {'12': (1.0, 0.0), '3': (0.0, -1.0), '6': (-1.0, 0.0), '9': (0.0, 1.
 CUT_PRIMITIVES = ('cut', 'slice', 'dice', 'halve', 'quarter', 'julienne', 'chop', 'mince')
 BATTER_COLOUR = (0.62, 0.42, 0.25, 1)
 BAKED_COLOUR = (0.38, 0.22, 0.1, 1)
+# names the plan may use for the fixed objects (BakeBot: pour(butter, bowl), bake(pan, 20))
+ALIASES = {'bowl': 'mixing_bowl', 'mixing': 'mixing_bowl', 'pan': 'cookie_sheet', 'tray': 'cookie_sheet',
+           'oven_tray': 'cookie_sheet', 'baking_sheet': 'cookie_sheet', 'baking_tray': 'cookie_sheet',
+           'sheet': 'cookie_sheet', 'pie_pan': 'cookie_sheet', 'board': 'cutting_board'}
 SUPPORTED = ('mise_en_place', 'pour', 'mix', 'scrape', 'preheat', 'bake', 'grease', 'place', 'sprinkle',
              'drain', 'cool', 'refrigerate', 'wait') + CUT_PRIMITIVES
 
@@ -122,7 +126,11 @@ class Primitives:
             return PrimitiveResult(False, f"unsupported primitive '{primitive}'")
         fn = getattr(self, '_p_' + ('cut' if name in CUT_PRIMITIVES else name))
         try:
-            ok, detail, data = fn(name, normalize_name(target or ''), normalize_name(destination or ''), params)
+            tgt = normalize_name(target or '')
+            dst = normalize_name(destination or '')
+            tgt = ALIASES.get(tgt, tgt) if tgt not in self.w.objects else tgt
+            dst = ALIASES.get(dst, dst) if dst not in self.w.objects else dst
+            ok, detail, data = fn(name, tgt, dst, params)
             reason = '' if ok else detail
         except Cancelled:
             ok, reason, detail, data = False, 'cancelled', 'cancelled by the client', {}
