@@ -271,6 +271,26 @@ class FakeGraph:
         result.success, result.outcome, result.message = True, 'done', f'{total} steps done'
         return result
 
+    def run_elsewhere(self, recipe_id: str, sentence: str) -> threading.Thread:
+        """A recipe started outside the page (as from /recipe/text): status messages and one help request."""
+        HelpRequest = self._types[2]
+
+        def run():
+            self._status_msg(recipe_id, 'running', 0, 1, sentence, 'human', message='starting')
+            req_id = f'elsewhere-{recipe_id}'
+            ev = threading.Event()
+            self._pending[req_id] = ev
+            self._status_msg(recipe_id, 'waiting_for_help', 0, 1, sentence, 'human', message='waiting for a person')
+            hr = HelpRequest(request_id=req_id, recipe_id=recipe_id, step_index=0, sentence=sentence, verb='grease',
+                             question=f'Please: {sentence}', reason='no robot primitive', timeout_s=60.0)
+            hr.header.stamp = self.node.get_clock().now().to_msg()
+            self._help_pub.publish(hr)
+            ev.wait(30.0)
+            self._status_msg(recipe_id, 'done', 0, 1, message=f'1 step: {self._answer.get(req_id, "none")}')
+        thread = threading.Thread(target=run, daemon=True)
+        thread.start()
+        return thread
+
     def close(self):
         for req_id, ev in self._pending.items():
             self._answer.setdefault(req_id, 'abort')
@@ -441,6 +461,18 @@ def test_page_runs_a_recipe_with_help_in_headless_chromium(rclpy_context, proces
         assert 'canceled while waiting for help' in text_of('#error')
         assert not driver.find_elements(By.CSS_SELECTOR, '.help-card.pending')
         assert len(graph.goals) == 2 and graph.help_answers == [(request_id, 'done')]
+
+        # a recipe started elsewhere (e.g. /recipe/text): watched from /bakebot/status, its help answered here
+        graph.run_elsewhere('topic-recipe-1', 'Grease the sheet.')
+        wait_until(lambda: find(By.ID, 'observed').is_displayed()
+                   and driver.find_elements(By.CSS_SELECTOR, '.help-card.pending button[data-answer="skip"]'),
+                   20, 'the other recipe watched, with its help request')
+        assert 'topic-recipe-1' in text_of('#observed')
+        find(By.CSS_SELECTOR, '.help-card.pending button[data-answer="skip"]').click()
+        wait_until(lambda: text_of('#outcome-summary').startswith('outcome (from /bakebot/status): done'), 20,
+                   'the other recipe ends')
+        assert graph.help_answers[-1] == ('elsewhere-topic-recipe-1', 'skip')
+        assert '1 step: skip' in text_of('#outcome-summary')
 
         # the coverage page: Table 1 and the plots of the real akg-coverage output
         wait_until(lambda: cov_proc.poll() is not None, 60, 'akg-coverage done')

@@ -5,9 +5,9 @@
    its offsets); the missing reasoner and executive give clear errors;
 2. the real akg_reasoner joins: action cores, groups, match kinds, parameters with units;
 3. the real bakebot_executive joins, with a small fake bridge in this process (RunPrimitive, WorldState over the
-   executive's own FakeBridge world model, /joint_states, the PR2 /robot_description), and headless chromium runs
-   Afghan Biscuits (BakeBot Fig. 4) from the page: the help request for "Soften butter." is answered "done"
-   and the page shows the executive's outcome per step and the bag path. Screenshot: artifacts/web_real_graph.png.
+   executive's own FakeBridge world model, /joint_states, the PR2 /robot_description; its bake always fails), and
+   headless chromium runs Afghan Biscuits (BakeBot Fig. 4) from the page: after its retries the executive asks a
+   person to bake, the page's "done" answers it, and the page shows the executive's outcome per step and the bag. Screenshot: artifacts/web_real_graph.png.
 
 `test_web_on_bakebot_up` (opt-in, BAKEBOT_WEB_FULL_GRAPH=1): the same from the page on the whole `bakebot-up` graph
 with the PyBullet bridge (robot, kitchen and head camera views). Screenshot: artifacts/web_bakebot_up.png.
@@ -31,6 +31,7 @@ import pytest
 from graph_testing import ROOT, wait_until
 
 ARTIFACTS = ROOT / 'artifacts'
+STUCK = 'scripted: the oven door is stuck'
 
 pytestmark = [pytest.mark.integration, pytest.mark.timeout(170)]
 
@@ -99,6 +100,9 @@ class FakeBridgeNode:
         g = gh.request
         self.primitives.append(g.primitive)
         time.sleep(0.05)
+        if g.primitive == 'bake':  # the robot cannot bake here: after its retries the executive asks a person
+            gh.succeed()
+            return self._types[0].Result(success=False, failure_reason=STUCK)
         with self.lock:
             r = self.world.run_primitive(MotionPrimitive(g.primitive, g.target, g.destination,
                                                          tuple(param_from_msg(p) for p in g.parameters)))
@@ -214,24 +218,25 @@ def test_web_on_the_real_parser_reasoner_and_executive(rclpy_context, processes,
         select.select_by_value('afghan_biscuits')
         driver.find_element(By.ID, 'btn-run').click()
         wait_until(lambda: driver.find_elements(By.CSS_SELECTOR, '.help-card.pending button[data-answer="done"]'),
-                   40, 'the executive asks for help with "Soften butter."')
+                   40, 'the executive asks for help after the bake primitive failed')
         card = driver.find_element(By.CSS_SELECTOR, '.help-card.pending')
-        assert 'soften' in card.text.lower()
+        assert STUCK in card.text and 'please bake' in card.text.lower(), card.text
         card.find_element(By.CSS_SELECTOR, 'button[data-answer="done"]').click()
         wait_until(lambda: text_of('#outcome-summary').startswith('outcome: '), 60, 'the outcome')
         summary = text_of('#outcome-summary')
         rows = [r.text for r in driver.find_elements(By.CSS_SELECTOR, '#outcome-steps tbody tr')]
         screenshot(driver, tmp_path / 'web_real_graph.png')
         assert summary.startswith('outcome: done'), (summary, rows, text_of('#error'))
-        assert any('Soften butter.' in r and 'human_done' in r for r in rows), rows
-        assert any('bake' in r and 'succeeded' in r for r in rows), rows
-        assert {'pour', 'mix', 'bake'} <= set(bridge.primitives), bridge.primitives
+        assert any(r.startswith(str(len(rows))) and 'Bake' in r and 'human_done' in r for r in rows), rows
+        assert sum('succeeded' in r for r in rows) == len(rows) - 1, rows
+        assert {'pour', 'mix'} <= set(bridge.primitives) and bridge.primitives.count('bake') >= 1
         m = re.search(r'step (\d+) of (\d+)', text_of('#progress-step'))
         assert m and m.group(1) == m.group(2) == str(len(rows)), text_of('#progress-step')
         assert 'web-' in text_of('#bag-path')
         assert text_of('#plan').count('Add') >= 3  # the plan as run, grouped by sentence
         # verbs of the real parse, resolved by the real reasoner, highlighted
-        assert 'Soften' in [m.text for m in driver.find_elements(By.CSS_SELECTOR, '#sentences mark.verb-none')]
+        marks = [m.text for m in driver.find_elements(By.CSS_SELECTOR, '#sentences mark.verb')]
+        assert {'Soften', 'Add', 'beat', 'Bake'} <= set(marks), marks
     finally:
         if driver is not None:
             driver.quit()

@@ -44,11 +44,6 @@ class GraphSettings:
     joint_states_stale_s: float = 2.0
 
 
-def _stamp_s(msg_dict: dict) -> float:
-    st = (msg_dict.get('header') or {}).get('stamp') or {}
-    return float(st.get('sec', 0)) + float(st.get('nanosec', 0)) * 1e-9
-
-
 class RosGraphBackend:
     """The backend of `WebApp`, over ROS. Thread-safe: called from the HTTP handler threads."""
 
@@ -59,6 +54,7 @@ class RosGraphBackend:
         self._lock = threading.Lock()
         self._calls = threading.Lock()
         self._run: RunMeta | None = None
+        self._answers: dict[str, dict] = {}     # request_id -> answer given from the page (any run)
         self._model: RobotModel | None = None
         self._model_error = ''
         self._joints: dict[str, float] = {}
@@ -260,7 +256,7 @@ class RosGraphBackend:
             if self._run is not None and self._run.accepted and not self.cmd.is_task_complete():
                 return {'ok': False, 'error': 'a recipe is already running; cancel it first'}
             meta = RunMeta(run_id=uuid.uuid4().hex[:12], recipe_id='web-' + uuid.uuid4().hex[:8], text=text,
-                           started_wall_s=time.time() - 0.5)
+                           started_wall_s=time.time() - 0.5, answers=self._answers)
             self._run = meta
         accepted = self.cmd.execute(text, recipe_id=meta.recipe_id, timeout_s=self.settings.goal_timeout_s)
         with self._lock:
@@ -288,14 +284,10 @@ class RosGraphBackend:
             res = {'accepted': False, 'message': 'no answer from /bakebot/help_response'}
         else:
             res = {'accepted': bool(resp.accepted), 'message': resp.message}
-        with self._lock:
-            if self._run is not None and request_id:
-                self._run.answers[request_id] = dict(res, answer=answer)
+        if request_id:
+            with self._lock:
+                self._answers[request_id] = dict(res, answer=answer)
         return res
-
-    def _belongs(self, msg: dict, meta: RunMeta) -> bool:
-        rid = msg.get('recipe_id', '')
-        return rid == meta.recipe_id or (not rid.startswith('web-') and _stamp_s(msg) >= meta.started_wall_s)
 
     def _plain(self, msg) -> dict:
         """`convert.to_plain(msg)`, cached per message object (the SSE loop converts the same messages often)."""
@@ -313,18 +305,30 @@ class RosGraphBackend:
         with self._lock:
             meta = self._run
         statuses_all = [self._plain(s) for s in list(self.cmd.statuses)[-300:]]
-        if meta is None:
+        helps_all = [self._plain(h) for h in list(self.cmd.help_requests)[-200:]]
+        own_done = meta is None or self.cmd.is_task_complete() or not meta.accepted
+        watch = run_state.observed_recipe(statuses_all, meta, not own_done)
+        if watch:
+            # a recipe started elsewhere (/recipe/text, another client): what /bakebot/status and the help
+            # requests say about it (its feedback and result go to whoever sent the goal)
+            statuses = [s for s in statuses_all if s.get('recipe_id') == watch]
+            seen = RunMeta(run_id='observed-' + watch, recipe_id=watch, text='', started_wall_s=0.0,
+                           accepted=True, answers=self._answers)
+            done = bool(statuses) and statuses[-1].get('state') in run_state.END_STATES
+            snap = run_state.snapshot(seen, [], statuses, [h for h in helps_all if h.get('recipe_id') == watch],
+                                      None, done)
+            snap['observed'] = True
+            snap['final'] = statuses[-1] if done else None
+        elif meta is None:
             snap = run_state.snapshot(None, [], [], [], None, True)
         else:
             feedback = [self._plain(f) for f in self.cmd.all_feedback()] if meta.accepted else []
-            statuses = [s for s in statuses_all if self._belongs(s, meta)]
-            helps = [self._plain(h) for h in list(self.cmd.help_requests)[-200:]]
-            helps = [h for h in helps if self._belongs(h, meta)]
-            done = self.cmd.is_task_complete() or not meta.accepted
+            statuses = [s for s in statuses_all if s.get('recipe_id') == meta.recipe_id]
+            helps = [h for h in helps_all if h.get('recipe_id') == meta.recipe_id]
             result = self.cmd.get_result() if meta.accepted else None
             snap = run_state.snapshot(meta, feedback, statuses, helps,
-                                      None if result is None else self._plain(result), done)
-        mine = meta.recipe_id if meta else None
+                                      None if result is None else self._plain(result), own_done)
+        mine = snap.get('recipe_id')
         snap['graph_errors'] = [{'recipe_id': s.get('recipe_id', ''), 'state': s.get('state'),
                                  'message': s.get('message', '')}
                                 for s in statuses_all[-50:]

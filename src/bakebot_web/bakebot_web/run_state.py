@@ -26,6 +26,25 @@ class RunMeta:
     cancel_requested: bool = False
 
 
+def stamp_s(msg: dict) -> float:
+    """The header stamp of a message dict, in seconds (0 when absent)."""
+    st = (msg.get('header') or {}).get('stamp') or {}
+    return float(st.get('sec', 0)) + float(st.get('nanosec', 0)) * 1e-9
+
+
+def observed_recipe(statuses: list[dict], own: RunMeta | None, own_active: bool) -> str:
+    """The recipe to watch when the page's own run is not active: the latest one on /bakebot/status that was
+    started elsewhere (a /recipe/text message, another action client) after the page's run; '' when none."""
+    if own_active:
+        return ''
+    for st in reversed(statuses):
+        rid = st.get('recipe_id', '')
+        if not rid or (own is not None and (rid == own.recipe_id or stamp_s(st) < own.started_wall_s)):
+            continue
+        return rid
+    return ''
+
+
 def plan_by_sentence(feedback: list[dict], statuses: list[dict], result: dict | None) -> list[dict]:
     """The primitive plan per sentence as far as it has run: one entry per step, grouped by sentence.
 

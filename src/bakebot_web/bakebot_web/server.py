@@ -8,6 +8,7 @@ Command-line options override the ROS parameters of the `bakebot_web` node (conf
 from __future__ import annotations
 
 import argparse
+import faulthandler
 import sys
 import threading
 
@@ -40,6 +41,8 @@ class RosLogger:
         import traceback
         self._log.error((fmt % args if args else fmt) + '\n' + traceback.format_exc())
 
+
+SHUTDOWN_WATCHDOG_S = 10.0
 
 PARAMS = {
     # name: (default, description, range)
@@ -158,6 +161,9 @@ def main(argv: list[str] | None = None) -> int:
             server.stop()
         commander.close()
         rclpy.try_shutdown()
+        # Watchdog for the interpreter's exit: once (seen once, with the whole graph stopping at the same time) the
+        # deferred DDS participant teardown at garbage collection hung; this dumps the stacks and exits instead.
+        faulthandler.dump_traceback_later(SHUTDOWN_WATCHDOG_S, exit=True)
     return 0
 
 

@@ -65,3 +65,14 @@ def test_snapshot_without_run_and_refused_goal():
     meta = RunMeta('r', 'web-2', 'x', 0.0, accepted=False, error='/bakebot/execute_recipe is not available')
     snap = run_state.snapshot(meta, [], [], [], None, True)
     assert snap['errors'][0]['message'] == '/bakebot/execute_recipe is not available' and not snap['active']
+
+
+def test_observed_recipe_is_the_latest_started_elsewhere():
+    def st(rid, sec):
+        return {'recipe_id': rid, 'state': 'running', 'header': {'stamp': {'sec': sec, 'nanosec': 0}}}
+    statuses = [st('old', 5), st('', 11), st('web-1', 12), st('topic-9', 13), st('web-1', 14)]
+    assert run_state.observed_recipe(statuses, None, False) == 'web-1'
+    own = RunMeta('r', 'web-1', 'x', 10.0, accepted=True)
+    assert run_state.observed_recipe(statuses, own, own_active=False) == 'topic-9'
+    assert run_state.observed_recipe(statuses, own, own_active=True) == ''
+    assert run_state.observed_recipe(statuses[:3], own, own_active=False) == ''

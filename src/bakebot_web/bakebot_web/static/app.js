@@ -225,6 +225,13 @@ function renderOutcome(snap) {
   const table = $('outcome-steps');
   const tbody = clear(table.querySelector('tbody'));
   $('bag-path').textContent = snap.bag_path || '-';
+  if (!r && snap.final) {
+    summary.textContent = 'outcome (from /bakebot/status): ' + snap.final.state +
+      (snap.final.message ? ' - ' + snap.final.message : '');
+    summary.className = snap.final.state === 'done' ? 'ok' : 'bad';
+    table.hidden = true;
+    return;
+  }
   if (!r) {
     summary.textContent = snap.active ? 'running…' : 'no result yet';
     summary.className = 'hint';
@@ -244,6 +251,10 @@ function renderOutcome(snap) {
 
 function renderRun(snap) {
   state.run = snap;
+  const obs = $('observed');
+  obs.hidden = !snap.observed;
+  obs.textContent = snap.observed ? 'Watching recipe ' + snap.recipe_id + ', started outside this page ' +
+    '(/recipe/text or another client): progress from /bakebot/status, help requests answerable here.' : '';
   $('btn-cancel').disabled = !snap.active;
   $('btn-run').disabled = !!snap.active;
   renderProgress(snap);
