@@ -2,7 +2,8 @@
 bakebot_executive:
   ros__parameters:
     bag_dir: bags                   # result/status bag_path = <bag_dir>/<recipe_id> (same as bakebot_recorder)
-    queue_limit: 3                  # recipes waiting behind the running one; more are refused
+    queue_limit: 3                  # recipes waiting behind the running one; more are refused (action goals
+                                    # go first and may displace the newest queued /recipe/parsed recipe)
     inferencer: "bakebot_executive.inference:PlanInferencer.load_default"
     plan_weights: ""                # "" = the packaged data/plan_weights.json
     # execution / replanning

@@ -443,6 +443,8 @@ class RecipeRunner:
         cfg = replace(self.assembly, unsupported=frozenset(self.assembly.unsupported) | self.executor.unsupported)
         assembled = assemble(plan, parsed, resolutions, cfg, recipe_id=job.recipe_id)
         self.last_plan = assembled
+        if not any(st.sentence_index >= 0 for st in assembled.steps):
+            return self._end('refused', 'no instructions to execute: the plan has no actions', ERROR, t0)
         self._log('info', f'recipe {job.recipe_id}: {len(assembled.steps)} steps:\n  ' +
                   '\n  '.join(assembled.summary()))
         if job.cancel.is_set():

@@ -188,9 +188,10 @@ def assemble(plan: Mapping[str, Any], parsed: Mapping[str, Any] | None = None,
     steps: list[Step] = []
     mise = make_baking_primitive(MISE_EN_PLACE, {'ingredients': tuple(ingredients)},
                                  [Param.symbol('ingredient', i, 'recipe') for i in ingredients])
-    steps.append(Step(0, -1, 'mise en place: ' + (', '.join(ingredients) or 'nothing'), MISE_EN_PLACE,
-                      {'ingredients': tuple(ingredients)}, ROBOT, mise,
-                      instruction='lay out the ingredients in labelled bowls: ' + (', '.join(ingredients) or 'none')))
+    if ingredients:  # the bridge refuses a mise en place of nothing
+        steps.append(Step(0, -1, 'mise en place: ' + ', '.join(ingredients), MISE_EN_PLACE,
+                          {'ingredients': tuple(ingredients)}, ROBOT, mise,
+                          instruction='lay out the ingredients in labelled bowls: ' + ', '.join(ingredients)))
     for s_pos, sent in enumerate(sentences):
         s_index = int(sent.get('index', s_pos))
         text = str(sent.get('text', ''))

@@ -50,7 +50,8 @@ _SAFE_ID = re.compile(r'[^A-Za-z0-9_.-]+')
 # name: (default, description, range) - units in the names (REP-103: s, rad, degC as *_c)
 PARAMETERS: dict[str, tuple[Any, str, tuple | None]] = {
     'bag_dir': ('bags', 'folder of the recorder bags; result bag_path = <bag_dir>/<recipe_id>', None),
-    'queue_limit': (3, 'recipes waiting behind the running one; more are refused', (0, 100)),
+    'queue_limit': (3, 'recipes waiting behind the running one; more are refused (action goals go before '
+                       'queued /recipe/parsed recipes and may displace the newest of them)', (0, 100)),
     'max_attempts': (3, 'bridge tries per baking primitive (replanning in between) before asking a person',
                      (1, 20)),
     'precondition_policy': ('help', 'unmet STRIPS precondition of a baking primitive: help | run | fail', None),
@@ -264,17 +265,34 @@ class ExecutiveNode(Node):
         waiting = pending if self._current is not None else max(pending - 1, 0)
         return busy and waiting >= self._queue_limit
 
+    def _evictable(self) -> _Job | None:
+        """The newest queued /recipe/parsed job (an action goal may take its place)."""
+        topic = [j for j in self._queue if j.goal_handle is None]
+        return topic[-1] if topic else None
+
     def _enqueue(self, job: _Job) -> str:
-        """'' when queued, else why not."""
+        """'' when queued, else why not. Action goals go before queued topic recipes and, when the
+        queue is full, take the place of the newest topic recipe (which is refused)."""
+        evicted = None
         with self._cv:
             if not self._running:
                 return 'the executive is shutting down'
+            is_goal = job.goal_handle is not None
             if self._queue_full():
-                running = self._current.job.recipe_id if self._current else self._queue[0].job.recipe_id
-                return f'queue full ({self._queue_limit} waiting behind {running})'
-            self._queue.append(job)
+                evicted = self._evictable() if is_goal else None
+                if evicted is None:
+                    running = self._current.job.recipe_id if self._current else self._queue[0].job.recipe_id
+                    return f'queue full ({self._queue_limit} waiting behind {running})'
+                self._queue.remove(evicted)
+            if is_goal:
+                pos = next((i for i, j in enumerate(self._queue) if j.goal_handle is None), len(self._queue))
+                self._queue.insert(pos, job)
+            else:
+                self._queue.append(job)
             self._cv.notify_all()
-            return ''
+        if evicted is not None:
+            self._refuse(evicted.job.recipe_id, f'displaced by the action goal {job.job.recipe_id}')
+        return ''
 
     def _work(self) -> None:
         if self.runner.inferencer() is None:  # load the plan model before the first recipe arrives
@@ -319,7 +337,7 @@ class ExecutiveNode(Node):
     # -- /bakebot/execute_recipe -------------------------------------------------------------
     def _on_goal(self, goal: ExecuteRecipe.Goal) -> GoalResponse:
         with self._cv:
-            full = self._queue_full()
+            full = self._queue_full() and self._evictable() is None
         if full or not self._running:
             self._refuse(goal.recipe_id, 'queue full' if full else 'shutting down')
             return GoalResponse.REJECT

@@ -92,12 +92,12 @@ def test_unsupported_primitive_goes_to_a_person_without_retries():
 def test_unmet_precondition_asks_a_person():
     plan = assemble({'sentences': [{'index': 0, 'text': 'Stir.', 'actions': [{'primitive': 'mix', 'args': {}}]}]})
     rep, _, person, _ = _run(FakeBridge(), 'skip', plan=plan)
-    assert rep.steps[1].outcome == 'skipped' and 'precondition not met: nonempty(mixing_bowl)' in rep.steps[1].detail
+    assert rep.steps[0].outcome == 'skipped' and 'precondition not met: nonempty(mixing_bowl)' in rep.steps[0].detail
     rep, _, _, _ = _run(FakeBridge(), 'skip', plan=plan, cfg=ExecConfig(precondition_policy='fail'))
     assert rep.outcome == 'failed'
     b = FakeBridge()
     rep, _, _, _ = _run(b, 'skip', plan=plan, cfg=ExecConfig(precondition_policy='run'))
-    assert rep.steps[1].outcome == 'succeeded' and b.goals[-1].primitive == 'mix'
+    assert rep.steps[0].outcome == 'succeeded' and b.goals[-1].primitive == 'mix'
 
 
 def test_bridge_lost_mid_primitive_pauses_and_resumes_when_back():

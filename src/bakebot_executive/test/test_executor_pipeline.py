@@ -95,3 +95,9 @@ def test_cancel_before_planning():
     job.cancel.set()
     rep = r.run(job)
     assert rep.outcome == 'canceled' and events[-1].state == 'canceled'
+
+
+def test_a_text_without_actions_is_refused_at_once():
+    r, events = _runner()
+    rep = r.run(RecipeJob('r10', parsed={'ok': True, 'text': '<script>', 'sentences': [], 'verbs': []}))
+    assert rep.outcome == 'refused' and 'no actions' in rep.message and events[-1].state == 'error'

@@ -59,7 +59,7 @@ def test_recipe_numbers_come_from_parsed_arguments():
     parsed = {'verbs': [{'index': 0, 'lemma': 'bake', 'arguments': [
         {'role': 'duration', 'has_value': True, 'value': 1200.0, 'unit': 's'},
         {'role': 'temperature', 'has_value': True, 'value': 200.0, 'unit': 'degC'}]}]}
-    step = assemble(plan, parsed, {}).steps[1]
+    step = assemble(plan, parsed, {}).steps[0]
     assert step.args['duration_s'] == 1200.0 and step.args['temperature_c'] == 200.0
 
 
@@ -99,13 +99,12 @@ def test_machine_of_human_only_plan_and_empty_plan():
                                     'actions': [{'primitive': 'human', 'args': {}}]}]})
     m = build_machine(plan)
     m.send('start')
-    m.send('advance')
-    assert m.current_state_value == 'help_1'
+    assert m.current_state_value == 'help_0'
     m.send('advance')
     assert m.current_state_value == 'done'
+    assert [s.primitive for s in plan.steps] == ['human']  # no ingredients: no mise en place
     empty = build_machine(assemble({'sentences': []}))
     empty.send('start')
-    empty.send('advance')
     assert empty.current_state_value == 'done'
 
 
@@ -128,6 +127,6 @@ def test_recipe_numbers_win_over_akg_defaults_and_empty_akg_values_are_dropped()
     akg = Resolution(CallStatus.OK, 'bake', 'Cook and cool', 'Baking', 'direct', 1.0, (
         Param.number('duration', 900.0, 's', 'akg:Baking'), Param.number('temperature_c', 180.0, 'degC', 'akg:Baking'),
         Param.symbol('tool', 'oven', 'akg:Baking'), Param.symbol('destination', '', 'akg:Baking')))
-    step = assemble(plan, parsed, {0: akg}).steps[1]
+    step = assemble(plan, parsed, {0: akg}).steps[0]
     got = {p.name: (p.value, p.source) for p in step.parameters}
     assert got == {'duration': ('1200', 'recipe'), 'temperature_c': ('200', 'recipe')}

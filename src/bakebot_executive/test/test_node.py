@@ -120,7 +120,7 @@ def test_bad_parameter_exits_with_a_message(graph):
 
 def test_parsed_topic_queue_and_parse_errors(graph):
     g, c = graph
-    g.start_bridge('--primitive-s', '0.5')
+    g.start_bridge('--primitive-s', '1.0')
     g.start_executive('queue_limit:=1')
     assert c.action.wait_for_server(timeout_sec=30)  # the executive is up
     assert wait_until(lambda: c.parsed_pub.get_subscription_count() > 0, 10)
@@ -133,5 +133,11 @@ def test_parsed_topic_queue_and_parse_errors(graph):
     for i in range(3):
         c.parsed_pub.publish(to_msg(simple_parse('Add butter. Beat it.', f'topic-{i}')))
     assert wait_until(lambda: c.find_status(lambda m: m.state == 'error' and 'queue full' in m.message), 10)
-    assert wait_until(lambda: 'done' in c.states('topic-1'), 40), c.states()
-    assert 'done' in c.states('topic-0') and not c.states('topic-2')
+    # an action goal goes before the queued topic recipe, which it displaces (the queue is full)
+    h = c.send('Add sugar.', 'goal-x')
+    assert h is not None and h.accepted
+    assert wait_until(lambda: c.find_status(lambda m: 'refused topic-1: displaced by the action goal goal-x'
+                                            in m.message), 10), [m.message for _, m in c.statuses]
+    res = c.result(h, 40)
+    assert res is not None and res.result.success
+    assert 'done' in c.states('topic-0') and not c.states('topic-1') and not c.states('topic-2')
