@@ -4,6 +4,7 @@ akg_reasoner:
   ros__parameters:
     # cascade: direct -> prefix_trimmed -> synonym (WordNet) -> similarity (embedding) -> llm -> none
     prefixes: [post, pre, un, re]     # prefixes trimmed when the rest is a lexicon verb
+    spell_check: true                 # a word that is no English verb -> the one lexicon verb one edit away ("stirr")
     wordnet_enabled: true
     wordnet_index_senses: 3           # senses of each lexicon verb indexed
     wordnet_query_senses: 3           # senses of an unknown verb looked at

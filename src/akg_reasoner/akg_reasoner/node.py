@@ -19,6 +19,7 @@ from .reasoner import Reasoner, ReasonerConfig
 
 DESCRIPTIONS = {
     'prefixes': 'prefixes trimmed when the rest of the word is a lexicon verb',
+    'spell_check': 'correct a word that is no English verb to the one lexicon verb one edit away',
     'wordnet_enabled': 'use the WordNet stage (synonyms, hypernyms, Wu-Palmer)',
     'wordnet_index_senses': 'senses of each lexicon verb indexed',
     'wordnet_query_senses': 'senses of an unknown verb looked at',

@@ -122,3 +122,24 @@ def object_symbol(text: str) -> str:
     """Return the world-object symbol of an object phrase ('the Brown Sugar' -> 'brown_sugar')."""
     tokens = [t for t in re.split(r"[^a-z0-9]+", text.lower()) if t and t not in _OBJECT_STOP]
     return '_'.join(tokens)
+
+
+_LETTERS = 'abcdefghijklmnopqrstuvwxyz'
+
+
+def edits1(word: str) -> set:
+    """Return the strings one deletion, transposition, replacement or insertion away from word."""
+    splits = [(word[:i], word[i:]) for i in range(len(word) + 1)]
+    deletes = {a + b[1:] for a, b in splits if b}
+    transposes = {a + b[1] + b[0] + b[2:] for a, b in splits if len(b) > 1}
+    replaces = {a + c + b[1:] for a, b in splits if b for c in _LETTERS}
+    inserts = {a + c + b for a, b in splits for c in _LETTERS}
+    return (deletes | transposes | replaces | inserts) - {word}
+
+
+def spell_correct(word: str, known: Callable[[str], bool], min_len: int = 4) -> Optional[str]:
+    """Return the single lexicon verb one edit away from word ('stirr' -> 'stir'), else None."""
+    if len(word) < min_len or not word.isalpha():
+        return None
+    hits = sorted(w for w in edits1(word) if known(w))
+    return hits[0] if len(hits) == 1 else None

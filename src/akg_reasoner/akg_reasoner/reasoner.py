@@ -23,7 +23,7 @@ from . import quantities
 from .graph import AKG, PROV, AkgGraph, FoodInfo, GroupInfo, Parameter, format_number
 from .llm import LlmClassifier, LlmError
 from .normalize import (InputError, NormalizedVerb, clean_text, destination_from, normalize_verb,
-                        object_candidates, object_symbol, trim_prefix)
+                        object_candidates, object_symbol, spell_correct, trim_prefix)
 from .query import BoundedQueryRunner, QueryResult
 
 log = logging.getLogger(__name__)
@@ -38,6 +38,7 @@ class ReasonerConfig:
     """Typed configuration of the reasoner (mirrors config/akg_reasoner.yaml)."""
 
     prefixes: Tuple[str, ...] = ('post', 'pre', 'un', 're')
+    spell_check: bool = True                  # one-edit correction of non-verbs to a lexicon verb
     wordnet_enabled: bool = True
     wordnet_index_senses: int = 3
     wordnet_query_senses: int = 3
@@ -180,6 +181,12 @@ class Reasoner:
         if nv.head in lex:
             note = f" (particle '{' '.join(nv.rest)}' ignored)" if nv.rest else ''
             return _Match(lex[nv.head], 'direct', 1.0, nv.head, f"lemma '{nv.head}' is in the AKG lexicon{note}")
+        # spell check (as the paper's preprocessing): only words that are no English verb
+        if self.config.spell_check and (self.wordnet is None or not self.wordnet.is_verb(nv.head)):
+            fixed = spell_correct(nv.head, self._known)
+            if fixed is not None:
+                return _Match(lex[fixed], 'direct', 0.9, fixed,
+                              f"spell-corrected '{nv.head}' -> '{fixed}', which is in the AKG lexicon")
         return None
 
     def _stage_prefix(self, nv: NormalizedVerb) -> Optional[_Match]:

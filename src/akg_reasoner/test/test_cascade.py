@@ -29,6 +29,19 @@ def test_match_kinds(reasoner, verb, kind, core, group):
     assert res.explanation
 
 
+@pytest.mark.parametrize('typo,fixed', [('stirr', 'stir'), ('wisk', 'whisk'), ('preheet', 'preheat'), ('kneed', 'knead')])
+def test_spell_check(reasoner, typo, fixed):
+    res = reasoner.resolve(typo)
+    assert res.match_kind == 'direct' and res.via == fixed and res.score < 1.0
+    assert 'spell-corrected' in res.explanation
+
+
+def test_real_verbs_are_not_spell_corrected(reasoner):
+    # 'wish' is one edit from the lexicon verb 'wash' but is an English verb itself
+    res = reasoner.resolve('wish')
+    assert res.via != 'wash' and 'spell' not in res.explanation
+
+
 def test_none_explains(reasoner):
     res = reasoner.resolve('think')
     assert res.match_kind == 'none' and res.ok
