@@ -458,7 +458,7 @@ def test_page_runs_a_recipe_with_help_in_headless_chromium(rclpy_context, proces
         assert text_of('#outcome-summary') == 'running…'
         find(By.ID, 'btn-cancel').click()
         wait_until(lambda: text_of('#outcome-summary').startswith('outcome: canceled'), 20, 'canceled outcome')
-        assert 'canceled while waiting for help' in text_of('#error')
+        assert 'canceled while waiting for help' in text_of('#run-errors')
         assert not driver.find_elements(By.CSS_SELECTOR, '.help-card.pending')
         assert len(graph.goals) == 2 and graph.help_answers == [(request_id, 'done')]
 

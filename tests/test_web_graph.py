@@ -237,12 +237,23 @@ def test_web_on_the_real_parser_reasoner_and_executive(rclpy_context, processes,
         # verbs of the real parse, resolved by the real reasoner, highlighted
         marks = [m.text for m in driver.find_elements(By.CSS_SELECTOR, '#sentences mark.verb')]
         assert {'Soften', 'Add', 'beat', 'Bake'} <= set(marks), marks
+
+        # a text the parser refuses: the executive's refusal (result and /bakebot/status) is shown on the page
+        driver.find_element(By.ID, 'recipe-text').clear()
+        driver.find_element(By.ID, 'recipe-text').send_keys('12345 ###')
+        driver.find_element(By.ID, 'btn-run').click()
+        wait_until(lambda: text_of('#outcome-summary').startswith('outcome: ')
+                   and not text_of('#outcome-summary').startswith('outcome: done'), 30, 'the refusal')
+        assert 'no words' in text_of('#error'), text_of('#error')  # the page's own parse of the text
+        assert 'no words' in text_of('#run-errors'), (text_of('#outcome-summary'), text_of('#run-errors'))
+        screenshot(driver, tmp_path / 'web_real_graph_refused.png')
     finally:
         if driver is not None:
             driver.quit()
-        if (tmp_path / 'web_real_graph.png').exists():
-            ARTIFACTS.mkdir(exist_ok=True)
-            shutil.copy2(tmp_path / 'web_real_graph.png', ARTIFACTS / 'web_real_graph.png')
+        for name in ('web_real_graph.png', 'web_real_graph_refused.png'):
+            if (tmp_path / name).exists():
+                ARTIFACTS.mkdir(exist_ok=True)
+                shutil.copy2(tmp_path / name, ARTIFACTS / name)
         processes.stop(executive)
         bridge.close()
     assert processes.stop(web) == 0, processes.log('bakebot_web')

@@ -140,7 +140,7 @@ async function run() {
   analyze();  // the verb table fills in while the robot starts
   const res = await api('POST', '/api/run', {text});
   busy(false);
-  if (!res.ok) showError('Run refused: ' + (res.error || 'unknown'));
+  if (!res.ok && !res.run_id) showError('Run refused: ' + (res.error || 'unknown'));
 }
 
 async function cancelRun() {
@@ -267,7 +267,9 @@ function renderRun(snap) {
       s.state + (s.primitive ? ' [' + s.primitive + ']' : '') + (s.message ? ': ' + s.message : '')));
   }
   const errs = (snap.errors || []).map((e) => e.state + ': ' + e.message);
-  if (errs.length) showError(errs.join('\n'));
+  const box = $('run-errors');
+  box.hidden = !errs.length;
+  box.textContent = errs.join('\n');
   const ge = $('graph-errors');
   const other = (snap.graph_errors || []).map((e) => '/bakebot/status ' + e.state + ' (' + (e.recipe_id || '?') +
     '): ' + e.message);
