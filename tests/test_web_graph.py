@@ -7,7 +7,8 @@
 3. the real bakebot_executive joins, with a small fake bridge in this process (RunPrimitive, WorldState over the
    executive's own FakeBridge world model, /joint_states, the PR2 /robot_description; its bake always fails), and
    headless chromium runs Afghan Biscuits (BakeBot Fig. 4) from the page: after its retries the executive asks a
-   person to bake, the page's "done" answers it, and the page shows the executive's outcome per step and the bag. Screenshot: artifacts/web_real_graph.png.
+   person to bake, the page's "done" answers it, and the page shows the executive's outcome per step and the bag;
+   then a text the parser refuses. Screenshots: artifacts/web_real_graph.png, web_real_graph_refused.png.
 
 `test_web_on_bakebot_up` (opt-in, BAKEBOT_WEB_FULL_GRAPH=1): the same from the page on the whole `bakebot-up` graph
 with the PyBullet bridge (robot, kitchen and head camera views). Screenshot: artifacts/web_bakebot_up.png.

@@ -230,10 +230,13 @@ def make_handler(app: WebApp):
     """A BaseHTTPRequestHandler class bound to `app`."""
 
     class Handler(BaseHTTPRequestHandler):
+        """One request: hands it to the app and writes the response (or the event stream)."""
+
         server_version = 'bakebot-web/0.1'
         protocol_version = 'HTTP/1.1'
 
-        def log_message(self, fmt, *args) -> None:  # route the access log to the app's logger
+        def log_message(self, fmt, *args) -> None:
+            """The access log goes to the app's logger (debug), not to stderr."""
             app.log.debug('%s %s', self.address_string(), fmt % args)
 
         def _send(self, result) -> None:
@@ -268,6 +271,7 @@ def make_handler(app: WebApp):
             return self.rfile.read(n) if n else b''
 
         def do_GET(self) -> None:  # noqa: N802 - http.server API
+            """GET: pages, static files, JSON, the event stream."""
             result = app.handle('GET', self.path, self.headers, b'', self.server.server_address[1])
             if result == 'sse':
                 self._sse()
@@ -275,12 +279,14 @@ def make_handler(app: WebApp):
                 self._send(result)
 
         def do_POST(self) -> None:  # noqa: N802 - http.server API
+            """POST: JSON requests (validated)."""
             body = self._body()
             if body is None:
                 return
             self._send(app.handle('POST', self.path, self.headers, body, self.server.server_address[1]))
 
         def do_PUT(self) -> None:  # noqa: N802
+            """Other methods: 405."""
             self._send(app.json_error(InputError('method PUT not allowed', 405)))
 
         do_DELETE = do_PATCH = do_PUT  # noqa: N815
