@@ -22,6 +22,7 @@ setup(
     entry_points={
         'console_scripts': [
             'bakebot-web = bakebot_web.server:main',
+            'bakebot-web-bench = bakebot_web.bench:main',
         ],
     },
 )

@@ -76,3 +76,11 @@ def test_pr2_matches_pinocchio():
             np.testing.assert_allclose(tf[link][:3, 3], pdata.oMf[fid].translation, atol=1e-6, err_msg=link)
     frame = model.frame({})
     assert len(frame['segments']) > 40 and 'r_gripper_tool_frame' in frame['links']
+
+
+def test_bench_runs_on_a_small_model():
+    from bakebot_web import bench
+    fk = bench.bench_fk(ARM, samples=5, seed=0)
+    assert fk['links'] == 4 and fk['moving_joints'] == 2 and fk['frame_ms'] > 0
+    snap = bench.bench_snapshot(steps=4, statuses_per_step=2, repeat=2)
+    assert snap['statuses'] == 8 and snap['snapshot_ms'] > 0 and snap['ratio_vs_json'] > 0
