@@ -45,7 +45,11 @@ def bench_fk(urdf_text: str, samples: int, seed: int) -> dict:
     except ImportError:
         out['pinocchio'] = 'not installed'
         return out
-    pmodel = pin.buildModelFromXML(urdf_text)
+    try:
+        pmodel = pin.buildModelFromXML(urdf_text)
+    except ValueError as exc:
+        out['pinocchio'] = f'cannot build the model: {exc}'
+        return out
     pdata = pmodel.createData()
     qs = []
     for cfg in configs:
