@@ -12,12 +12,13 @@ import pytest
 
 
 @pytest.fixture
-def graph(tmp_path):
+def graph(tmp_path, request):
     domain = random.Random(os.getpid() ^ time.monotonic_ns()).randint(130, 139)
     g = Graph(tmp_path, domain)
     client = None
     try:
-        g.start_services()
+        if 'no_services' not in request.keywords:
+            g.start_services()
         client = Client(domain)
         yield g, client
     finally:
@@ -109,6 +110,24 @@ def test_cancel_mid_primitive_cancels_the_bridge_goal(graph):
     print(f'MEASURED cancel -> canceled result: {t_res:.2f} s')
     h2.cancel_goal_async()
     c.result(h2, 20)
+
+
+@pytest.mark.no_services
+def test_missing_parser_and_reasoner_pause_then_resume(graph):
+    g, c = graph
+    g.start_bridge('--primitive-s', '0.05')
+    g.start_executive('unavailable_wait_s:=60.0', 'availability_poll_s:=0.2', 'server_wait_s:=1.0')
+    t0 = time.monotonic()
+    h = c.send('Add butter. Beat it.', 'node-noparser')
+    assert h is not None and h.accepted
+    hit = wait_until(lambda: c.find_status(lambda m: m.state == 'paused' and 'the parser' in m.message), 10)
+    assert hit, c.states()
+    assert hit[0] - t0 < 10.0
+    print(f'MEASURED parser missing -> paused on /bakebot/status: {hit[0] - t0:.2f} s after the goal')
+    g.start_services()
+    res = c.result(h, 60)
+    assert res is not None and res.result.success, res and res.result.message
+    assert c.find_status(lambda m: m.message.startswith('resumed: the parser is back'))
 
 
 def test_bad_parameter_exits_with_a_message(graph):
