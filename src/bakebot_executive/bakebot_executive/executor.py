@@ -249,7 +249,12 @@ class PlanExecutor:
             for motion in mplan.motions:
                 self._emit(plan, step, RUNNING, f'attempt {attempts + 1}: {motion.describe()}',
                            primitive=motion.primitive, parameters=motion.parameters, level='motion')
-                res = self.bridge.run_primitive(motion, cancel)
+                def on_feedback(i: int, n: int, name: str, detail: str, _m: MotionPrimitive = motion,
+                                _a: int = attempts) -> None:
+                    self._emit(plan, step, RUNNING, f'attempt {_a + 1}: {_m.describe()} motion {i + 1}/{n}: {name}'
+                               + (f' ({detail})' if detail else ''), primitive=_m.primitive,
+                               parameters=_m.parameters, level='motion')
+                res = self.bridge.run_primitive(motion, cancel, on_feedback)
                 if res.ok:
                     continue
                 if res.status is PrimitiveStatus.CANCELED and cancel.is_set():

@@ -43,6 +43,8 @@ def test_afghan_biscuits_all_by_the_robot():
     assert b.world_reads >= 12  # the world state is read before every baking primitive
     assert events[-1].state == 'done'
     assert ex.last_trail[-1] == 'advance->done'
+    motion = [e for e in events if e.level == 'motion' and 'motion 1/1: pour' in e.message]
+    assert motion and motion[0].primitive == 'pour'  # the bridge's motion feedback reaches the status
 
 
 def test_failed_pour_replans_with_the_next_grasp_orientation():
