@@ -120,7 +120,7 @@ def object_candidates(text: str, singular: Callable[[str], str]) -> Tuple[str, .
 
 def object_symbol(text: str) -> str:
     """Return the world-object symbol of an object phrase ('the Brown Sugar' -> 'brown_sugar')."""
-    tokens = [t for t in re.split(r"[^a-z0-9]+", text.lower()) if t and t not in _OBJECT_STOP]
+    tokens = [t for t in re.split(r"[^a-z0-9]+", text.lower()) if t and t not in _OBJECT_STOP and not t.isdigit()]
     return '_'.join(tokens)
 
 
