@@ -9,4 +9,4 @@ recipe_parser:
     include_purpose_infinitives: true  # "water to cover them" -> verb "cover" (AKG Table 4)
     share_conjoined_objects: true      # "Peel and core the apple": the apple for both verbs
     publish_verbs: true                # one ActionVerb per verb on /recipe/verbs
-    qos_depth: 10                      # topic queue depth
+    qos_depth: 200                     # reliable keep-last depth of /recipe/text, /recipe/parsed, /recipe/verbs: a burst of 200 recipes is queued, not dropped

@@ -47,6 +47,7 @@ def test_hundred_recipes_back_to_back_are_executed_in_order_or_refused(tmp_path,
         parsed_before = len(commander.parsed)
         for i in range(n):
             commander.publish_text(f'{QUICK_RECIPE} Wait {i + 1} seconds.')
+        t_sent = time.monotonic()
         wait_until(lambda: len(commander.parsed) - parsed_before >= n, 120, f'{n} ParsedRecipe messages')
         ids = [p.recipe_id for p in commander.parsed[parsed_before:parsed_before + n]]
         assert len(set(ids)) == n
@@ -56,10 +57,8 @@ def test_hundred_recipes_back_to_back_are_executed_in_order_or_refused(tmp_path,
             for order, s in enumerate(list(commander.statuses)):
                 if s.recipe_id in ids and s.state in ('done', 'failed', 'canceled'):
                     done.setdefault(s.recipe_id, order)
-                if s.state == 'error' and s.message.startswith('refused'):
-                    for rid in ids:
-                        if rid in s.message:
-                            refused[rid] = s.message
+                if s.state == 'error' and s.message.startswith('refused') and s.recipe_id in ids:
+                    refused[s.recipe_id] = s.message
             return done, refused
         wait_until(lambda: len(fate()[0]) + len(fate()[1]) >= n, 400,
                    'every recipe executed or refused')
@@ -70,6 +69,7 @@ def test_hundred_recipes_back_to_back_are_executed_in_order_or_refused(tmp_path,
         executed_in_order = sorted(done, key=done.get)
         assert executed_in_order == [i for i in ids if i in done], 'recipes not executed in order'
         assert len(done) >= 1
+        print(f'executed {len(done)} in {time.monotonic() - t_sent:.1f} s')
         # the action path: goals beyond the queue are rejected, the accepted ones all finish
         from bakebot_bringup.commander import BakebotCommander
         clients = [BakebotCommander(f'load_goal_{k}') for k in range(6)]

@@ -46,7 +46,7 @@ class BakebotCommander:
         self._exec = MultiThreadedExecutor(num_threads=2, context=context)
         self._exec.add_node(self.node)
         self._action = ActionClient(self.node, ExecuteRecipe, '/bakebot/execute_recipe')
-        self._text_pub = self.node.create_publisher(String, '/recipe/text', 10)
+        self._text_pub = self.node.create_publisher(String, '/recipe/text', QoSProfile(depth=200, reliability=ReliabilityPolicy.RELIABLE))
         self._help = self.node.create_client(HelpResponse, '/bakebot/help_response')
         self._resolve = self.node.create_client(ResolveAction, '/akg/resolve_action')
         self._parse = self.node.create_client(ParseRecipe, '/recipe/parse')
