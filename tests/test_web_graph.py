@@ -260,11 +260,12 @@ def test_web_on_the_real_parser_reasoner_and_executive(rclpy_context, processes,
     assert processes.stop(web) == 0, processes.log('bakebot_web')
 
 
+@pytest.mark.timeout(420)
 def test_web_on_bakebot_up(ros_domain, processes, tmp_path):
     """The whole real graph (`bakebot-up`: parser, reasoner, PyBullet bridge, executive, recorder) from the page.
 
-    Opt-in (BAKEBOT_WEB_FULL_GRAPH=1): it takes 45-70 s on 2 busy cores (graph start ~15 s, short_test on the
-    simulated PR2 ~18 s, shutdown), more than the one minute the default suite allows it.
+    Opt-in (BAKEBOT_WEB_FULL_GRAPH=1): with every primitive simulated it takes 1-3 minutes on 2 busy cores (graph
+    start 15-25 s, short_test on the simulated PR2 about 130 s at load 7.7), more than the default suite allows.
     """
     if os.environ.get('BAKEBOT_WEB_FULL_GRAPH') != '1':
         pytest.skip('set BAKEBOT_WEB_FULL_GRAPH=1 to run the web view on the whole bakebot-up graph (~1 min)')
@@ -311,7 +312,7 @@ def test_web_on_bakebot_up(ros_domain, processes, tmp_path):
                     answered.add(rid)
                     card.find_element(By.CSS_SELECTOR, 'button[data-answer="done"]').click()
             return text_of('#outcome-summary').startswith('outcome: ')
-        wait_until(finished, 150, 'the outcome of short_test on the simulated PR2', interval_s=0.5)
+        wait_until(finished, 330, 'the outcome of short_test on the simulated PR2', interval_s=0.5)
         rows = driver.find_elements(By.CSS_SELECTOR, '#outcome-steps tbody tr')
         # the robot drawn from the bridge's /joint_states + /robot_description, the kitchen, the head camera
         assert int(driver.find_element(By.ID, 'robot-canvas').get_attribute('data-segments')) > 40

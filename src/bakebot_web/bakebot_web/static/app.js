@@ -367,6 +367,8 @@ function drawKitchen(w) {
     const scale = Math.min((cv.width - 80) / Math.max(maxy - miny, 0.5), (cv.height - 50) / Math.max(maxx - minx, 0.5));
     const to = (p) => [cv.width / 2 - scale * (p.y - (miny + maxy) / 2), cv.height / 2 - scale * (p.x - (minx + maxx) / 2)];
     ctx.font = '11px sans-serif';
+    const order = objs.slice().sort((a, b) => to(a.pose.position)[0] - to(b.pose.position)[0]);
+    order.forEach((o, i) => { o._label = i % 3; });
     for (const o of objs) {
       const [u, v] = to(o.pose.position);
       const r = o.kind === 'oven' ? 14 : o.kind === 'cookie_sheet' ? 10 : 7;
@@ -374,7 +376,7 @@ function drawKitchen(w) {
         o.kind === 'ingredient_bowl' ? (o.particle_count ? '#e6a100' : '#ccc') : '#777';
       ctx.beginPath(); ctx.arc(u, v, r, 0, 2 * Math.PI); ctx.fill();
       ctx.fillStyle = '#222';
-      ctx.fillText(o.name, u + r + 2, v + 4);
+      ctx.fillText(o.name, u - 10, v + [-r - 4, r + 12, r + 24][o._label]);  // staggered: neighbours do not overlap
     }
   }
   ctx.fillStyle = '#555';
