@@ -24,19 +24,24 @@ sys.path.insert(0, str(HERE.parent / 'test'))
 from node_harness import Client, Graph, wait_until  # noqa: E402
 
 
-def _graph(tmp, domain, real_bridge, bridge_args):
-    g = Graph(tmp, domain)
-    g.start_services()
+def _start_bridge(g, real_bridge, bridge_args):
     if real_bridge:
         cfg = Path(os.environ.get('BAKEBOT_CONFIG_DIR', 'config')) / 'pr2_sim_bridge.yaml'
         g.start('bridge', [sys.executable, '-m', 'pr2_sim_bridge.node', '--ros-args', '--params-file', str(cfg)])
     else:
         g.start_bridge(*bridge_args)
+
+
+def _graph(tmp, domain, real_bridge, bridge_args):
+    g = Graph(tmp, domain)
+    g.start_services()
+    _start_bridge(g, real_bridge, bridge_args)
     return g
 
 
-def kill_run(domain, real_bridge, heartbeat, sig):
-    """Seconds from killing the bridge mid-primitive to the failure on /bakebot/status."""
+def kill_run(domain, real_bridge, heartbeat, sig, resume=False):
+    """Seconds from killing the bridge mid-primitive to the failure on /bakebot/status; with resume,
+    (that, seconds from the bridge's restart to 'resumed', whether the recipe then ended done)."""
     with tempfile.TemporaryDirectory() as tmp:
         g = _graph(tmp, domain, real_bridge, ['--primitive-s', '30', '--steps', '30'])
         c = Client(domain)
@@ -55,7 +60,14 @@ def kill_run(domain, real_bridge, heartbeat, sig):
             t0 = time.monotonic()
             g.kill('bridge', sig)
             hit = wait_until(lambda: c.find_status(lambda m: m.state == 'paused' and 'step failure' in m.message), 40)
-            return hit[0] - t0 if hit else float('inf')
+            detect = hit[0] - t0 if hit else float('inf')
+            if not resume:
+                return detect
+            _start_bridge(g, real_bridge, ['--primitive-s', '0.05'])
+            t1 = time.monotonic()
+            back = wait_until(lambda: c.find_status(lambda m: m.message.startswith('resumed')), 120)
+            res = c.result(h, 300)
+            return detect, (back[0] - t1 if back else float('inf')), bool(res and res.result.success)
         finally:
             c.close()
             g.stop()
@@ -117,7 +129,10 @@ def main():
         xs = [x for x in xs if x is not None]
         return (statistics.median(xs), len(xs)) if xs else (float('nan'), 0)
 
-    k9 = med([kill_run(domain, args.real_bridge, True, signal.SIGKILL) for _ in range(args.n)])
+    runs = [kill_run(domain, args.real_bridge, True, signal.SIGKILL, resume=True) for _ in range(args.n)]
+    k9 = med([r[0] if r else None for r in runs])
+    back = med([r[1] if r else None for r in runs])
+    done = sum(1 for r in runs if r and r[2])
     k9b = med([kill_run(domain, args.real_bridge, False, signal.SIGKILL) for _ in range(args.n)])
     k2 = med([kill_run(domain, args.real_bridge, True, signal.SIGINT) for _ in range(args.n)])
     sk = [skip_run(domain) for _ in range(args.n)]
@@ -127,6 +142,7 @@ def main():
     bridge = 'pr2_sim_bridge' if args.real_bridge else 'fake bridge'
     print(f'executive fault figures ({bridge}, median of n={args.n})')
     print(f'  bridge SIGKILL mid-primitive -> failure on /bakebot/status: {k9[0]:.2f} s ({k9[1]} ok)')
+    print(f'    bridge restarted -> recipe resumed: {back[0]:.2f} s; recipes then done: {done}/{args.n}')
     print(f'    baseline without heartbeat (DDS discovery only):      {k9b[0]:.2f} s ({k9b[1]} ok) '
           f'-> heartbeat is {k9b[0] / k9[0]:.1f}x faster')
     print(f'  bridge SIGINT mid-primitive  -> failure on /bakebot/status: {k2[0]:.2f} s ({k2[1]} ok)')
