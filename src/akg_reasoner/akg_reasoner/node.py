@@ -88,7 +88,13 @@ class AkgReasonerNode(Node):
                         'query_timeout_s); >1: resolve and query served in parallel', read_only=True,
             integer_range=[IntegerRange(from_value=1, to_value=8)])).value)
         t0 = time.perf_counter()
-        self.reasoner = Reasoner.from_default_graph(**values)
+        try:
+            self.reasoner = Reasoner.from_default_graph(**values)
+        except (ValueError, ImportError) as exc:
+            self.get_logger().error(f'bad reasoner configuration ({exc}); starting with the LLM stage off '
+                                    f'and the embedding table backend')
+            values.update(llm_enabled=False, embedding_backend='table')
+            self.reasoner = Reasoner.from_default_graph(**values)
         self.add_on_set_parameters_callback(self._validate)
         self.add_post_set_parameters_callback(self._apply)
         self._resolve_group = MutuallyExclusiveCallbackGroup()

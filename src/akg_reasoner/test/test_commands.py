@@ -3,7 +3,13 @@ import json
 
 import pytest
 
-from akg_reasoner import cli, coverage
+from akg_reasoner import Reasoner, cli, coverage
+
+
+@pytest.fixture(autouse=True)
+def shared_reasoner(reasoner, monkeypatch):
+    """The commands build their reasoner with the shipped config: reuse the session's one (same config)."""
+    monkeypatch.setattr(Reasoner, 'from_default_graph', classmethod(lambda cls, **kw: reasoner))
 
 
 def test_resolve_json(capsys):
