@@ -151,7 +151,8 @@ def training_data(recipes: Sequence[C.Recipe], core_of) -> list[list[M.TrainingS
     return data
 
 
-TRAIN_DEFAULTS = {'epochs': 6, 'lr': 0.3, 'l2': 1e-4}
+#: Chosen by cross-validation on the training split (folds 1-2 of `bakebot-plan-eval --cv 5`).
+TRAIN_DEFAULTS = {'epochs': 6, 'lr': 1.0, 'l2': 1e-4, 'optimizer': 'adagrad'}
 
 
 # --- bakebot-plan-train ------------------------------------------------------------------------------
@@ -163,6 +164,7 @@ def train_main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument('--epochs', type=int, default=TRAIN_DEFAULTS['epochs'])
     ap.add_argument('--lr', type=float, default=TRAIN_DEFAULTS['lr'])
     ap.add_argument('--l2', type=float, default=TRAIN_DEFAULTS['l2'])
+    ap.add_argument('--optimizer', choices=('sgd', 'adagrad'), default=TRAIN_DEFAULTS['optimizer'])
     ap.add_argument('--seed', type=int, default=0)
     ap.add_argument('--limit', type=int, default=0, help='train on the first N recipes only')
     ap.add_argument('-q', '--quiet', action='store_true')
@@ -190,11 +192,11 @@ def train_main(argv: Sequence[str] | None = None) -> int:
         if fn is not None:
             meta['known_verbs'] = sorted(set().union(*(verb_lemmas(r) for r in recipes)))
         models[name] = M.train(data, epochs=args.epochs, lr=args.lr, l2=args.l2, seed=args.seed,
-                               meta=meta, log=log)
+                               meta=meta, log=log, optimizer=args.optimizer)
         log(f'  {models[name].n_weights()} weights')
     meta = {'train_recipes': len(recipes), 'train_sentences': sum(len(r.sentences) for r in recipes),
             'parser': parser_name, 'core_source': core_name if core_of else 'none', 'epochs': args.epochs,
-            'lr': args.lr, 'l2': args.l2, 'seed': args.seed,
+            'lr': args.lr, 'l2': args.l2, 'seed': args.seed, 'optimizer': args.optimizer,
             'command': 'bakebot-plan-train' + (f' --epochs {args.epochs}'
                                                if args.epochs != TRAIN_DEFAULTS['epochs'] else '')}
     M.save(models, Path(args.out), meta)
@@ -299,7 +301,8 @@ def cross_validate(k: int, epochs: int, as_json: bool) -> int:
             train = [r for i, r in enumerate(recipes) if i % k != fold]
             meta = {'known_verbs': sorted(set().union(*(verb_lemmas(r) for r in train)))} if fn else {}
             m = M.train(training_data(train, fn), epochs=epochs, lr=TRAIN_DEFAULTS['lr'],
-                        l2=TRAIN_DEFAULTS['l2'], seed=0, meta=meta)
+                        l2=TRAIN_DEFAULTS['l2'], seed=0, meta=meta,
+                        optimizer=TRAIN_DEFAULTS['optimizer'])
             inf = I.PlanInferencer({'without_akg': m, 'with_akg': m})
             r = evaluate(inf, held, name, fn)
             for key in ('sentences', 'sentence_exact_n', 'recipes', 'recipe_exact_n'):

@@ -497,18 +497,24 @@ def stop_descriptors(ctx: SentenceContext, start_state: K.KitchenState, state: K
     return d
 
 
+#: Which neighbour features to add ('next': the next sentence's first word and mentions,
+#: 'position': first/last sentence).
+NEIGHBOR_FEATURES = ('next', 'position')
+
+
 def add_neighbor_features(ctxs: Sequence[SentenceContext], ingredients: Sequence[str] = ()) -> None:
     """Add what the next sentence starts with / whether it names an ingredient (in place)."""
     for i, ctx in enumerate(ctxs):
         extra = set()
-        if i + 1 < len(ctxs):
+        if i + 1 < len(ctxs) and 'next' in NEIGHBOR_FEATURES:
             nxt = ctxs[i + 1]
             toks = [t[0] for t in tokenize(nxt.text) if t[0] not in STOP]
             if toks:
                 extra.add('nf=' + toks[0])
             extra.add('next_mentions' if nxt.mentions else 'next_no_mention')
-        else:
-            extra.add('last_sentence')
-        if i == 0:
-            extra.add('first_sentence')
+        if 'position' in NEIGHBOR_FEATURES:
+            if i + 1 == len(ctxs):
+                extra.add('last_sentence')
+            if i == 0:
+                extra.add('first_sentence')
         ctx.context = sorted(set(ctx.context) | extra)

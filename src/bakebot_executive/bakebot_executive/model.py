@@ -131,17 +131,24 @@ class TrainingSentence:
 
 def train(data: Sequence[Sequence[TrainingSentence]], epochs: int = 12, lr: float = 0.3,
           l2: float = 1e-4, seed: int = 0, beam_width: int = 8, nbest: int = 8,
-          meta: dict | None = None, log=None) -> LogLinearModel:
-    """SGD on the beam-approximated conditional log-likelihood; returns the averaged model."""
+          meta: dict | None = None, log=None, optimizer: str = 'sgd') -> LogLinearModel:
+    """SGD (or AdaGrad) on the beam-approximated conditional log-likelihood; averaged model.
+
+    AdaGrad scales each weight's step by its accumulated squared gradient, so features seen in
+    few sentences (a verb lemma) learn as fast as ubiquitous ones (bias, <ing>).
+    """
+    if optimizer not in ('sgd', 'adagrad'):
+        raise ValueError(f'unknown optimizer {optimizer!r}')
     rng = random.Random(seed)
     model = LogLinearModel(meta=meta)
     w = model.w
     acc: dict[str, dict[str, float]] = {}   # sum of t*delta for lazy averaging
+    sq: dict[str, dict[str, float]] = {}    # AdaGrad accumulators
     t = 1
     order = [s for recipe in data for s in recipe]
     for epoch in range(epochs):
         rng.shuffle(order)
-        step = lr / (1.0 + 0.5 * epoch)
+        step = lr / (1.0 + 0.5 * epoch) if optimizer == 'sgd' else lr
         nll = 0.0
         for ex in order:
             model.clear_cache()
@@ -169,9 +176,16 @@ def train(data: Sequence[Sequence[TrainingSentence]], epochs: int = 12, lr: floa
                     continue
                 row = w.setdefault(d, {})
                 arow = acc.setdefault(d, {})
+                srow = sq.setdefault(d, {}) if optimizer == 'adagrad' else None
                 for c in ex.ctx.context:
                     old = row.get(c, 0.0)
-                    delta = step * (g - l2 * old)
+                    grad_c = g - l2 * old
+                    if srow is not None:
+                        g2 = srow.get(c, 0.0) + grad_c * grad_c
+                        srow[c] = g2
+                        delta = step * grad_c / (g2 ** 0.5 + 1e-8)
+                    else:
+                        delta = step * grad_c
                     row[c] = old + delta
                     arow[c] = arow.get(c, 0.0) + t * delta
             t += 1

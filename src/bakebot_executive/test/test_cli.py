@@ -27,10 +27,15 @@ def test_plan_json_contract(capsys):
 
 def test_plan_table_and_file(tmp_path, capsys):
     f = tmp_path / 'r.txt'
-    f.write_text('Soften butter.\nAdd sugar and beat to a cream.\n')
+    f.write_text('Shortbread\n250g butter\n110g caster sugar\n\nCream the butter and sugar together.\n'
+                 'Press into a tin.\nBake for 45 minutes at 160°C.\n')
     assert cli.plan_main(['-f', str(f), '--no-akg']) == 0
     out = capsys.readouterr().out
-    assert 'pour(butter, bowl); mix(bowl)' in out and 'Soften butter.' in out
+    assert out.startswith('ingredients: butter, sugar')
+    lines = out.splitlines()
+    assert 'Cream the butter and sugar together.' in lines[2]
+    assert lines[2].endswith('pour(butter, bowl); pour(sugar, bowl); mix(bowl)')
+    assert lines[3].endswith('scrape()') and 'bake(sheet, 45 min)' in lines[4]
 
 
 def test_plan_errors(capsys, tmp_path):
