@@ -91,7 +91,7 @@ class BoundedQueryRunner:
             q = check_select(text)
         except ValueError as exc:
             return QueryResult(False, error=str(exc))
-        if not self._busy.acquire(blocking=False):
+        if not self._busy.acquire(timeout=timeout_s):
             return QueryResult(False, error='another query is still running (time limit exceeded earlier); retry later')
         out = QueryResult(True)
         stop = threading.Event()

@@ -71,7 +71,9 @@ def test_services(node_proc):
     assert r.ok and r.match_kind == 'none' and 'Ask a human' in r.explanation
 
     count = 'SELECT (COUNT(*) AS ?n) WHERE { ?s ?p ?o }'
-    before = _call(probe, query, QueryGraph.Request(query=count)).rows[0].values[0]
+    first = _call(probe, query, QueryGraph.Request(query=count))
+    assert first.ok, first.error
+    before = first.rows[0].values[0]
     q = _call(probe, query, QueryGraph.Request(query='PREFIX akg: <http://bakebot-akg.invalid/akg#> '
                                                      'SELECT ?v WHERE { ?g akg:verb ?v }', max_rows=3))
     assert q.ok and list(q.columns) == ['v'] and len(q.rows) == 3 and q.truncated
@@ -80,8 +82,13 @@ def test_services(node_proc):
     q = _call(probe, query, QueryGraph.Request(query='SELECT * WHERE { ?a ?b ?c . ?d ?e ?f . ?g ?h ?i } ORDER BY ?a',
                                                timeout_s=0.3))
     assert not q.ok and 'time limit' in q.error
-    after = _call(probe, query, QueryGraph.Request(query=count)).rows[0].values[0]
-    assert before == after
+    deadline = time.monotonic() + 15.0
+    after = _call(probe, query, QueryGraph.Request(query=count))
+    while not after.ok and time.monotonic() < deadline:   # the stopped query may still be unwinding
+        time.sleep(0.2)
+        after = _call(probe, query, QueryGraph.Request(query=count))
+    assert after.ok, after.error
+    assert before == after.rows[0].values[0]
     t0 = time.perf_counter()
     r = _call(probe, resolve, ResolveAction.Request(verb='stir'))
     assert r.ok and time.perf_counter() - t0 < 2.0
