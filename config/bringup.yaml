@@ -7,8 +7,10 @@ bakebot_up:
     - {name: pr2_sim_bridge, package: pr2_sim_bridge, executable: pr2_sim_bridge, params_file: pr2_sim_bridge.yaml}
     - {name: bakebot_executive, package: bakebot_executive, executable: bakebot_executive, params_file: bakebot_executive.yaml}
     - {name: bakebot_recorder, package: bakebot_bringup, executable: bakebot-record, params_file: bakebot_recorder.yaml}
+    # started only with `bakebot-up --web` (http://127.0.0.1:8765/)
+    - {name: bakebot_web, package: bakebot_web, executable: bakebot-web, params_file: bakebot_web.yaml, optional: web}
   # stop order: the executive first (it cancels the robot), the recorder last (it records the end)
-  stop_order: [bakebot_executive, pr2_sim_bridge, recipe_parser, akg_reasoner, bakebot_recorder]
+  stop_order: [bakebot_web, bakebot_executive, pr2_sim_bridge, recipe_parser, akg_reasoner, bakebot_recorder]
   respawn: true
   respawn_initial_delay_s: 1.0
   respawn_max_delay_s: 10.0

@@ -46,7 +46,7 @@ def test_hundred_recipes_back_to_back_are_executed_in_order_or_refused(tmp_path,
         n = 100
         parsed_before = len(commander.parsed)
         for i in range(n):
-            commander.publish_text(f'{QUICK_RECIPE} Wait {i + 1} seconds.')
+            commander.publish_text(f'Preheat the oven to {150 + i}°C.')
         t_sent = time.monotonic()
         wait_until(lambda: len(commander.parsed) - parsed_before >= n, 120, f'{n} ParsedRecipe messages')
         ids = [p.recipe_id for p in commander.parsed[parsed_before:parsed_before + n]]

@@ -44,7 +44,7 @@ def executable_path(package: str, executable: str) -> list[str]:
 
 def build_specs(cfg: dict, config_dir: Path, *, record: bool = True, gui: bool = False,
                 bag_dir: str | None = None, only: list[str] | None = None,
-                respawn: bool | None = None) -> list[ProcessSpec]:
+                respawn: bool | None = None, options: set[str] | None = None) -> list[ProcessSpec]:
     """ProcessSpecs for the configured nodes, with command-line overrides applied as ROS parameters."""
     specs = []
     for node in cfg['nodes']:
@@ -52,6 +52,8 @@ def build_specs(cfg: dict, config_dir: Path, *, record: bool = True, gui: bool =
         if only and name not in only:
             continue
         if not record and name == 'bakebot_recorder':
+            continue
+        if node.get('optional') and node['optional'] not in (options or set()):
             continue
         argv = executable_path(node['package'], node['executable']) + ['--ros-args', '-r', f'__node:={name}']
         params = config_dir / node['params_file']
@@ -97,6 +99,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument('--config-dir', type=Path, default=None, help='directory of the params YAML files')
     parser.add_argument('--no-record', action='store_true', help='do not start the recorder')
     parser.add_argument('--gui', action='store_true', help='open the PyBullet GUI')
+    parser.add_argument('--web', action='store_true', help='also start the web view (bakebot-web)')
     parser.add_argument('--bag-dir', default=None, help='where the recorder writes one bag per execution')
     parser.add_argument('--log-dir', type=Path, default=None, help='per-node log files (default: log/bakebot-up)')
     parser.add_argument('--only', nargs='*', default=None, help='start only these nodes')
@@ -113,7 +116,8 @@ def main(argv: list[str] | None = None) -> int:
             print(f'[bakebot-up] {msg}', flush=True)
 
     specs = build_specs(cfg, config_dir, record=not opts.no_record, gui=opts.gui, bag_dir=opts.bag_dir,
-                        only=opts.only, respawn=False if opts.no_respawn else None)
+                        only=opts.only, respawn=False if opts.no_respawn else None,
+                        options={'web'} if opts.web else set())
     policy = BackoffPolicy(initial_s=float(cfg.get('respawn_initial_delay_s', 1.0)),
                            max_s=float(cfg.get('respawn_max_delay_s', 10.0)),
                            stable_after_s=float(cfg.get('respawn_stable_after_s', 30.0)))

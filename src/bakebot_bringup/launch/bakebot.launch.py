@@ -20,6 +20,7 @@ def generate_launch_description():
     gui = LaunchConfiguration('gui')
     bag_dir = LaunchConfiguration('bag_dir')
     record = LaunchConfiguration('record')
+    web = LaunchConfiguration('web')
 
     def params(name):
         return PathJoinSubstitution([config_dir, f'{name}.yaml'])
@@ -31,6 +32,7 @@ def generate_launch_description():
         DeclareLaunchArgument('bag_dir', default_value='bags',
                               description='one rosbag2 (MCAP) per execution goes here'),
         DeclareLaunchArgument('record', default_value='true', description='start the recorder'),
+        DeclareLaunchArgument('web', default_value='false', description='start the web view on 127.0.0.1'),
         Node(package='recipe_parser', executable='recipe_parser', name='recipe_parser',
              parameters=[params('recipe_parser')], respawn=True, respawn_delay=1.0, output='screen'),
         Node(package='akg_reasoner', executable='akg_reasoner', name='akg_reasoner',
@@ -44,4 +46,7 @@ def generate_launch_description():
         Node(package='bakebot_bringup', executable='bakebot-record', name='bakebot_recorder',
              parameters=[params('bakebot_recorder'), {'bag_dir': bag_dir}], respawn=True, respawn_delay=1.0,
              condition=IfCondition(record), output='screen'),
+        Node(package='bakebot_web', executable='bakebot-web', name='bakebot_web',
+             parameters=[params('bakebot_web')], respawn=True, respawn_delay=1.0,
+             condition=IfCondition(web), output='screen'),
     ])

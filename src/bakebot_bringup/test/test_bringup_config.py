@@ -1,0 +1,73 @@
+"""bringup.yaml, the launch file, the params files and the packages' entry points agree with each other."""
+import ast
+import re
+from pathlib import Path
+
+import pytest
+import yaml
+
+from bakebot_bringup import up
+
+ROOT = Path(__file__).resolve().parents[3]
+CONFIG = ROOT / 'config'
+LAUNCH = ROOT / 'src' / 'bakebot_bringup' / 'launch' / 'bakebot.launch.py'
+
+
+@pytest.fixture(scope='module')
+def cfg():
+    return up.load_config(CONFIG)
+
+
+def _launch_nodes():
+    tree = ast.parse(LAUNCH.read_text())
+    nodes = []
+    for call in ast.walk(tree):
+        if isinstance(call, ast.Call) and getattr(call.func, 'id', None) == 'Node':
+            kw = {k.arg: k.value.value for k in call.keywords if isinstance(k.value, ast.Constant)}
+            nodes.append((kw['package'], kw['executable'], kw['name']))
+    return nodes
+
+
+def _console_scripts(package: str) -> set[str]:
+    text = (ROOT / 'src' / package / 'setup.py').read_text()
+    return set(re.findall(r"'([\w-]+) = [\w.]+:\w+'", text))
+
+
+def test_launch_file_starts_the_same_nodes_as_bakebot_up(cfg):
+    from_yaml = {(n['package'], n['executable'], n['name']) for n in cfg['nodes']}
+    assert set(_launch_nodes()) == from_yaml
+
+
+def test_every_node_has_an_entry_point_and_a_params_file_keyed_by_its_name(cfg):
+    for node in cfg['nodes']:
+        assert node['executable'] in _console_scripts(node['package']), node
+        params = yaml.safe_load((CONFIG / node['params_file']).read_text())
+        assert node['name'] in params and 'ros__parameters' in params[node['name']], node['params_file']
+
+
+def test_every_package_xml_is_format_3_and_names_its_folder():
+    for xml in list((ROOT / 'src').glob('*/package.xml')) + list((ROOT / 'ros2_ws' / 'src').glob('*/package.xml')):
+        text = xml.read_text()
+        assert '<package format="3">' in text, xml
+        assert f'<name>{xml.parent.name}</name>' in text, xml
+
+
+def test_ready_servers_belong_to_configured_nodes(cfg):
+    names = {n['name'] for n in cfg['nodes']}
+    for server in cfg['ready']:
+        assert server['node'] in names and server['kind'] in ('service', 'action'), server
+        assert server['type'].startswith('bakebot_interfaces/'), server
+
+
+def test_build_specs_applies_overrides(cfg, monkeypatch):
+    monkeypatch.setattr(up, 'executable_path', lambda pkg, exe: [f'/bin/{exe}'])
+    specs = {s.name: s for s in up.build_specs(cfg, CONFIG, gui=True, bag_dir='/tmp/b')}
+    assert 'bakebot_web' not in specs  # optional: only with --web
+    assert 'gui:=true' in specs['pr2_sim_bridge'].argv
+    assert 'bag_dir:=/tmp/b' in specs['bakebot_recorder'].argv
+    assert 'bag_dir:=/tmp/b' in specs['bakebot_executive'].argv
+    assert specs['recipe_parser'].argv[:4] == ['/bin/recipe_parser', '--ros-args', '-r', '__node:=recipe_parser']
+    no_rec = {s.name for s in up.build_specs(cfg, CONFIG, record=False, options={'web'})}
+    assert 'bakebot_recorder' not in no_rec and 'bakebot_web' in no_rec
+    only = [s.name for s in up.build_specs(cfg, CONFIG, only=['akg_reasoner'])]
+    assert only == ['akg_reasoner']
