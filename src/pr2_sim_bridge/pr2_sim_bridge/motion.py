@@ -387,7 +387,13 @@ class Motion:
         ang = 2 * math.acos(min(1.0, abs(float(np.asarray(q0) @ quat))))
         n = max(1, int(math.ceil(max(dist / step_m, ang / step_rad))))
         waypoints = [(p0 + (np.asarray(pos) - p0) * k / n, slerp(q0, quat, k / n)) for k in range(1, n + 1)]
-        return self.follow_poses(arm, waypoints)
+        r = self.follow_poses(arm, waypoints)
+        if not r.ok and 'configuration jump' in r.reason and dist < 0.2:
+            # short move through a wrist singularity: a planned joint-space move to the end pose
+            r2 = self.move_arm_to_pose(arm, pos, quat, plan=True)
+            if r2.ok:
+                return r2
+        return r
 
     def follow_poses(self, arm: str, waypoints: list, tool_speed: float | None = None) -> MotionResult:
         """Track a list of world tool poses (IK per waypoint, each seeded by the previous)."""
@@ -450,9 +456,40 @@ class Motion:
         with w.lock:
             w.reset_joints(vals)
 
-    def set_torso(self, height_m: float) -> None:
-        """Move the torso (teleported: the torso moves at 0.013 m/s, too slow to watch)."""
-        self.world.reset_joints({'torso_lift_joint': float(np.clip(height_m, 0.0, 0.31))})
+    def set_torso(self, height_m: float, speed_m_s: float = 0.1) -> None:
+        """Move the torso smoothly, stepping the physics (held things follow).
+
+        The real PR2 torso moves at 0.013 m/s; the simulation moves it at ``speed_m_s`` to save time.
+        """
+        w = self.world
+        h1 = float(np.clip(height_m, 0.0, 0.31))
+        h0 = self.torso()
+        n = max(1, int(abs(h1 - h0) / speed_m_s / w.dt))
+        riding = self._ride_along()
+        for k in range(1, n + 1):
+            s = k / n
+            s = s * s * (3 - 2 * s)
+            with w.lock:
+                w.targets['torso_lift_joint'] = h0 + (h1 - h0) * s
+                w.apply_targets(['torso_lift_joint'])
+            w.step()
+            if k % 4 == 0 or k == n:
+                w.move_dormant(riding)
+        w.step(int(0.3 / w.dt))
+        w.move_dormant(riding)
+        for c in riding:
+            w.wake(c)
+
+    def _ride_along(self) -> list:
+        """Containers held by the grippers: their contents ride along (dormant) during base/torso moves."""
+        w = self.world
+        out = []
+        for a in ('r', 'l'):
+            name = w.held(a)
+            if name and w.objects[name].kind in ('ingredient_bowl', 'mixing_bowl', 'cookie_sheet'):
+                w.sleep(name)
+                out.append(name)
+        return out
 
     def drive_base(self, x: float, y: float, yaw: float | None = None, speed: float | None = None) -> MotionResult:
         """Drive the base in a straight line to (x, y, yaw), stepping the physics (held objects follow)."""
@@ -465,17 +502,27 @@ class Motion:
         # smooth start and stop (carried bowls must not slosh): 1.5x the constant-speed time
         n = max(1, int(math.ceil(1.5 * max(dist / speed, abs(yaw - yaw0) / 0.8) / w.dt)))
         steps = 0
-        for k in range(1, n + 1):
-            if self.cancelled():
-                return MotionResult(False, 'cancelled', steps)
-            s = k / n
-            s = s * s * (3 - 2 * s)
-            w.set_base_pose(x0 + (x - x0) * s, y0 + (y - y0) * s, yaw0 + (yaw - yaw0) * s)
-            w.step()
-            steps += 1
-            if self.step_cb:
-                self.step_cb()
-        w.step(int(0.2 / w.dt))   # let carried things settle
+        # what is in a carried bowl or on a carried tray rides along without sloshing (the base is moved
+        # kinematically, which would jolt loose grains): dormant, moved with its container, woken after
+        riding = self._ride_along()
+        try:
+            for k in range(1, n + 1):
+                if self.cancelled():
+                    return MotionResult(False, 'cancelled', steps)
+                s = k / n
+                s = s * s * (3 - 2 * s)
+                w.set_base_pose(x0 + (x - x0) * s, y0 + (y - y0) * s, yaw0 + (yaw - yaw0) * s)
+                w.step()
+                steps += 1
+                if riding and (k % 5 == 0 or k == n):
+                    w.move_dormant(riding)
+                if self.step_cb:
+                    self.step_cb()
+            w.step(int(0.2 / w.dt))   # let carried things settle
+            w.move_dormant(riding)
+        finally:
+            for c in riding:
+                w.wake(c)
         return MotionResult(True, '', steps)
 
     def go_home(self, arm: str) -> MotionResult:

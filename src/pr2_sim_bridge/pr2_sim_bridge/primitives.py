@@ -195,7 +195,9 @@ class Primitives:
         return float(self.w.cfg['robot']['table_base_xy'][0])
 
     def _drive(self, x: float, y: float, location: str) -> None:
-        self._ok(self.m.drive_base(x, y, 0.0), 'base motion')
+        carrying = self.w.held('r') or self.w.held('l')
+        speed = float(self.w.cfg['robot']['base_speed_m_s']) * (0.5 if carrying else 1.0)
+        self._ok(self.m.drive_base(x, y, 0.0, speed=speed), 'base motion')
         self.w.base_location = location
         rc = self.w.cfg['robot']
         torso = rc.get('oven_torso_lift_m', rc['torso_lift_m']) if location == 'oven' else rc['torso_lift_m']
@@ -656,6 +658,7 @@ class Primitives:
             if pt.active and self.w.inside_bowl(target, np.array([self.w.pose_of_body(pt.body)]))[0]:
                 pt.state = 'mixed'
                 self.w.set_particle_colour(pt, BATTER_COLOUR)
+                self.w.set_batter_dynamics(pt)
         bowl.state = 'mixed'
         detail = f'{motion} x{reps} at {frac:.2f} of the radius; {n1}/{n0} particles stayed in {target} ' \
                  f'({contain * 100:.1f}%), {moved * 100:.0f}% of the grains moved, spatula tip inside the bowl ' \
@@ -908,12 +911,14 @@ class Primitives:
         quat = quat_from_axes([math.cos(0.2), 0, -math.sin(0.2)], [0, 0, 1])
         lip = np.asarray(centre) + np.array([sg['lip_x'], 0, sg['lip_z']])
         self._step('grasp_sheet', f'{arm} arm at the lip')
-        if in_oven:   # planned to a safe point in front of the cavity, then straight in over the open door
+        if not in_oven:   # pre-grasp a little higher: the fingers clear the table
+            self._ok(self.m.move_arm_to_pose(arm, lip + [-0.07, 0, 0.03], quat), 'reach the sheet')
+        else:   # planned to a safe point in front of the cavity, then straight in over the open door
             front = np.array([self.w.objects['oven'].geometry['front_x'] - 0.15, lip[1], lip[2] + 0.16])
             self._ok(self.m.move_arm_to_pose(arm, front, quat), 'reach in front of the oven')
             self._ok(self.m.move_cartesian(arm, [front[0], lip[1], lip[2] + 0.02], quat), 'down to the cavity')
             self._ok(self.m.move_cartesian(arm, lip + [-0.07, 0, 0.02], quat), 'reach into the oven')
-        self._ok(self.m.move_arm_to_pose(arm, lip + [-0.07, 0, 0.0], quat, plan=not in_oven), 'reach the sheet')
+        self._ok(self.m.move_cartesian(arm, lip + [-0.07, 0, 0.0], quat, step_m=0.01), 'line up with the lip')
         self.m.set_gripper(arm, self.w.cfg['robot']['gripper_open'])
         self._ok(self.m.move_cartesian(arm, lip, quat, step_m=0.01), 'approach the sheet lip')
         self.m.set_gripper(arm, self.w.cfg['robot']['gripper_closed'])
@@ -948,6 +953,9 @@ class Primitives:
                 return False, detail, {}
         n_sheet = sum(self.w.contents(target).values())
         sheet = self.w.objects[target]
+        for pt in self.w.particles:   # what is on the sheet is dough now (mixed or not)
+            if pt.container == target and pt.state == 'raw':
+                pt.state = 'mixed'
         self.w.bake_log.pop(target, None)
         # 1. open the door
         self._step('drive_to_oven', 'open-loop, then servo on the handle')

@@ -593,10 +593,12 @@ class World:
         pt.body = p.createMultiBody(float(pc['mass_kg']), self._particle_col, self._vis(pt.colour), list(pos),
                                     useMaximalCoordinates=True, physicsClientId=self.client)
         liquid = pt.consistency == 'liquid'
-        p.changeDynamics(pt.body, -1, lateralFriction=float(pc['lateral_friction']) * (0.3 if liquid else 1.0),
-                         rollingFriction=float(pc['rolling_friction']) * (0.2 if liquid else 1.0),
+        batter = pt.state in ('mixed', 'baked')   # mixed batter is sticky: it does not roll off a tray
+        lateral = float(pc['lateral_friction']) * (0.3 if liquid else 1.0) * (2.0 if batter else 1.0)
+        rolling = float(pc['rolling_friction']) * (0.2 if liquid else 1.0) * (40.0 if batter else 1.0)
+        p.changeDynamics(pt.body, -1, lateralFriction=lateral, rollingFriction=rolling, spinningFriction=rolling,
                          restitution=0.0, ccdSweptSphereRadius=float(pc["radius_m"]) * 0.8,
-                         physicsClientId=self.client)
+                         activationState=p.ACTIVATION_STATE_ENABLE_SLEEPING, physicsClientId=self.client)
         pt.active = True
         pt.container = None
         pt.local = None
@@ -657,6 +659,25 @@ class World:
                     self._make_dynamic(pt, q)
                     count += 1
             return count
+
+    def move_dormant(self, containers: list) -> None:
+        """Put the dormant (visual) particles of ``containers`` where their container is now."""
+        if not containers:
+            return
+        with self.lock:
+            frames = {c: self._container_frame(c) for c in containers}
+            for pt in self.particles:
+                if not pt.active and pt.container in frames:
+                    cpos, rot = frames[pt.container]
+                    p.resetBasePositionAndOrientation(pt.body, (cpos + rot @ pt.local).tolist(), [0, 0, 0, 1],
+                                                      physicsClientId=self.client)
+
+    def set_batter_dynamics(self, pt: Particle) -> None:
+        """Give an active particle the sticky dynamics of batter."""
+        pc = self.cfg['particles']
+        r = float(pc['rolling_friction']) * 40.0
+        p.changeDynamics(pt.body, -1, lateralFriction=float(pc['lateral_friction']) * 2.0, rollingFriction=r,
+                         spinningFriction=r, physicsClientId=self.client)
 
     def set_particle_colour(self, pt: Particle, colour) -> None:
         """Recolour one particle (mixed batter, baked dough)."""
