@@ -260,6 +260,7 @@ class SentenceContext:
     cores: list[tuple[int, str]] = field(default_factory=list)  # (verb index, core) pairs
     source_index: int | None = None         # the parser's sentence index it came from
     roles: dict[str, str] = field(default_factory=dict)  # ingredient -> parser argument role
+    raw_cores: dict[int, str] = field(default_factory=dict)  # verb index -> core as the AKG names it
 
     @property
     def mentioned(self) -> tuple[str, ...]:
@@ -366,9 +367,11 @@ def context_features(ctx: SentenceContext, core_of: CoreOf | None,
             feats.add('v0=' + stem(lemma))
         if core_of is not None:
             key = (verb.get('lemma') or lemma).lower()
-            core = normalize_core(_safe_core(core_of, key))
+            raw = _safe_core(core_of, key)
+            core = normalize_core(raw)
             if core:
                 ctx.cores.append((int(verb.get('index', k)), core))
+                ctx.raw_cores[int(verb.get('index', k))] = str(raw)
             if known_verbs is not None and key in known_verbs:
                 continue
             if core:

@@ -132,7 +132,8 @@ class PlanInferencer:
     def contexts(self, parsed: dict, names: Sequence[str], core_of=None,
                  known_verbs: frozenset | None = None) -> list[F.SentenceContext]:
         """Sentence contexts of the instruction sentences of `parsed`."""
-        verbs = [dict(v, index=v.get('index', i)) for i, v in enumerate(parsed.get('verbs') or [])]
+        verbs = [dict(v, index=v.get('index', i)) for i, v in enumerate(parsed.get('verbs') or [])
+                 if isinstance(v, dict)]
         out = []
         for k, s in enumerate(parsed.get('sentences') or []):
             text = str(s.get('text', ''))
@@ -158,6 +159,10 @@ class PlanInferencer:
         """Best plan for `parsed`; ingredient world names from `ingredients`, else from the text."""
         if not isinstance(parsed, dict) or not isinstance(parsed.get('sentences'), list):
             raise ValueError("parsed recipe must be a dict with a 'sentences' list")
+        if not all(isinstance(s, dict) and isinstance(s.get('text', ''), str) for s in parsed['sentences']):
+            raise ValueError("every parsed sentence must be a dict with a 'text' string")
+        if not isinstance(parsed.get('verbs') or [], list):
+            raise ValueError("parsed 'verbs' must be a list")
         names = resolve_ingredients(parsed, ingredients)
         name, model = self.model_for(core_of)
         ctxs = self.contexts(parsed, names, core_of if name == 'with_akg' else None,
@@ -195,10 +200,11 @@ def attribute(ctx: F.SentenceContext, action: K.Action) -> PlannedAction:
     if verb is None and ctx.verbs:
         want = K.PRIMITIVE_CORE.get(action.primitive)
         cores = dict(ctx.cores)
-        for v in ctx.verbs:
-            if want and cores.get(int(v.get('index', -1))) == want:
-                verb = v
-                break
+        cands = [v for v in ctx.verbs if want and cores.get(int(v.get('index', -1))) == want]
+        # prefer the verb that governs no ingredient ("beat" rather than "add" in "Add x and beat")
+        free = [v for v in cands if not _governs_mention(ctx, v)]
+        if free or cands:
+            verb = (free or cands)[-1 if not free else 0]
         if verb is None:
             for v in ctx.verbs:
                 lemma = (v.get('lemma_untrimmed') or v.get('lemma') or '').lower()
@@ -208,8 +214,17 @@ def attribute(ctx: F.SentenceContext, action: K.Action) -> PlannedAction:
         if verb is None:
             verb = ctx.verbs[0]
     vi = int(verb['index']) if verb is not None and 'index' in verb else None
-    core = dict(ctx.cores).get(vi) if vi is not None else None
+    core = ctx.raw_cores.get(vi) if vi is not None else None
     return PlannedAction(action.primitive, action.arg, vi, core)
+
+
+def _governs_mention(ctx: F.SentenceContext, verb: dict) -> bool:
+    """True when one of the verb's arguments holds an ingredient mention."""
+    for arg in verb.get('arguments') or []:
+        a, b = int(arg.get('start', -1)) - ctx.start, int(arg.get('end', -1)) - ctx.start
+        if any(a <= m.start < b for m in ctx.mentions):
+            return True
+    return False
 
 
 _BOUNDARY = re.compile(r'(?<=[A-Za-z0-9°)][.!?])\s+(?=[A-Z])')

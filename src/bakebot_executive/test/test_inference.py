@@ -50,8 +50,11 @@ def test_afghan_biscuits_with_a_core_lookup(inferencer):
     plan = inferencer.infer(parsed, core_of=cores.get)
     assert actions(plan) == FIG4
     if parsed.get('verbs'):
-        bake = plan.sentences[-1].actions[-1]
-        assert parsed['verbs'][bake.verb_index]['lemma'] == 'bake'
+        lemma = {v['index']: v['lemma'] for v in parsed['verbs']}
+        assert lemma[plan.sentences[-1].actions[-1].verb_index] == 'bake'
+        pour, mix = plan.sentences[1].actions
+        assert (lemma[pour.verb_index], lemma[mix.verb_index]) == ('add', 'beat')
+        assert mix.akg_core == 'Mixing'
 
 
 def test_ingredients_from_text_when_no_list(inferencer):
@@ -97,6 +100,10 @@ def test_bad_input_is_a_clear_error(inferencer):
         inferencer.infer('Soften butter.')
     empty = inferencer.infer({'sentences': []})
     assert empty.sentences == []
+    with pytest.raises(ValueError):
+        inferencer.infer({'sentences': ['Soften butter.']})
+    with pytest.raises(ValueError):
+        inferencer.infer({'sentences': [], 'verbs': 'add'})
     with pytest.raises(FileNotFoundError):
         I.PlanInferencer.load_default('/nonexistent/weights.json')
 

@@ -146,3 +146,21 @@ def test_state_is_immutable():
         s.bowl = ('x',)
     K.apply(s, K.pour('butter'))
     assert s.bowl == ()
+
+
+from hypothesis import given, settings, strategies as st  # noqa: E402
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.integers(min_value=0, max_value=200), max_size=25),
+       st.sampled_from([None, 180.0]), st.sampled_from([None, 600.0]))
+def test_random_walks_only_take_applicable_actions(choices, temp, dur):
+    """Every offered action is applicable, applying it never raises, ingredients are conserved."""
+    s = K.KitchenState.initial(['butter', 'sugar', 'apples', 'flour'])
+    opts = K.ActionOptions(mentioned=('apples', 'sugar'), temperature_c=temp, duration_s=dur)
+    for c in choices:
+        acts = K.available_actions(s, opts)
+        assert acts and all(K.applicable(s, a) for a in acts)
+        s = K.apply(s, acts[c % len(acts)])
+        placed = list(s.unused) + list(s.bowl) + list(s.sheet)
+        assert sorted(placed) == sorted(['butter', 'sugar', 'apples', 'flour'])
