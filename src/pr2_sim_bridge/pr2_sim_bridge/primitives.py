@@ -14,12 +14,10 @@ so the bowl is rolled to 90 deg + angle from upright (e.g. 45 deg -> 135 deg til
 from __future__ import annotations
 
 import math
-import time
 from dataclasses import dataclass, field
 from typing import Callable
 
 import numpy as np
-import pybullet as p
 
 from . import perception as P
 from .motion import Motion, MotionResult, quat_from_axes, quat_matrix

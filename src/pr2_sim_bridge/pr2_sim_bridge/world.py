@@ -606,8 +606,9 @@ class World:
     def _vis(self, colour) -> int:
         key = tuple(round(c, 3) for c in colour)
         if key not in self._particle_vis:
-            self._particle_vis[key] = p.createVisualShape(p.GEOM_SPHERE, radius=float(self.cfg['particles']['radius_m']),
-                                                          rgbaColor=list(key), physicsClientId=self.client)
+            self._particle_vis[key] = p.createVisualShape(
+                p.GEOM_SPHERE, radius=float(self.cfg['particles']['radius_m']), rgbaColor=list(key),
+                physicsClientId=self.client)
         return self._particle_vis[key]
 
     def _container_frame(self, name: str):
