@@ -56,7 +56,7 @@ class BakebotCommander:
         self.statuses: list[ExecutionStatus] = []
         self.help_requests: list[HelpRequest] = []
         self.parsed: list[ParsedRecipe] = []
-        qos = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
+        qos = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
         self.node.create_subscription(ExecutionStatus, '/bakebot/status', self._on_status, qos)
         self.node.create_subscription(HelpRequest, '/bakebot/help_request', self._on_help, qos)
         self.node.create_subscription(ParsedRecipe, '/recipe/parsed', self._on_parsed, qos)
