@@ -15,6 +15,7 @@ The simulation runs as fast as the CPU allows while a primitive executes; betwee
 from __future__ import annotations
 
 import json
+import sys
 import threading
 import time
 
@@ -133,10 +134,11 @@ class Pr2SimBridge(Node):
                     return
             next_t += period
             delay = next_t - time.monotonic()
-            if delay < -period:        # fell behind: do not burst
+            if delay < -5 * period:    # far behind (machine stalled): restart the schedule, no burst
                 next_t = time.monotonic()
                 delay = 0.0
-            self._stop.wait(max(0.0, delay))
+            if delay > 0:              # a little behind: publish the missed ticks right away
+                self._stop.wait(delay)
 
     def _publish_joint_states(self) -> None:
         names, pos, vel, _ = self.world.joint_snapshot()
@@ -303,6 +305,8 @@ class Pr2SimBridge(Node):
 def main(args=None) -> None:
     """Entry point ``pr2_sim_bridge``."""
     rclpy.init(args=args)
+    # the simulation thread holds the GIL in long C calls: switch threads often so /joint_states keeps time
+    sys.setswitchinterval(0.001)
     node = None
     try:
         node = Pr2SimBridge()

@@ -40,10 +40,92 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     """Options of ``pr2-bench sim``."""
     parser.add_argument('--json', action='store_true', help='last line: one JSON object')
     parser.add_argument('--gui', action='store_true', help='show the PyBullet GUI')
+    parser.add_argument('--joint-states', action='store_true',
+                        help='instead: start the pr2_sim_bridge node and measure /joint_states while it pours')
+    parser.add_argument('--domain-id', type=int, default=149, help='ROS_DOMAIN_ID for --joint-states')
+
+
+def measure_joint_states(args) -> int:
+    """Start the real node, run mise_en_place + pour through the action, measure /joint_states."""
+    import os
+    import subprocess
+    import threading
+    from pathlib import Path
+
+    from .world import find_config_file
+    env = dict(os.environ, ROS_DOMAIN_ID=str(args.domain_id), ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
+    os.environ.update(ROS_DOMAIN_ID=str(args.domain_id), ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
+    params = Path(find_config_file('pr2_sim_bridge.yaml'))
+    proc = subprocess.Popen([sys.executable, '-m', 'pr2_sim_bridge.node', '--ros-args', '--params-file',
+                             str(params)], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    import rclpy
+    from bakebot_interfaces.action import RunPrimitive
+    from bakebot_interfaces.msg import ActionParameter
+    from rclpy.action import ActionClient
+    from rclpy.node import Node
+    from sensor_msgs.msg import JointState
+    rclpy.init()
+    node = Node('joint_state_probe')
+    stamps, recv = [], []
+    node.create_subscription(JointState, '/joint_states', lambda m: (
+        stamps.append(m.header.stamp.sec + m.header.stamp.nanosec * 1e-9), recv.append(time.monotonic()),
+        setattr(node, 'n_joints', len(m.name))), 100)
+    stop = threading.Event()
+    spin = threading.Thread(target=lambda: [rclpy.spin_once(node, timeout_sec=0.05) for _ in iter(stop.is_set, True)],
+                            daemon=True)
+    spin.start()
+    out = {}
+    try:
+        client = ActionClient(node, RunPrimitive, '/pr2/run_primitive')
+        if not client.wait_for_server(timeout_sec=60.0):
+            raise RuntimeError('no /pr2/run_primitive')
+
+        def run_goal(primitive, target='', destination='', ingredients=()):
+            g = RunPrimitive.Goal()
+            g.primitive, g.target, g.destination = primitive, target, destination
+            g.parameters = [ActionParameter(name='ingredient', value=i) for i in ingredients]
+            fut = client.send_goal_async(g)
+            t_end = time.monotonic() + 60
+            while not fut.done() and time.monotonic() < t_end:
+                time.sleep(0.02)
+            res = fut.result().get_result_async()
+            t_end = time.monotonic() + 600
+            while not res.done() and time.monotonic() < t_end:
+                time.sleep(0.05)
+            return res.result().result
+        run_goal('mise_en_place', ingredients=['butter', 'sugar'])
+        i0 = len(stamps)
+        t0 = time.monotonic()
+        r = run_goal('pour', 'butter', 'mixing_bowl')
+        busy = stamps[i0:]
+        rx = recv[i0:]
+        out = {'n': len(busy), 'during': 'pour', 'pour_success': bool(r.success),
+               'pour_sim_s': round(r.sim_duration_s, 2), 'pour_wall_s': round(time.monotonic() - t0, 2),
+               'rate_hz_stamps': round((len(busy) - 1) / (busy[-1] - busy[0]), 2) if len(busy) > 1 else 0.0,
+               'rate_hz_received': round((len(rx) - 1) / (rx[-1] - rx[0]), 2) if len(rx) > 1 else 0.0,
+               'max_gap_s': round(max(b - a for a, b in zip(busy[:-1], busy[1:])), 3) if len(busy) > 1 else None,
+               'joints': getattr(node, 'n_joints', 0)}
+    finally:
+        stop.set()
+        spin.join(timeout=2)
+        node.destroy_node()
+        rclpy.try_shutdown()
+        proc.terminate()
+        try:
+            proc.wait(timeout=15)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+    if not args.json:
+        for k, v in out.items():
+            print(f'{k:20s} {v}')
+    print(json.dumps(out))
+    return 0 if out.get('rate_hz_stamps', 0) >= 50 * 0.95 else 1
 
 
 def run(args) -> int:
     """Run the sequence; print a table (and the JSON line with --json). Returns the exit code."""
+    if getattr(args, 'joint_states', False):
+        return measure_joint_states(args)
     from .primitives import Primitives
     from .world import World
 
