@@ -29,7 +29,7 @@ CUTTING_BOARD = 'cutting_board'
 FIXED_OBJECTS = frozenset({MIXING_BOWL, COOKIE_SHEET, OVEN, CUTTING_BOARD, 'knife', 'spatula'})
 
 CUT_FAMILY = ('cut', 'slice', 'dice', 'halve', 'quarter', 'julienne', 'chop', 'mince')
-#: Baking primitives the robot has motion primitives for (bridge names, /tmp PARAMS contract).
+#: Baking primitives the robot has motion primitives for (the bridge primitive names of the team contract).
 ROBOT_PRIMITIVES = (
     'pour', 'mix', 'scrape', 'preheat', 'bake', 'cut', 'slice', 'dice', 'halve', 'quarter', 'julienne',
     'grease', 'place', 'sprinkle', 'drain', 'cool', 'refrigerate', 'wait')

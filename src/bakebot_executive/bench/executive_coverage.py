@@ -7,7 +7,7 @@ state machine and execute it against the scripted FakeBridge (every bridge primi
 requests are answered 'skip' at once). A sentence counts when every one of its steps was done by
 the robot. Baseline in the same run: the same plans with BakeBot's five robot primitives only.
 
-    cd /work/main && source env.sh && python src/bakebot_executive/bench/executive_coverage.py [--weights W]
+    source env.sh && python src/bakebot_executive/bench/executive_coverage.py [--weights W]
 """
 import argparse
 import sys

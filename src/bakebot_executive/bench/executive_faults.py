@@ -6,7 +6,7 @@ test folder (or the real pr2_sim_bridge with --real-bridge) on a private ROS dom
 scenario, and prints median figures. Baseline for the kill figure: the same run with the bridge
 heartbeat disabled (bridge_heartbeat_topic:=''), i.e. detection by DDS discovery alone.
 
-    cd /work/main && source env.sh && python src/bakebot_executive/bench/executive_faults.py [-n 3]
+    source env.sh && python src/bakebot_executive/bench/executive_faults.py [-n 3]
 """
 import argparse
 import os
