@@ -393,6 +393,11 @@ class Motion:
             r2 = self.move_arm_to_pose(arm, pos, quat, plan=True)
             if r2.ok:
                 return r2
+            # the planner refuses starts in contact (a bowl standing on the table): a short straight
+            # joint-space move to a nearby IK solution, checked by the physics as it runs
+            q_end = self._ik_near(arm, pos, quat, self.arm_q(arm), tries=16, max_jump=1.2)
+            if q_end is not None:
+                return self.execute_path(arm, [self.arm_q(arm), q_end])
         return r
 
     def follow_poses(self, arm: str, waypoints: list, tool_speed: float | None = None) -> MotionResult:

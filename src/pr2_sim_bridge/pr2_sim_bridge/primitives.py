@@ -995,8 +995,9 @@ class Primitives:
         self.w.step(int(0.3 / self.w.dt))
         inside = self.w.objects_in_oven()
         if target not in inside:
-            return False, ('the sheet is not inside the oven after inserting it '
-                           f'(it is on {self.w.support_of(target)})'), {}
+            spos, _ = self.w.pose(target)
+            return False, ('the sheet is not inside the oven after inserting it (it is on '
+                           f'{self.w.support_of(target)} at {np.round(spos, 3).tolist()})'), {}
         sheet.holder = 'oven'
         self._drive(obx, oc['center_y'], 'oven')
         self.close_door('r')
