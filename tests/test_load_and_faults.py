@@ -51,17 +51,20 @@ def test_hundred_recipes_back_to_back_are_executed_in_order_or_refused(tmp_path,
         wait_until(lambda: len(commander.parsed) - parsed_before >= n, 120, f'{n} ParsedRecipe messages')
         ids = [p.recipe_id for p in commander.parsed[parsed_before:parsed_before + n]]
         assert len(set(ids)) == n
+        id_set = set(ids)
 
         def fate():
             done, refused = {}, {}
             for order, s in enumerate(list(commander.statuses)):
-                if s.recipe_id in ids and s.state in ('done', 'failed', 'canceled'):
+                if s.state in ('done', 'failed', 'canceled') and s.recipe_id in id_set:
                     done.setdefault(s.recipe_id, order)
-                if s.state == 'error' and s.message.startswith('refused') and s.recipe_id in ids:
-                    refused[s.recipe_id] = s.message
+                # a refused recipe's status names it in the message (its recipe_id field stays empty while
+                # another recipe runs, so the recorder does not cut that one's bag)
+                match = re.match(r'refused (\S+): ', s.message) if s.state == 'error' else None
+                if match and match.group(1) in id_set:
+                    refused[match.group(1)] = s.message
             return done, refused
-        wait_until(lambda: len(fate()[0]) + len(fate()[1]) >= n, 400,
-                   'every recipe executed or refused')
+        wait_until(lambda: sum(map(len, fate())) >= n, 400, 'every recipe executed or refused', interval_s=0.5)
         done, refused = fate()
         assert set(done) | set(refused) == set(ids), 'a recipe was silently dropped'
         assert not set(done) & set(refused)

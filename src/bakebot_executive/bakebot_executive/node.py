@@ -155,7 +155,7 @@ class ExecutiveNode(Node):
         self._clients_group = ReentrantCallbackGroup()
         self._action_group = ReentrantCallbackGroup()
         self._help_group = MutuallyExclusiveCallbackGroup()
-        qos = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
+        qos = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
         self._status_pub = self.create_publisher(ExecutionStatus, '/bakebot/status', qos)
         self._help_pub = self.create_publisher(HelpRequest, '/bakebot/help_request', qos)
         speaker = Speaker(p['speech_mode'], p['speech_wav_dir'], p['speech_voice'], int(p['speech_speed_wpm']))
