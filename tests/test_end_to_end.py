@@ -62,6 +62,15 @@ def test_recipe_end_to_end_with_bad_input_first(graph):
     assert all(s.message for s in errors()), 'error statuses must say what was wrong'
     assert NODES <= _running_nodes(commander), _running_nodes(commander)
 
+    # -- the plan without execution (/bakebot/plan_recipe): BakeBot Fig. 4, sentence by sentence
+    plan = commander.plan((ROOT / 'recipes' / 'afghan_biscuits.txt').read_text())
+    assert plan is not None and plan.ok, getattr(plan, 'error', 'no answer')
+    by_sentence = [[a.primitive for a in s.actions] for s in plan.sentences if s.actions]
+    assert by_sentence == [['pour', 'mix'], ['pour', 'mix'], ['pour', 'pour'], ['pour', 'mix'], ['scrape'],
+                           ['preheat', 'bake']], by_sentence
+    bake = plan.sentences[-1].actions[-1]
+    assert {a.name: a.numeric_value for a in bake.args if a.has_numeric}.get('duration_s') == 900
+
     # -- a short recipe through the ExecuteRecipe action
     assert commander.execute(SHORT_RECIPE)
     t0 = time.monotonic()

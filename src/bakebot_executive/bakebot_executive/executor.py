@@ -427,23 +427,7 @@ class RecipeRunner:
         inf = self.inferencer()
         if inf is None:
             return self._end('failed', self._inferencer_error, ERROR, t0)
-        by_lemma = {str(v.get('lemma', '')): resolutions.get(int(v.get('index', i)))
-                    for i, v in enumerate(parsed.get('verbs', []) or [])}
-
-        def core_of(verb: Any, *_a: Any, **_k: Any) -> str | None:
-            """AKG action core of a verb (lemma, verb dict or verb index), None when unknown."""
-            if isinstance(verb, Mapping):
-                r = resolutions.get(int(verb.get('index', -1))) or by_lemma.get(str(verb.get('lemma', '')))
-            elif isinstance(verb, int):
-                r = resolutions.get(verb)
-            else:
-                r = by_lemma.get(str(verb))
-                if r is None and str(verb):
-                    r = self.reasoner.resolve(str(verb))
-                    by_lemma[str(verb)] = r
-            return r.action_core if r is not None and r.matched else None
-
-        plan_obj = inf.infer(parsed, core_of=core_of)
+        plan_obj = inf.infer(parsed, core_of=self._core_lookup(parsed, resolutions))
         plan = plan_obj.to_dict() if hasattr(plan_obj, 'to_dict') else dict(plan_obj)
         cfg = replace(self.assembly, unsupported=frozenset(self.assembly.unsupported) | self.executor.unsupported)
         assembled = assemble(plan, parsed, resolutions, cfg, recipe_id=job.recipe_id)
@@ -455,6 +439,59 @@ class RecipeRunner:
         if job.cancel.is_set():
             return self._end('canceled', 'canceled before execution', CANCELED, t0)
         return self.executor.run(assembled, job.cancel)
+
+    def _core_lookup(self, parsed: dict, resolutions: dict) -> Callable[..., str | None]:
+        """core_of for the inferencer: the AKG action core of a verb (lemma, verb dict or verb index)."""
+        by_lemma = {str(v.get('lemma', '')): resolutions.get(int(v.get('index', i)))
+                    for i, v in enumerate(parsed.get('verbs', []) or [])}
+
+        def core_of(verb: Any, *_a: Any, **_k: Any) -> str | None:
+            """AKG action core of a verb, None when unknown."""
+            if isinstance(verb, Mapping):
+                r = resolutions.get(int(verb.get('index', -1))) or by_lemma.get(str(verb.get('lemma', '')))
+            elif isinstance(verb, int):
+                r = resolutions.get(verb)
+            else:
+                r = by_lemma.get(str(verb))
+                if r is None and str(verb):
+                    r = self.reasoner.resolve(str(verb))
+                    by_lemma[str(verb)] = r
+            return r.action_core if r is not None and r.matched else None
+        return core_of
+
+    def preview(self, text: str) -> tuple[dict | None, dict | None, str]:
+        """The inferred plan of a recipe text without executing it: (plan, parsed, error).
+
+        No status is published and nothing waits for a missing server: an unavailable parser or reasoner is
+        an error in the answer (this serves /bakebot/plan_recipe).
+        """
+        try:
+            if not text.strip():
+                return None, None, 'empty recipe text'
+            out = self.parser.parse(text, 'plan-preview')
+            if out.status.value != 'ok':
+                return None, None, f'parse error: {out.error}'
+            parsed = dict(out.recipe)
+            if not parsed.get('ok', True):
+                return None, parsed, f"parse error: {parsed.get('error') or 'parser refused the text'}"
+            resolutions: dict = {}
+            sentences = {int(s.get('index', i)): s.get('text', '')
+                         for i, s in enumerate(parsed.get('sentences', []) or [])}
+            for i, v in enumerate(parsed.get('verbs', []) or []):
+                lemma = str(v.get('lemma') or v.get('surface') or '')
+                obj = next((a.get('text', '') for a in v.get('arguments', []) or [] if a.get('role') == 'object'),
+                           '')
+                r = self.reasoner.resolve(lemma, obj, sentences.get(int(v.get('sentence_index', -1)), ''))
+                if r.status.value == 'unavailable':
+                    return None, parsed, f'reasoner unavailable: {r.error}'
+                resolutions[int(v.get('index', i))] = r
+            inf = self.inferencer()
+            if inf is None:
+                return None, parsed, self._inferencer_error
+            plan_obj = inf.infer(parsed, core_of=self._core_lookup(parsed, resolutions))
+            return (plan_obj.to_dict() if hasattr(plan_obj, 'to_dict') else dict(plan_obj)), parsed, ''
+        except Exception as exc:  # noqa: BLE001 - bad input must never crash the node
+            return None, None, f'internal error: {type(exc).__name__}: {exc}'
 
     def _resolve_all(self, parsed: dict, job: RecipeJob) -> dict | RunReport:
         t0 = time.monotonic()

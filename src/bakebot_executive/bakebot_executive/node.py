@@ -15,6 +15,7 @@ from collections import deque
 from dataclasses import dataclass, field
 import importlib
 from pathlib import Path
+import json
 import re
 import signal
 import threading
@@ -33,8 +34,9 @@ from rclpy.signals import SignalHandlerOptions
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
 
 from bakebot_interfaces.action import ExecuteRecipe
-from bakebot_interfaces.msg import ExecutionStatus, HelpRequest, ParsedRecipe, StepOutcome
-from bakebot_interfaces.srv import HelpResponse
+from bakebot_interfaces.msg import ExecutionStatus, HelpRequest, ParsedRecipe, PlannedAction, PlannedSentence, \
+    StepOutcome
+from bakebot_interfaces.srv import HelpResponse, PlanRecipe
 
 from .clients import ClientTimeouts, RosBridgeClient, RosParserClient, RosReasonerClient, param_to_msg, \
     parsed_to_dict
@@ -46,6 +48,32 @@ from .primitives import ROBOT_PRIMITIVES, Defaults
 from .speech import Speaker
 
 _SAFE_ID = re.compile(r'[^A-Za-z0-9_.-]+')
+_ARG_UNITS = (('_c', 'degC'), ('_s', 's'), ('_rad', 'rad'), ('_m', 'm'))
+
+
+def plan_to_msgs(plan: dict) -> list:
+    """A `bakebot-plan --json` plan -> PlannedSentence messages (args as ActionParameters, unit by suffix)."""
+    from bakebot_interfaces.msg import ActionParameter
+    out = []
+    for i, sentence in enumerate(plan.get('sentences', []) or []):
+        actions = []
+        for action in sentence.get('actions', []) or []:
+            args = []
+            for name, value in (action.get('args') or {}).items():
+                numeric = isinstance(value, (int, float)) and not isinstance(value, bool)
+                unit = next((u for suffix, u in _ARG_UNITS if name.endswith(suffix)), '1' if numeric else '')
+                args.append(ActionParameter(name=str(name), value=str(value), has_numeric=numeric,
+                                            numeric_value=float(value) if numeric else 0.0, unit=unit,
+                                            source='plan'))
+            verb_index = action.get('verb_index')
+            actions.append(PlannedAction(primitive=str(action.get('primitive', '')), args=args,
+                                         akg_core=str(action.get('akg_core') or ''),
+                                         verb_index=int(verb_index) if isinstance(verb_index, int) else -1))
+        out.append(PlannedSentence(index=int(sentence.get('index', i)), text=str(sentence.get('text', '')),
+                                   start=int(sentence.get('start', -1) if sentence.get('start') is not None else -1),
+                                   end=int(sentence.get('end', -1) if sentence.get('end') is not None else -1),
+                                   actions=actions))
+    return out
 
 # name: (default, description, range) - units in the names (REP-103: s, rad, degC as *_c)
 PARAMETERS: dict[str, tuple[Any, str, tuple | None]] = {
@@ -175,6 +203,8 @@ class ExecutiveNode(Node):
                             callback_group=self._help_group)
         self.create_subscription(ParsedRecipe, '/recipe/parsed', self._on_parsed, qos,
                                  callback_group=self._help_group)
+        self.create_service(PlanRecipe, '/bakebot/plan_recipe', self._on_plan_recipe,
+                            callback_group=self._clients_group)
         self._action = ActionServer(self, ExecuteRecipe, '/bakebot/execute_recipe', self._execute,
                                     goal_callback=self._on_goal, cancel_callback=self._on_cancel,
                                     callback_group=self._action_group)
@@ -328,6 +358,15 @@ class ExecutiveNode(Node):
         why = self._enqueue(_Job(RecipeJob(rid, msg.text, parsed_to_dict(msg), source='topic')))
         if why:
             self._refuse(rid, why)
+
+    # -- /bakebot/plan_recipe ----------------------------------------------------------------
+    def _on_plan_recipe(self, req: PlanRecipe.Request, resp: PlanRecipe.Response) -> PlanRecipe.Response:
+        plan, _parsed, error = self.runner.preview(req.recipe_text)
+        resp.ok, resp.error = plan is not None, error
+        if plan is not None:
+            resp.sentences = plan_to_msgs(plan)
+            resp.plan_json = json.dumps(plan)
+        return resp
 
     # -- /bakebot/help_response --------------------------------------------------------------
     def _on_help_response(self, req: HelpResponse.Request, resp: HelpResponse.Response) -> HelpResponse.Response:
