@@ -277,6 +277,26 @@ def refine_box(points: np.ndarray, guess_xy, size_xy, z_lo: float, z_hi: float,
     return np.array([cx, (lo[1] + hi[1]) / 2]), len(q)
 
 
+def refine_tray(points: np.ndarray, guess_xy, size_xy, lip_top_z: float, lip_x: float, lip_len: float,
+                band: float = 0.004) -> tuple[np.ndarray, int]:
+    """Tray centre from its raised lip (the handle along the near edge): robust to batter spilled around.
+
+    ``lip_x`` is the lip centre's x offset from the tray centre (negative: near side), ``lip_len`` its
+    extent in x. Raises ValueError with too few lip points.
+    """
+    pts = np.asarray(points, dtype=np.float64)
+    g = np.asarray(guess_xy, float)[:2]
+    sx, sy = size_xy
+    m = (np.abs(pts[:, 0] - (g[0] + lip_x)) <= lip_len / 2 + 0.03) & (np.abs(pts[:, 1] - g[1]) <= sy / 2 + 0.04) & \
+        (np.abs(pts[:, 2] - lip_top_z) <= band)
+    q = pts[m]
+    if len(q) < 15:
+        raise ValueError(f'only {len(q)} lip points')
+    lo = np.percentile(q[:, :2], 2, axis=0)
+    hi = np.percentile(q[:, :2], 98, axis=0)
+    return np.array([(lo[0] + hi[0]) / 2 - lip_x, (lo[1] + hi[1]) / 2]), len(q)
+
+
 def locate_handle(points_world: np.ndarray, region_min, region_max, facing=np.array([-1.0, 0, 0]),
                   min_offset: float = 0.015, max_offset: float = 0.08, tolerance: float = 0.012,
                   min_cluster: int = 8, min_width: float = 0.1, max_height: float = 0.06,

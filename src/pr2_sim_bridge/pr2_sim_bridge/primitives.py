@@ -267,8 +267,12 @@ class Primitives:
                     xy, _, _ = P.refine_round(seg.points, guess, g['outer_radius'], seg.table_z + g['height'])
                 elif obj.kind == 'cookie_sheet':
                     g = obj.geometry
-                    xy, _ = P.refine_box(seg.points, guess, g['size'], seg.table_z + 0.004,
-                                         seg.table_z + g['rim_height'] + 0.01)
+                    try:   # the raised lip is the tray's least ambiguous part
+                        xy, _ = P.refine_tray(seg.points, guess, g['size'], seg.table_z + g['lip_z'] + g['thickness'] / 2,
+                                              g['lip_x'], 0.03)
+                    except ValueError:
+                        xy, _ = P.refine_box(seg.points, guess, g['size'], seg.table_z + 0.004,
+                                             seg.table_z + g['rim_height'] + 0.01)
                 elif c is not None:
                     xy = c.centre_xy
                 else:
