@@ -253,6 +253,17 @@ class Motion:
         return self.execute_path(arm, path)
 
     # ------------------------------------------------------------------ planning (OMPL, collision.py)
+    def reset_planner(self) -> None:
+        """Forget the planning scene (after the world was rebuilt); closes the checker's client."""
+        checker = getattr(self, 'checker', None)
+        if checker is not None:
+            try:
+                checker.close()
+            except Exception:  # noqa: BLE001 - already closed
+                pass
+        self.checker = None
+        self.planner = None
+
     def _ensure_planner(self) -> bool:
         if self.planner is not None:
             return True

@@ -233,7 +233,7 @@ class Pr2SimBridge(Node):
             return response
         try:
             self.world.reset()
-            self.motion.planner = None
+            self.motion.reset_planner()
             self.prims.perception_errors.clear()
             response.success = True
             response.message = 'kitchen reset (no ingredients: run mise_en_place)'

@@ -419,7 +419,7 @@ class Primitives:
         self._plan_steps(3)
         self._step('reset_kitchen', 'mixing bowl, sheet, oven')
         self.w.reset()
-        self.m.planner = None   # the checker mirrors the new bodies
+        self.m.reset_planner()   # the checker mirrors the new bodies
         self.metrics = {k: [] for k in self.metrics}
         self._step('lay_out_bowls', ', '.join(ingredients))
         slot = 0
