@@ -87,7 +87,7 @@ class BakebotCommander:
     def _on_parsed(self, msg: ParsedRecipe) -> None:
         with self._lock:
             self.parsed.append(msg)
-            del self.parsed[:-100]
+            del self.parsed[:-5000]
 
     def _wait(self, future, timeout_s: float):
         deadline = time.monotonic() + timeout_s
