@@ -29,7 +29,7 @@ bakebot_executive:
     help_timeout_s: 120.0           # s to wait for /bakebot/help_response (0 = forever)
     help_default: skip              # applied on timeout: done | skip | abort
     speech_mode: auto               # auto | play | wav | off (auto: play with an audio device, else WAV)
-    speech_wav_dir: speech          # WAV files in wav mode
+    speech_wav_dir: log/speech          # WAV files in wav mode
     speech_voice: en
     speech_speed_wpm: 160           # words per minute
     # parameter defaults when neither the recipe nor the AKG give one
