@@ -16,6 +16,10 @@
   <exec_depend>bakebot_executive</exec_depend>
   <exec_depend>pr2_sim_bridge</exec_depend>
 
+  <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>python3-rich</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+
   <test_depend>python3-pytest</test_depend>
 
   <export>

@@ -11,6 +11,13 @@
   <exec_depend>std_msgs</exec_depend>
   <exec_depend>bakebot_interfaces</exec_depend>
 
+  <exec_depend>rcl_interfaces</exec_depend>
+  <exec_depend>recipe_parser</exec_depend>
+  <exec_depend>akg_reasoner</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>python3-rich</exec_depend>
+
   <test_depend>python3-pytest</test_depend>
 
   <export>

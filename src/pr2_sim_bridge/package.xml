@@ -13,6 +13,14 @@
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>bakebot_interfaces</exec_depend>
 
+  <exec_depend>std_srvs</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>pinocchio</exec_depend>
+  <exec_depend>ompl</exec_depend>
+  <exec_depend>python3-rich</exec_depend>
+  <exec_depend>python3-tqdm</exec_depend>
+
   <test_depend>python3-pytest</test_depend>
 
   <export>

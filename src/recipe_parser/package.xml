@@ -12,6 +12,9 @@
   <exec_depend>bakebot_interfaces</exec_depend>
   <exec_depend>python3-spacy</exec_depend>
 
+  <exec_depend>python3-rich</exec_depend>
+  <exec_depend>python3-tqdm</exec_depend>
+
   <test_depend>python3-pytest</test_depend>
 
   <export>
