@@ -88,3 +88,5 @@ def test_sigkilled_recorder_bag_is_recovered(tmp_path, processes, rclpy_context)
     result = reindex(bag_dir / 'killed')
     recovered = summarize(bag_dir / 'killed').topics['/joint_states']['count']
     assert recovered == sent, (recovered, sent, result)
+    print(f'recorder SIGKILLed: {recovered} of {sent} /joint_states messages recovered by reindex '
+          f'({result["complete_chunks"]} complete chunks)')
