@@ -27,5 +27,7 @@ pr2_sim_bridge:
     max_preheat_s: 3600.0              # s
     min_temperature_c: 50.0            # degC
     max_temperature_c: 290.0           # degC
+    scrape_tilt_deg: 165.0             # the mixing bowl is turned over the sheet this far, deg
+    scrape_shakes: 6                   # shakes to dislodge sticky batter
     door_open_push_rad: 0.9            # the arm pulls the door this far, gravity does the rest, rad
     wait_max_s: 86400.0                # longest wait/cool/refrigerate, s

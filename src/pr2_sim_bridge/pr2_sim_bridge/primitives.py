@@ -70,6 +70,8 @@ class Settings:
     max_preheat_s: float = 3600.0
     min_temperature_c: float = 50.0
     max_temperature_c: float = 290.0
+    scrape_tilt_deg: float = 165.0           # the mixing bowl is turned over the sheet this far
+    scrape_shakes: int = 6
     door_open_push_rad: float = 0.9          # pulled this far by the arm, gravity does the rest
     wait_max_s: float = 86400.0
 
@@ -710,11 +712,14 @@ class Primitives:
         self._ok(self.m.move_cartesian(arm, up, tq), 'carry (rise)')
         self._ok(self.m.move_cartesian(arm, over, tq), 'carry over the sheet')
         self._step('pour_out', 'invert the bowl')
-        self._tilt(arm, math.radians(150), 1.0)
+        tilt = math.radians(self.s.scrape_tilt_deg)
+        self._tilt(arm, tilt, 1.0)
         self.w.step(int(0.5 / self.w.dt))
         self._step('scrape_shake', 'dislodge what sticks')
-        self._shake(arm, 4, amp=0.35)
-        self._tilt(arm, -math.radians(150), 0.8)
+        self._shake(arm, self.s.scrape_shakes, amp=0.4)
+        self.w.step(int(0.3 / self.w.dt))
+        self._tilt(arm, -tilt, 0.8)
+        after_pour = sum(self.w.contents(destination).values()) - before
         self._step('set_bowl_down', '')
         home = np.array(g['home_xy'] + [self.w.cfg['table']['height_m'] + g['height'] + 0.03]) + u * rg
         tp, tq = self.w.tool_pose(arm)
@@ -733,9 +738,10 @@ class Primitives:
         hang = sp['length'] - 0.04
         quat = quat_from_axes([math.sin(0.25), 0, -math.cos(0.25)], [0, 1, 0])   # pitched: no wrist singularity
         sg = self.w.objects[destination].geometry
-        z = sc[2] + sg['thickness'] + 0.022 + hang
-        lanes = [sc[1] - sg['size'][1] * 0.25, sc[1] + sg['size'][1] * 0.25]
-        xs = [sc[0] - sg['size'][0] * 0.3, sc[0] + sg['size'][0] * 0.3]
+        # flatten the top of the heap, well inside the rim (pushing grains over the edge is a spill)
+        z = sc[2] + sg['thickness'] + 0.03 + hang
+        lanes = [sc[1] - sg['size'][1] * 0.18, sc[1] + sg['size'][1] * 0.18]
+        xs = [sc[0] - sg['size'][0] * 0.22, sc[0] + sg['size'][0] * 0.22]
         self._ok(self.m.move_cartesian('r', [xs[0], lanes[0], z + 0.06], quat), 'spatula over the sheet')
         way = []
         for k, y in enumerate(lanes):
@@ -751,7 +757,8 @@ class Primitives:
         frac = moved / n0
         self.metrics['scrape_transfer'].append(frac)
         self.w.objects[destination].state = 'filled'
-        detail = f'{moved}/{n0} particles from {target} onto {destination} ({frac * 100:.1f}%)' + \
+        detail = f'{moved}/{n0} particles from {target} onto {destination} ({frac * 100:.1f}%; ' \
+                 f'{after_pour} right after turning the bowl over)' + \
             ('' if r.ok else f'; pressing incomplete: {r.reason}')
         if frac < self.s.min_scrape_transfer:
             return False, f'only {frac * 100:.0f}% reached the sheet: {detail}', {'transfer': frac}

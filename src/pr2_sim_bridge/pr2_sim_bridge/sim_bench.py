@@ -172,6 +172,7 @@ def run(args) -> int:
         'perception_bowl_error_max_cm': round(100 * max(bowl_errs), 2) if bowl_errs else None,
         'perception_bowl_error_mean_cm': round(100 * sum(bowl_errs) / len(bowl_errs), 2) if bowl_errs else None,
         'perception_handle_error_cm': round(100 * errs['oven_handle'], 2) if 'oven_handle' in errs else None,
+        'perception_errors_cm': {k: round(100 * v, 2) for k, v in errs.items()},   # last look at each object
         'failures': [f"{r['primitive']}({r['target']}): {r['failure_reason']}" for r in rows if not r['success']],
     }
     world.close()
