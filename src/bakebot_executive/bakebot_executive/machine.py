@@ -212,6 +212,10 @@ def assemble(plan: Mapping[str, Any], parsed: Mapping[str, Any] | None = None,
             params = rec + tuple(p for p in akg_params if p.name not in {q.name for q in rec})
             if name in ('pour', 'sprinkle') and res is not None and cfg.consistency:
                 cons = next((p.value for p in akg_params if p.name == 'consistency'), '')
+                # a solid the recipe pours (butter, cornflakes) sits in pieces in its mise-en-place bowl, as in
+                # BakeBot: granular matter for the bridge, not a block for the cutting board
+                if cons == 'solid':
+                    cons = 'powder'
                 if cons and args.get('ingredient'):
                     consistencies.setdefault(norm_name(args['ingredient']), cons)
             reason = ''

@@ -55,7 +55,7 @@ def test_recipe_with_help_skip_feedback_and_status(graph):
     pours = [ln for ln in g.log('bridge').splitlines() if ln.startswith('GOAL pour')]
     assert 'grasp_orientation=12' in pours[0] and 'grasp_orientation=3' in pours[1]
     assert 'pouring_angle_max=0.7854' in pours[0]
-    wavs = list((g.log_dir / 'speech').glob('node-help_step2_*.wav'))  # spoken with espeak-ng (wav mode)
+    wavs = list((g.log_dir / 'log' / 'speech').glob('node-help_step2_*.wav'))  # spoken with espeak-ng (wav mode)
     assert wavs and wavs[0].read_bytes()[:4] == b'RIFF'
     print(f'MEASURED skip -> recipe done: {t_done - t_skip:.2f} s')
 
