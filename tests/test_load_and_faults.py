@@ -7,7 +7,7 @@ import signal
 import time
 
 import pytest
-from graph_testing import PYTHON, wait_until
+from graph_testing import PYTHON, ROOT, wait_until
 
 pytestmark = pytest.mark.integration
 
@@ -95,7 +95,7 @@ def test_hundred_recipes_back_to_back_are_executed_in_order_or_refused(tmp_path,
 def test_killed_bridge_is_noticed_respawned_and_the_recipe_goes_on(tmp_path, processes, ros_domain):
     up, commander = _start_graph(tmp_path, processes)
     try:
-        recipe = 'Add the sugar and the butter and mix. Bake for 10 minutes at 180°C.'
+        recipe = (ROOT / 'recipes' / 'short_test.txt').read_text()
         assert commander.execute(recipe)
         wait_until(lambda: (commander.get_feedback() is not None
                             and commander.get_feedback().primitive not in ('', 'mise_en_place')),

@@ -277,6 +277,8 @@ class RosBridgeClient:
         self._action = ActionClient(node, RunPrimitive, action, callback_group=callback_group)
         self._world = node.create_client(WorldState, world_service, callback_group=callback_group)
         self._last_beat: float | None = None
+        self._node = node
+        self._instance_checked = (0.0, frozenset())
         self.heartbeat_topic = heartbeat_topic
         if heartbeat_topic:
             from sensor_msgs.msg import JointState
@@ -289,6 +291,30 @@ class RosBridgeClient:
     def heartbeat_age(self) -> float | None:
         """Seconds since the last heartbeat, None when never seen."""
         return None if self._last_beat is None else time.monotonic() - self._last_beat
+
+    def bridge_instance(self) -> frozenset:
+        """Identity of the bridge process: the GIDs of its heartbeat publishers (re-read at most every 0.5 s)."""
+        checked_at, gids = self._instance_checked
+        if self.heartbeat_topic and time.monotonic() - checked_at > 0.5:
+            try:
+                infos = self._node.get_publishers_info_by_topic(self.heartbeat_topic)
+                gids = frozenset(bytes(i.endpoint_gid) for i in infos)
+            except Exception:  # noqa: BLE001 - graph queries can fail during shutdown
+                gids = frozenset()
+            self._instance_checked = (time.monotonic(), gids)
+        return gids
+
+    def why_lost(self, instance: frozenset) -> str:
+        """'' while the bridge that took a goal is alive; else why the goal is lost (dead or restarted)."""
+        why = self.why_unavailable()
+        if why:
+            return why
+        # a dead bridge's endpoints stay in the graph until its DDS lease ends (~20 s), so a restart shows as a
+        # new heartbeat publisher next to the old one
+        current = self.bridge_instance()
+        if instance and current - instance:
+            return f'the bridge restarted (a new process publishes {self.heartbeat_topic}); its goal is lost'
+        return ''
 
     def why_unavailable(self) -> str:
         """'' when the bridge looks alive, else the reason."""
@@ -344,8 +370,9 @@ class RosBridgeClient:
             return PrimitiveResult(PrimitiveStatus.REJECTED, 'bridge rejected the goal',
                                    elapsed_s=time.monotonic() - t0)
         res_future = handle.get_result_async()
+        instance = self.bridge_instance()
         why = _wait_future(res_future, self._t.primitive_timeout_s, cancel, self._t.poll_period_s,
-                           self.why_unavailable)
+                           lambda: self.why_lost(instance))
         if why == 'canceled':
             cf = handle.cancel_goal_async()
             _wait_future(cf, self._t.cancel_wait_s, poll_s=self._t.poll_period_s)
