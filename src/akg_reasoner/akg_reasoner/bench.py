@@ -120,8 +120,12 @@ def bench_ros(calls: List[tuple], domain_id: int, params_file: Path, echo: bool 
             raise RuntimeError('akg_reasoner node did not come up within 90 s')
 
         def call(v, o, c):
+            # spin_once with a short timeout until the answer is in: spin_until_future_complete adds a few
+            # ms of executor overhead per call in rclpy Jazzy (measured here: 3.3 ms vs 0.37 ms on an echo server)
             fut = client.call_async(ResolveAction.Request(verb=v, object=o, context=c))
-            executor.spin_until_future_complete(fut, timeout_sec=5.0)
+            deadline = time.perf_counter() + 5.0
+            while not fut.done() and time.perf_counter() < deadline:
+                executor.spin_once(timeout_sec=0.001)
             if not fut.done():
                 raise RuntimeError('service call timed out')
             return fut.result()
