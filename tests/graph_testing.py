@@ -65,3 +65,37 @@ class Processes:
     def stop_all(self) -> None:
         for _name, proc in reversed(self.procs):
             self.stop(proc)
+
+
+def node_pids(domain: int, names) -> dict:
+    """PIDs of the node processes named `names` (`__node:=<name>` on the command line) in ROS domain `domain`."""
+    pids = {}
+    for entry in os.listdir('/proc'):
+        if not entry.isdigit():
+            continue
+        try:
+            cmd = open(f'/proc/{entry}/cmdline', 'rb').read().decode(errors='replace')
+            env = open(f'/proc/{entry}/environ', 'rb').read().split(b'\0')
+        except OSError:
+            continue
+        if f'ROS_DOMAIN_ID={domain}'.encode() not in env:
+            continue
+        for name in names:
+            if f'__node:={name}' in cmd:
+                pids[name] = int(entry)
+    return pids
+
+
+def start_graph(tmp_path: Path, processes: Processes, client_name: str, timeout_s: float = 240.0):
+    """`bakebot-up` with bags and logs under tmp_path, and a BakebotCommander once every server answers."""
+    from bakebot_bringup.commander import BakebotCommander
+    up = processes.start('bakebot-up', [PYTHON, '-m', 'bakebot_bringup.up', '--bag-dir', str(tmp_path / 'bags'),
+                                        '--log-dir', str(tmp_path / 'logs')])
+    commander = BakebotCommander(client_name)
+    missing = commander.wait_for_graph(timeout_s=timeout_s)
+    if missing:
+        commander.close()
+        logs = '\n'.join(f'--- {p.name}\n{p.read_text(errors="replace")[-3000:]}'
+                         for p in sorted((tmp_path / 'logs').glob('*.log')))
+        pytest.fail(f'graph not up, missing {missing}\n{processes.log("bakebot-up")}\n{logs}')
+    return up, commander

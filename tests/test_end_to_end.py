@@ -5,7 +5,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from graph_testing import PYTHON, ROOT, wait_until
+from graph_testing import ROOT, start_graph, wait_until
 
 pytestmark = pytest.mark.integration
 
@@ -16,18 +16,8 @@ NODES = {'recipe_parser', 'akg_reasoner', 'pr2_sim_bridge', 'bakebot_executive',
 @pytest.fixture
 def graph(tmp_path, processes, ros_domain):
     """bakebot-up with bags and logs in the test's tmp dir, and a commander connected to it."""
-    from bakebot_bringup.commander import BakebotCommander
-    bag_dir = tmp_path / 'bags'
-    up = processes.start('bakebot-up', [PYTHON, '-m', 'bakebot_bringup.up', '--bag-dir', str(bag_dir),
-                                        '--log-dir', str(tmp_path / 'logs')])
-    commander = BakebotCommander('e2e_test')
-    missing = commander.wait_for_graph(timeout_s=240.0)
-    if missing:
-        logs = '\n'.join(f'--- {p.name}\n{p.read_text(errors="replace")[-3000:]}'
-                         for p in sorted((tmp_path / 'logs').glob('*.log')))
-        commander.close()
-        pytest.fail(f'graph not up, missing {missing}\n{processes.log("bakebot-up")}\n{logs}')
-    yield {'commander': commander, 'up': up, 'bag_dir': bag_dir, 'processes': processes, 'tmp': tmp_path}
+    up, commander = start_graph(tmp_path, processes, 'e2e_test')
+    yield {'commander': commander, 'up': up, 'processes': processes, 'tmp': tmp_path}
     commander.close()
 
 

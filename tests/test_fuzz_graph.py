@@ -3,7 +3,7 @@ wrong, memory stays bounded, and afterwards the graph still resolves and execute
 import time
 
 import pytest
-from graph_testing import PYTHON, ROOT, wait_until
+from graph_testing import ROOT, node_pids, start_graph, wait_until
 from hostile_inputs import HOSTILE_QUERIES, hostile_texts, hostile_verbs
 
 pytestmark = pytest.mark.integration
@@ -21,36 +21,9 @@ def _rss_kb(pid: int) -> int:
     return 0
 
 
-def _pids_by_node(domain: int) -> dict:
-    """PIDs of this test's node processes: `__node:=<name>` in the command line and our ROS_DOMAIN_ID."""
-    import os
-    pids = {}
-    for entry in os.listdir('/proc'):
-        if not entry.isdigit():
-            continue
-        try:
-            cmd = open(f'/proc/{entry}/cmdline', 'rb').read().decode(errors='replace')
-            env = open(f'/proc/{entry}/environ', 'rb').read().split(b'\0')
-        except OSError:
-            continue
-        if f'ROS_DOMAIN_ID={domain}'.encode() not in env:
-            continue
-        for node in NODES:
-            if f'__node:={node}' in cmd:
-                pids[node] = int(entry)
-    return pids
-
-
 @pytest.fixture
 def graph(tmp_path, processes, ros_domain):
-    from bakebot_bringup.commander import BakebotCommander
-    up = processes.start('bakebot-up', [PYTHON, '-m', 'bakebot_bringup.up', '--bag-dir', str(tmp_path / 'bags'),
-                                        '--log-dir', str(tmp_path / 'logs')])
-    commander = BakebotCommander('fuzz_test')
-    missing = commander.wait_for_graph(timeout_s=240.0)
-    if missing:
-        commander.close()
-        pytest.fail(f'graph not up: {missing}\n{processes.log("bakebot-up")}')
+    up, commander = start_graph(tmp_path, processes, 'fuzz_test')
     yield commander, up, ros_domain
     commander.close()
 
@@ -59,7 +32,7 @@ def test_hostile_input_everywhere_then_a_normal_recipe(graph):
     from bakebot_interfaces.srv import ParseRecipe, QueryGraph, ResolveAction
     commander, _up, domain = graph
     node = commander.node
-    pids = _pids_by_node(domain)
+    pids = node_pids(domain, NODES)
     assert NODES <= set(pids), pids
     rss_before = {n: _rss_kb(p) for n, p in pids.items()}
     parse = node.create_client(ParseRecipe, '/recipe/parse')
@@ -120,7 +93,7 @@ def test_hostile_input_everywhere_then_a_normal_recipe(graph):
                60, 'an error status per refused text')
 
     # -- every node alive, memory bounded
-    pids_after = _pids_by_node(domain)
+    pids_after = node_pids(domain, NODES)
     assert {n: pids_after.get(n) for n in NODES} == {n: pids[n] for n in NODES}, 'a node died or was respawned'
     growth = {n: _rss_kb(p) - rss_before[n] for n, p in pids.items()}
     assert all(g < 400_000 for g in growth.values()), f'memory grew (kB): {growth}'

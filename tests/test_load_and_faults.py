@@ -7,41 +7,15 @@ import signal
 import time
 
 import pytest
-from graph_testing import PYTHON, ROOT, wait_until
+from graph_testing import ROOT, node_pids, start_graph, wait_until
 
 pytestmark = pytest.mark.integration
 
 QUICK_RECIPE = 'Preheat the oven to 180°C.'
 
 
-def _start_graph(tmp_path, processes, extra=()):
-    from bakebot_bringup.commander import BakebotCommander
-    up = processes.start('bakebot-up', [PYTHON, '-m', 'bakebot_bringup.up', '--bag-dir', str(tmp_path / 'bags'),
-                                        '--log-dir', str(tmp_path / 'logs'), *extra])
-    commander = BakebotCommander('load_test')
-    missing = commander.wait_for_graph(timeout_s=240.0)
-    if missing:
-        commander.close()
-        pytest.fail(f'graph not up: {missing}\n{processes.log("bakebot-up")}')
-    return up, commander
-
-
-def _node_pid(name: str, domain: int) -> int | None:
-    for entry in os.listdir('/proc'):
-        if not entry.isdigit():
-            continue
-        try:
-            cmd = open(f'/proc/{entry}/cmdline', 'rb').read().decode(errors='replace')
-            env = open(f'/proc/{entry}/environ', 'rb').read().split(b'\0')
-        except OSError:
-            continue
-        if f'__node:={name}' in cmd and f'ROS_DOMAIN_ID={domain}'.encode() in env:
-            return int(entry)
-    return None
-
-
 def test_hundred_recipes_back_to_back_are_executed_in_order_or_refused(tmp_path, processes, ros_domain):
-    up, commander = _start_graph(tmp_path, processes)
+    up, commander = start_graph(tmp_path, processes, 'load_test')
     try:
         n = 100
         parsed_before = len(commander.parsed)
@@ -93,14 +67,14 @@ def test_hundred_recipes_back_to_back_are_executed_in_order_or_refused(tmp_path,
 
 
 def test_killed_bridge_is_noticed_respawned_and_the_recipe_goes_on(tmp_path, processes, ros_domain):
-    up, commander = _start_graph(tmp_path, processes)
+    up, commander = start_graph(tmp_path, processes, 'load_test')
     try:
         recipe = (ROOT / 'recipes' / 'short_test.txt').read_text()
         assert commander.execute(recipe)
         wait_until(lambda: (commander.get_feedback() is not None
                             and commander.get_feedback().primitive not in ('', 'mise_en_place')),
                    120, 'the first robot primitive')
-        pid = _node_pid('pr2_sim_bridge', ros_domain)
+        pid = node_pids(ros_domain, ['pr2_sim_bridge']).get('pr2_sim_bridge')
         assert pid is not None
         n_status = len(commander.statuses)
         killed_at = time.monotonic()
@@ -111,7 +85,7 @@ def test_killed_bridge_is_noticed_respawned_and_the_recipe_goes_on(tmp_path, pro
                     if s.state in ('paused', 'failed', 'error') or 'bridge' in s.message.lower()]
         wait_until(noticed, 10, 'a status that says the bridge is gone')
         notice_s = time.monotonic() - killed_at
-        wait_until(lambda: _node_pid('pr2_sim_bridge', ros_domain) not in (None, pid), 30,
+        wait_until(lambda: node_pids(ros_domain, ['pr2_sim_bridge']).get('pr2_sim_bridge') not in (None, pid), 30,
                    'bakebot-up to respawn the bridge')
         for request in list(commander.help_requests):
             commander.answer_help('done', request_id=request.request_id)

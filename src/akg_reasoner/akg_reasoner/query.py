@@ -123,8 +123,12 @@ class BoundedQueryRunner:
         out.elapsed_s = time.perf_counter() - t0
         if th.is_alive():
             stop.set()
-            _interrupt(th)
-            th.join(1.0)
+            # rdflib swallows some exceptions (broad excepts in its evaluation), so one async exception may be
+            # lost: keep raising it until the worker is gone (bounded), so the next query is not blocked
+            deadline = time.perf_counter() + 5.0
+            while th.is_alive() and time.perf_counter() < deadline:
+                _interrupt(th)
+                th.join(0.02)
             return QueryResult(False, columns=list(out.columns), rows=[], error=f'query exceeded the time limit of {timeout_s:g} s',
                                elapsed_s=out.elapsed_s)
         return out

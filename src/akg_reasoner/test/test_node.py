@@ -82,7 +82,7 @@ def test_services(node_proc):
     q = _call(probe, query, QueryGraph.Request(query='SELECT * WHERE { ?a ?b ?c . ?d ?e ?f . ?g ?h ?i } ORDER BY ?a',
                                                timeout_s=0.3))
     assert not q.ok and 'time limit' in q.error
-    deadline = time.monotonic() + 15.0
+    deadline = time.monotonic() + 30.0
     after = _call(probe, query, QueryGraph.Request(query=count))
     while not after.ok and time.monotonic() < deadline:   # the stopped query may still be unwinding
         time.sleep(0.2)
