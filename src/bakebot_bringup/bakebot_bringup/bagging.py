@@ -110,12 +110,8 @@ class ExecutionSegmenter:
     def on_status(self, recipe_id: str, state: str) -> tuple[str | None, str | None]:
         """Return (bag to open, bag to close) for a status update."""
         to_open = to_close = None
-        if recipe_id and recipe_id != self.active_id and state not in TERMINAL_STATES | {'idle'}:
-            to_close = self.active_id
-            to_open = recipe_id
-            self.active_id = recipe_id
-        elif recipe_id and recipe_id != self.active_id and state in TERMINAL_STATES:
-            # e.g. a refused recipe: a bag with just its status and what led to it
+        # any state of a new recipe opens its bag; a terminal one too (a refused recipe: a bag with its status)
+        if recipe_id and recipe_id != self.active_id and state != 'idle':
             to_close = self.active_id
             to_open = recipe_id
             self.active_id = recipe_id
