@@ -28,6 +28,7 @@ setup(
             'bakebot-plan = bakebot_executive.cli:plan_main',
             'bakebot-plan-train = bakebot_executive.cli:train_main',
             'bakebot-plan-eval = bakebot_executive.cli:eval_main',
+            'bakebot-plan-annotate = bakebot_executive.annotate:main',
         ],
     },
 )

@@ -15,6 +15,8 @@ replaying the plan through `kitchen`, so gold and predicted actions are built th
 """
 from __future__ import annotations
 
+import hashlib
+import os
 import re
 from dataclasses import dataclass
 from pathlib import Path
@@ -33,6 +35,8 @@ ANNOTATIONS = DATA_DIR / 'annotations'
 class GoldSentence:
     text: str
     plan: str
+    reason: str = ''                        # why an empty plan is empty ("yield", "note", ...)
+    span: tuple[int, int] | None = None     # RISeC: offsets of the sentence in the source text
 
 
 @dataclass
@@ -44,9 +48,13 @@ class Recipe:
     ingredients: list[str]
     sentences: list[GoldSentence]
     split: str
+    names: list[str] | None = None          # world names given directly (RISeC: no ingredient lines)
+    source: str = ''                        # RISeC: '<split>/<file stem>' of the source text
 
     @property
     def world_ingredients(self) -> list[str]:
+        if self.names is not None:
+            return list(self.names)
         return F.ingredient_names(self.ingredients)
 
     @property
@@ -62,34 +70,105 @@ class Recipe:
         return out
 
 
-def load_recipe(path: Path, split: str = '') -> Recipe:
+def world_name_of(name: str) -> str:
+    """An annotation's ingredient name as a world name ("brown sugar" -> "brown_sugar")."""
+    return '_'.join(str(name).strip().lower().split())
+
+
+def sentence_sha(text: str) -> str:
+    """Short content hash that ties a RISeC annotation to its sentence (the text is not stored)."""
+    return hashlib.sha1(text.strip().encode('utf-8')).hexdigest()[:10]
+
+
+def risec_sentences(text: str) -> list[tuple[int, int, str]]:
+    """(start, end, sentence) of a RISeC instruction text: one numbered line "3) ..." per sentence."""
+    out, pos = [], 0
+    for line in text.splitlines(keepends=True):
+        body = line.rstrip('\r\n')
+        m = re.match(r'\s*(?:\d+\)\s*)?', body)
+        a = pos + m.end()
+        b = pos + len(body.rstrip())
+        if b > a:
+            out.append((a, b, text[a:b]))
+        pos += len(line)
+    return out
+
+
+def risec_dir(explicit: str | os.PathLike | None = None) -> Path | None:
+    """The RISeC folder (with train/ and dev/): the argument, else $BAKEBOT_RISEC_DIR."""
+    d = explicit or os.environ.get('BAKEBOT_RISEC_DIR')
+    return Path(d) if d else None
+
+
+def load_recipe(path: Path, split: str = '', risec: str | os.PathLike | None = None) -> Recipe:
+    """One annotation file; a RISeC one (`risec: dev/<stem>`) takes its text from the RISeC folder."""
     data = yaml.safe_load(Path(path).read_text())
     if not isinstance(data, dict) or 'sentences' not in data:
         raise ValueError(f'{path}: not an annotated recipe')
-    sents = [GoldSentence(str(s['text']).strip(), str(s.get('plan') or '').strip())
-             for s in data['sentences']]
+    source = str(data.get('risec') or '')
+    names = None
+    if source:
+        root = risec_dir(risec)
+        if root is None:
+            raise FileNotFoundError(f'{path} annotates RISeC {source}: give the RISeC folder '
+                                    '(--risec DIR or BAKEBOT_RISEC_DIR)')
+        raw = (root / f'{source}.txt').read_text(encoding='utf-8')
+        names = [world_name_of(x) for x in data.get('ingredients') or []]
+        sents = []
+        for s in data['sentences']:
+            a, b = (int(x) for x in s['span'])
+            text = raw[a:b]
+            if s.get('sha') and sentence_sha(text) != s['sha']:
+                raise ValueError(f'{path}: span {a}-{b} does not hold the annotated sentence '
+                                 f'(sha {s["sha"]} != {sentence_sha(text)}); is this RISeC?')
+            sents.append(GoldSentence(text.strip(), str(s.get('plan') or '').strip(),
+                                      str(s.get('reason') or ''), (a, b)))
+    else:
+        sents = [GoldSentence(str(s['text']).strip(), str(s.get('plan') or '').strip(),
+                              str(s.get('reason') or '')) for s in data['sentences']]
     return Recipe(Path(path).stem, str(data.get('title', Path(path).stem)),
-                  [str(x) for x in data.get('ingredients', [])], sents, split)
+                  [str(x) for x in data.get('ingredients', [])], sents, split, names, source)
 
 
-def load_split(split: str, root: Path = ANNOTATIONS) -> list[Recipe]:
-    """All recipes of `split` ('train' or 'test'), sorted by file name."""
-    files = sorted((Path(root) / split).glob('*.yaml'))
-    if not files:
-        raise FileNotFoundError(f'no annotated recipes under {Path(root) / split}')
-    return [load_recipe(f, split) for f in files]
+#: Which annotation folders make up each split ('own': written here; 'risec': RISeC texts).
+SPLITS = {
+    'train': ('own/train', 'own/test', 'risec/train'),
+    'test': ('risec/dev',),
+    'own': ('own/train', 'own/test'),
+    'own-train': ('own/train',), 'own-test': ('own/test',),
+    'risec-train': ('risec/train',), 'risec-dev': ('risec/dev',),
+}
+
+
+def load_split(split: str, root: Path = ANNOTATIONS, risec: str | os.PathLike | None = None,
+               skip_missing_risec: bool = False) -> list[Recipe]:
+    """All recipes of `split` (see SPLITS, or a folder under the annotations), sorted by file name.
+
+    With `skip_missing_risec`, RISeC folders are left out when no RISeC text folder is known.
+    """
+    folders = SPLITS.get(split, (split,))
+    out: list[Recipe] = []
+    for folder in folders:
+        if folder.startswith('risec') and skip_missing_risec and risec_dir(risec) is None:
+            continue
+        files = sorted((Path(root) / folder).glob('*.yaml'))
+        out += [load_recipe(f, split, risec) for f in files]
+    if not out:
+        raise FileNotFoundError(f'no annotated recipes for split {split!r} under {root}')
+    return out
 
 
 _CALL = re.compile(r'^\s*([a-z_]+)\s*(?:\((.*)\))?\s*$')
 
 
 def parse_temperature(text: str) -> float:
-    """'180' / '180C' -> 180.0 degC; '350F' -> 177 degC (rounded like the text extractor)."""
+    """'180' / '180C' -> 180.0 degC; '350F' / '350' -> 177 degC (a bare number >= 250 is F)."""
     m = re.fullmatch(r'\s*(\d+(?:\.\d+)?)\s*([cf]?)\s*', text, re.I)
     if not m:
         raise ValueError(f'bad temperature {text!r}')
     v = float(m.group(1))
-    return float(round((v - 32) * 5 / 9)) if m.group(2).lower() == 'f' else v
+    unit = m.group(2).lower() or ('f' if v >= 250 else 'c')
+    return float(round((v - 32) * 5 / 9)) if unit == 'f' else v
 
 
 def parse_duration(text: str) -> float:
@@ -111,6 +190,13 @@ def expand_plan(plan: str, state: K.KitchenState, options: K.ActionOptions) -> t
             raise ValueError(f'bad plan item {item!r}')
         name, raw = m.group(1), [x.strip() for x in (m.group(2) or '').split(',') if x.strip()]
         a = _build(name, raw, st, options)
+        if not K.applicable(st, a):
+            implied = K.implied_steps(st, a)
+            if not implied:
+                raise ValueError(f'{item.strip()}: {K.why_not(st, a)}')
+            for step in implied:
+                st = K.apply(st, step)
+                actions.append(step)
         st = K.apply(st, a)
         actions.append(a)
     return tuple(actions)

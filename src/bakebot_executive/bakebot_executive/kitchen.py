@@ -267,6 +267,39 @@ def applicable(state: KitchenState, action: Action) -> bool:
     return False
 
 
+def why_not(state: KitchenState, action: Action) -> str:
+    """A person-readable reason why `action` is not applicable in `state` ('' if it is)."""
+    if applicable(state, action):
+        return ''
+    p, a = action.primitive, action.arg
+    ing = a.get('ingredient') if p != 'place' else a.get('object')
+    if ing is not None and ing not in state.all_ingredients and ing not in (MIXING_BOWL, COOKIE_SHEET):
+        return f"'{ing}' is not an ingredient of this recipe ({', '.join(state.all_ingredients)})"
+    if p in ('pour', 'sprinkle') or p in INGREDIENT_ONLY:
+        if ing not in state.unused:
+            return f"'{ing}' is no longer in its own bowl (already used)"
+        if p in CUT_PRIOR and CUT_PRIOR[p] and not state.done(ing, CUT_PRIOR[p]):
+            return f"{p} needs {CUT_PRIOR[p]}({ing}) first"
+        if not cuttable(ing):
+            return f"'{ing}' is a powder or a liquid: it cannot be cut, peeled or cored"
+        return f'{p}({ing}) was already done'
+    if p in ('mix', 'scrape'):
+        return 'the mixing bowl is empty'
+    if p == 'preheat':
+        if a.get('temperature_c') is None:
+            return 'preheat needs a temperature'
+        return 'the oven is already at that temperature'
+    if p == 'bake':
+        return 'nothing on the cookie sheet to bake (and nothing in the mixing bowl to scrape onto it)'
+    if p == 'grease':
+        return 'the cookie sheet already holds food or is already greased'
+    if p == 'place':
+        return f"nothing to place: {a.get('object')} is empty, or it was already placed there"
+    if p == 'wait':
+        return 'wait needs a duration'
+    return 'not applicable'
+
+
 def available_actions(state: KitchenState, options: ActionOptions = ActionOptions()) -> list[Action]:
     """actions(S_k): every applicable action given the sentence's options, in a stable order."""
     out: list[Action] = [pour(i) for i in state.unused]
@@ -335,6 +368,54 @@ def apply(state: KitchenState, action: Action) -> KitchenState:
         obj = a.get('object')
         return replace(state, cooled=state.cooled + ((obj,) if obj else ()))
     return state  # wait, human: no change to the modelled kitchen
+
+
+def implied_steps(state: KitchenState, action: Action) -> list[Action]:
+    """Steps the STRIPS preconditions of `action` imply when the text leaves them out.
+
+    bake with food in the working vessel and an empty sheet: scrape first; bake at T with the oven
+    not at T: preheat(T) first; AKG `requiresPriorTask` of the cutting groups (dice needs julienne
+    needs slice, quarter needs halve).  Empty when `action` is applicable as it is or when nothing
+    makes it applicable.
+    """
+    p, a = action.primitive, action.arg
+    out: list[Action] = []
+    st = state
+    if p == 'bake':
+        if not st.sheet and st.bowl:
+            out.append(scrape())
+            st = apply(st, out[-1])
+        temp = a.get('temperature_c')
+        if temp is not None and st.oven_temp_c != temp and not st.oven_contents:
+            out.append(preheat(temp))
+            st = apply(st, out[-1])
+    elif p in CUT_PRIOR:
+        chain = []
+        prior = CUT_PRIOR[p]
+        while prior is not None and not st.done(a.get('ingredient'), prior):
+            chain.append(prior)
+            prior = CUT_PRIOR[prior]
+        for q in reversed(chain):
+            step = ingredient_op(q, a['ingredient'])
+            if not applicable(st, step):
+                return []
+            out.append(step)
+            st = apply(st, step)
+    return out if applicable(st, action) else []
+
+
+def close_plan(state: KitchenState, actions: Iterable[Action]) -> tuple[Action, ...]:
+    """`actions` with the implied steps inserted (see `implied_steps`); ValueError if one still fails."""
+    out: list[Action] = []
+    st = state
+    for action in actions:
+        if not applicable(st, action):
+            for step in implied_steps(st, action):
+                st = apply(st, step)
+                out.append(step)
+        st = apply(st, action)
+        out.append(action)
+    return tuple(out)
 
 
 def run(state: KitchenState, actions: Iterable[Action]) -> KitchenState:

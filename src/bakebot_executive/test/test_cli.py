@@ -47,7 +47,7 @@ def test_plan_errors(capsys, tmp_path):
 
 def test_evaluate_reports_exact_match():
     inferencer = I.PlanInferencer.load_default()
-    recipes = [r for r in C.load_split('test') if r.name == 'afghan_biscuits']
+    recipes = [r for r in C.load_split('own') if r.name == 'afghan_biscuits']
     res = cli.evaluate(inferencer, recipes, 'without_akg', None)
     assert res['sentences'] == 6 and res['recipes'] == 1
     assert res['sentence_exact'] == 1.0 and res['recipe_exact'] == 1.0 and res['no_human_share'] == 1.0

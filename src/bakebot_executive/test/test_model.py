@@ -146,8 +146,20 @@ def test_gold_annotation_expansion():
 
 
 def test_corpus_annotations_are_valid():
-    train, test = C.load_split('train'), C.load_split('test')
-    assert len(train) >= 40 and len(test) == 15
-    assert not {r.name for r in train} & {r.name for r in test}
-    assert any(r.name == 'afghan_biscuits' for r in test)
-    assert C.check(train + test) == []
+    own = C.load_split('own')
+    assert len(own) == 56 and any(r.name == 'afghan_biscuits' for r in own)
+    assert C.check(own) == []
+
+
+def test_implied_steps_scrape_preheat_and_prior_cuts():
+    s = K.run(K.KitchenState.initial(['butter', 'apple']), [K.pour('butter')])
+    opts = K.ActionOptions(temperature_c=180, duration_s=900)
+    acts = C.expand_plan('bake(15m, 180)', s, opts)
+    assert [a.primitive for a in acts] == ['scrape', 'preheat', 'bake']
+    acts = C.expand_plan('dice(apple)', s, opts)
+    assert [a.primitive for a in acts] == ['slice', 'julienne', 'dice']
+    # nothing to bake at all: refused with a reason, not silently dropped
+    with pytest.raises(ValueError, match='nothing on the cookie sheet'):
+        C.expand_plan('bake(15m)', K.KitchenState.initial(['butter']), opts)
+    with pytest.raises(ValueError, match='not an ingredient'):
+        C.expand_plan('pour(salt)', s, opts)
