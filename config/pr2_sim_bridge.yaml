@@ -14,9 +14,9 @@ pr2_sim_bridge:
     min_mix_containment: 0.97          # fraction that must stay in the bowl while mixing
     min_scrape_transfer: 0.85          # fraction of the batter that must reach the sheet
     default_pouring_angle_rad: 0.7854  # AKG angle when none is given (lip below horizontal), rad
-    default_pouring_duration_s: 2.0    # s
+    default_pouring_duration_s: 3.0    # s (as the executive's default_pouring_duration_s)
     default_radius_fraction: 0.7       # mixing radius / bowl radius (AKG orbital motion 0.7)
-    default_repetitions: 3             # mixing circles when none is given
+    default_repetitions: 10            # mixing circles when none is given (as the executive's default_mix_repetitions)
     grasp_tolerance_m: 0.012           # tool point vs. the real rim when the fingers close, m
     perception_gate_m: 0.08            # largest distance cluster <-> expected layout position, m
     bowl_error_target_m: 0.01          # perception target (reported), m

@@ -58,7 +58,8 @@ class FakeBridgeNode:
         from sensor_msgs.msg import JointState
         from std_msgs.msg import String
 
-        from bakebot_executive.clients import FakeBridge
+        sys.path.insert(0, str(ROOT / 'src' / 'bakebot_executive' / 'test'))  # the executive's test fakes
+        from fakes import FakeBridge
         from bakebot_interfaces.action import RunPrimitive
         from bakebot_interfaces.srv import WorldState
 
@@ -96,19 +97,19 @@ class FakeBridgeNode:
         return resp
 
     def _run(self, gh):
-        from bakebot_executive.clients import param_from_msg
+        from bakebot_executive.convert import param_from_msg
         from bakebot_executive.primitives import MotionPrimitive
         g = gh.request
         self.primitives.append(g.primitive)
         time.sleep(0.05)
         if g.primitive == 'bake':  # the robot cannot bake here: after its retries the executive asks a person
             gh.succeed()
-            return self._types[0].Result(success=False, failure_reason=STUCK)
+            return self._types[0].Result(outcome=self._types[0].Result.FAILED, failure_reason=STUCK)
         with self.lock:
             r = self.world.run_primitive(MotionPrimitive(g.primitive, g.target, g.destination,
                                                          tuple(param_from_msg(p) for p in g.parameters)))
         gh.succeed()
-        return self._types[0].Result(success=r.ok, failure_reason=r.reason, motion_steps_done=1)
+        return self._types[0].Result(outcome=r.status.value, failure_reason=r.reason, motion_steps_done=1)
 
     def close(self) -> None:
         self.executor.shutdown(timeout_sec=2.0)

@@ -1,4 +1,4 @@
-"""Facades over the executive's ROS clients (nav2-commander style), their result types and fakes.
+"""Facades over the executive's ROS clients (nav2-commander style) and their result types.
 
 The executor only sees plain calls that return values and never hang:
 
@@ -7,8 +7,10 @@ The executor only sees plain calls that return values and never hang:
 - ``BridgeClient.world_state() -> WorldView`` and ``BridgeClient.run_primitive(goal, cancel, on_feedback)
   -> PrimitiveResult``
 
-The dataclasses, enums and fakes import no rclpy; the ``Ros*`` classes import it lazily, take an
+The dataclasses and enums import no rclpy; the ``Ros*`` classes import it lazily, take an
 existing node (spun by a MultiThreadedExecutor elsewhere) and wait on futures with deadlines.
+Message conversions are in ``convert``; the test fakes of these facades are in the package's test
+folder (``test/fakes.py``).
 """
 from __future__ import annotations
 
@@ -18,7 +20,8 @@ import threading
 import time
 from typing import Any, Callable, Mapping, Sequence
 
-from .primitives import MotionPrimitive, ObjectView, Param, WorldView
+from .convert import param_from_msg, param_to_msg, parsed_from_msg, world_from_msg
+from .primitives import MotionPrimitive, Param, WorldView
 
 
 class CallStatus(enum.Enum):
@@ -60,7 +63,11 @@ class ParseOutcome:
 
 
 class PrimitiveStatus(enum.Enum):
-    """How one /pr2/run_primitive goal ended."""
+    """How one /pr2/run_primitive goal ended.
+
+    The first five are the bridge's RunPrimitive.Result outcomes (same strings); REJECTED and TIMEOUT
+    are the client's own.
+    """
 
     SUCCEEDED = 'succeeded'
     FAILED = 'failed'            # the bridge tried and failed (replan)
@@ -88,6 +95,14 @@ class PrimitiveResult:
         return self.status is PrimitiveStatus.SUCCEEDED
 
 
+_BRIDGE_OUTCOMES = ('succeeded', 'failed', 'unsupported', 'canceled', 'unavailable')  # RunPrimitive.Result
+
+
+def outcome_status(outcome: str) -> PrimitiveStatus:
+    """RunPrimitive.Result.outcome -> PrimitiveStatus (an empty or unknown outcome counts as FAILED)."""
+    return PrimitiveStatus(outcome) if outcome in _BRIDGE_OUTCOMES else PrimitiveStatus.FAILED
+
+
 @dataclass(frozen=True)
 class ClientTimeouts:
     """Deadlines of the facades (s)."""
@@ -99,59 +114,6 @@ class ClientTimeouts:
     liveness_timeout_s: float = 3.0
     cancel_wait_s: float = 5.0
     poll_period_s: float = 0.1
-
-
-# ------------------------------------------------------------------------------------------
-# Message conversions (lazy: the message modules are only touched when called)
-# ------------------------------------------------------------------------------------------
-
-def param_from_msg(msg: Any) -> Param:
-    """ActionParameter -> Param."""
-    return Param(msg.name, msg.value, float(msg.numeric_value) if msg.has_numeric else None, msg.unit, msg.source)
-
-
-def param_to_msg(p: Param) -> Any:
-    """Param -> ActionParameter."""
-    from bakebot_interfaces.msg import ActionParameter
-    m = ActionParameter()
-    m.name, m.value, m.unit, m.source = p.name, str(p.value), p.unit, p.source
-    m.has_numeric = p.numeric is not None
-    m.numeric_value = float(p.numeric) if p.numeric is not None else 0.0
-    return m
-
-
-def world_from_msg(resp: Any) -> WorldView:
-    """WorldState.Response -> WorldView."""
-    objects = {o.name: ObjectView(o.name, o.kind, tuple(o.contents), int(o.particle_count), o.holder)
-               for o in resp.objects}
-    return WorldView(ok=bool(resp.ok), error=resp.error, sim_time_s=float(resp.sim_time_s),
-                     base_location=resp.base_location, objects=objects,
-                     oven_temperature_c=float(resp.oven_temperature_c), oven_setpoint_c=float(resp.oven_setpoint_c),
-                     oven_door_angle_rad=float(resp.oven_door_angle_rad), oven_contents=tuple(resp.oven_contents))
-
-
-def parsed_to_dict(msg: Any) -> dict:
-    """ParsedRecipe -> dict with the message's field names (nested lists of dicts)."""
-    try:  # the parser's own helper, when it exists
-        from recipe_parser.convert import parsed_from_msg  # type: ignore
-        return dict(parsed_from_msg(msg))
-    except Exception:  # noqa: BLE001 - fall back to our conversion
-        pass
-
-    def arg(a: Any) -> dict:
-        return {'role': a.role, 'text': a.text, 'start': a.start, 'end': a.end,
-                'value': float(a.value) if a.has_value else None, 'unit': a.unit, 'resolved': list(a.resolved)}
-
-    return {
-        'recipe_id': msg.recipe_id, 'text': msg.text, 'ok': bool(msg.ok), 'error': msg.error,
-        'ingredients': list(msg.ingredients), 'parse_time_s': float(msg.parse_time_s),
-        'sentences': [{'index': s.index, 'step_index': s.step_index, 'text': s.text, 'start': s.start,
-                       'end': s.end} for s in msg.sentences],
-        'verbs': [{'recipe_id': v.recipe_id, 'index': v.index, 'sentence_index': v.sentence_index,
-                   'step_index': v.step_index, 'surface': v.surface, 'lemma': v.lemma,
-                   'lemma_untrimmed': v.lemma_untrimmed, 'particle': v.particle, 'start': v.start,
-                   'end': v.end, 'arguments': [arg(a) for a in v.arguments]} for v in msg.verbs],
-    }
 
 
 # ------------------------------------------------------------------------------------------
@@ -214,7 +176,7 @@ class RosParserClient:
         why = _wait_future(future, self._t.parse_call_s, poll_s=self._t.poll_period_s)
         if why:
             return ParseOutcome(CallStatus.UNAVAILABLE, error=f'{self.name}: no answer ({why})')
-        recipe = parsed_to_dict(future.result().recipe)
+        recipe = parsed_from_msg(future.result().recipe)
         if not recipe.get('ok', False):
             return ParseOutcome(CallStatus.ERROR, recipe, recipe.get('error') or 'parser refused the text')
         return ParseOutcome(CallStatus.OK, recipe)
@@ -396,143 +358,10 @@ class RosBridgeClient:
         if wrapped.status == GoalStatus.STATUS_CANCELED:
             return PrimitiveResult(PrimitiveStatus.CANCELED, r.failure_reason or 'canceled', r.detail,
                                    float(r.sim_duration_s), int(r.motion_steps_done), elapsed)
-        if r.success:
-            return PrimitiveResult(PrimitiveStatus.SUCCEEDED, '', r.detail, float(r.sim_duration_s),
-                                   int(r.motion_steps_done), elapsed)
-        status = PrimitiveStatus.UNSUPPORTED if 'unsupported' in r.failure_reason.lower() \
-            else PrimitiveStatus.FAILED
-        return PrimitiveResult(status, r.failure_reason or 'bridge reported failure', r.detail,
-                               float(r.sim_duration_s), int(r.motion_steps_done), elapsed)
-
-
-# ------------------------------------------------------------------------------------------
-# Fakes for tests (deterministic, no ROS)
-# ------------------------------------------------------------------------------------------
-
-class FakeReasoner:
-    """Resolves verbs from a table {lemma: Resolution}; unknown verbs match 'none'."""
-
-    def __init__(self, table: Mapping[str, Resolution] | None = None, available: bool = True) -> None:
-        """Create with a table."""
-        self.table = dict(table or {})
-        self.up = available
-        self.calls: list[tuple[str, str]] = []
-
-    def available(self) -> bool:
-        """Whether the fake is up."""
-        return self.up
-
-    def resolve(self, verb: str, obj: str = '', context: str = '') -> Resolution:
-        """Look the verb up."""
-        self.calls.append((verb, obj))
-        if not self.up:
-            return Resolution(CallStatus.UNAVAILABLE, verb=verb, error='service /akg/resolve_action not available')
-        return self.table.get(verb, Resolution(CallStatus.OK, verb=verb, match_kind='none'))
-
-
-class FakeBridge:
-    """A scripted bridge: keeps a tiny world, fails primitives as scripted.
-
-    script: {primitive name: [PrimitiveResult or PrimitiveStatus, ...]} consumed in order; when
-    exhausted the primitive succeeds. unsupported: names answered 'unsupported primitive'.
-    """
-
-    def __init__(self, script: Mapping[str, Sequence[Any]] | None = None,
-                 unsupported: Sequence[str] = (), available: bool = True) -> None:
-        """Create the fake."""
-        self.script = {k: list(v) for k, v in (script or {}).items()}
-        self.unsupported = set(unsupported)
-        self.up = available
-        self.goals: list[MotionPrimitive] = []
-        self.objects: dict[str, ObjectView] = {}
-        self.oven_setpoint_c = 0.0
-        self.world_reads = 0
-        self.on_run: Callable[[MotionPrimitive], None] | None = None
-
-    def available(self) -> bool:
-        """Whether the fake is up."""
-        return self.up
-
-    def why_unavailable(self) -> str:
-        """Reason the fake is down."""
-        return '' if self.up else 'fake bridge down'
-
-    def world_state(self) -> WorldView:
-        """The fake world."""
-        self.world_reads += 1
-        if not self.up:
-            return WorldView(ok=False, error='unavailable: fake bridge down')
-        return WorldView(objects=dict(self.objects), oven_setpoint_c=self.oven_setpoint_c,
-                         oven_temperature_c=self.oven_setpoint_c)
-
-    def run_primitive(self, goal: MotionPrimitive, cancel: threading.Event | None = None,
-                      on_feedback: Callable[[int, int, str, str], None] | None = None) -> PrimitiveResult:
-        """Apply the goal to the fake world, or fail as scripted."""
-        self.goals.append(goal)
-        if self.on_run is not None:
-            self.on_run(goal)
-        if cancel is not None and cancel.is_set():
-            return PrimitiveResult(PrimitiveStatus.CANCELED, 'canceled')
-        if not self.up:
-            return PrimitiveResult(PrimitiveStatus.UNAVAILABLE, 'fake bridge down')
-        if goal.primitive in self.unsupported:
-            return PrimitiveResult(PrimitiveStatus.UNSUPPORTED, f"unsupported primitive '{goal.primitive}'")
-        queue = self.script.get(goal.primitive)
-        if queue:
-            item = queue.pop(0)
-            res = item if isinstance(item, PrimitiveResult) else PrimitiveResult(item, f'scripted {item.value}')
-            if not res.ok:
-                return res
-        if on_feedback is not None:
-            on_feedback(0, 1, goal.primitive, '')
-        self._apply(goal)
-        return PrimitiveResult(PrimitiveStatus.SUCCEEDED, motion_steps_done=1)
-
-    def _apply(self, g: MotionPrimitive) -> None:
-        objs = self.objects
-        if g.primitive == 'mise_en_place':
-            objs.clear()
-            for p in g.parameters:
-                if p.name == 'ingredient':
-                    objs[p.value] = ObjectView(p.value, 'ingredient_bowl', (p.value,), 10, 'table')
-            objs['mixing_bowl'] = ObjectView('mixing_bowl', 'mixing_bowl', (), 0, 'table')
-            objs['cookie_sheet'] = ObjectView('cookie_sheet', 'cookie_sheet', (), 0, 'table')
-        elif g.primitive in ('pour', 'sprinkle') and g.target in objs:
-            dst = objs.get(g.destination, ObjectView(g.destination))
-            objs[g.destination] = ObjectView(dst.name, dst.kind, dst.contents + (g.target,),
-                                             dst.particle_count + 10, dst.holder)
-            objs[g.target] = ObjectView(g.target, 'ingredient_bowl', (), 0, 'table')
-        elif g.primitive == 'scrape' and g.target in objs:
-            src = objs[g.target]
-            dst = objs.get(g.destination, ObjectView(g.destination))
-            objs[g.destination] = ObjectView(dst.name, dst.kind, dst.contents + src.contents,
-                                             dst.particle_count + src.particle_count, dst.holder)
-            objs[g.target] = ObjectView(src.name, src.kind, (), 0, src.holder)
-        elif g.primitive == 'preheat':
-            p = g.param('temperature_c')
-            self.oven_setpoint_c = p.numeric if p is not None and p.numeric is not None else 0.0
-
-
-class FakeParser:
-    """Parses with a callable text -> ParsedRecipe dict (or a fixed dict)."""
-
-    def __init__(self, parse: Callable[[str, str], Mapping[str, Any]] | Mapping[str, Any],
-                 available: bool = True) -> None:
-        """Create the fake."""
-        self._parse = parse
-        self.up = available
-        self.calls: list[str] = []
-
-    def available(self) -> bool:
-        """Whether the fake is up."""
-        return self.up
-
-    def parse(self, text: str, recipe_id: str = '', ingredients: Sequence[str] = ()) -> ParseOutcome:
-        """Parse text."""
-        self.calls.append(text)
-        if not self.up:
-            return ParseOutcome(CallStatus.UNAVAILABLE, error='service /recipe/parse not available')
-        recipe = dict(self._parse(text, recipe_id) if callable(self._parse) else self._parse)
-        if not recipe.get('ok', True):
-            return ParseOutcome(CallStatus.ERROR, recipe, recipe.get('error', ''))
-        return ParseOutcome(CallStatus.OK, recipe)
+        status = outcome_status(r.outcome)
+        if status is PrimitiveStatus.SUCCEEDED:
+            return PrimitiveResult(status, '', r.detail, float(r.sim_duration_s), int(r.motion_steps_done), elapsed)
+        reason = r.failure_reason or f'bridge reported {r.outcome or "no outcome"}'
+        if r.outcome and status is PrimitiveStatus.FAILED and r.outcome != PrimitiveStatus.FAILED.value:
+            reason = f'{reason} (unknown outcome {r.outcome!r})'
+        return PrimitiveResult(status, reason, r.detail, float(r.sim_duration_s), int(r.motion_steps_done), elapsed)

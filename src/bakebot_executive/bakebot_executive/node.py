@@ -4,7 +4,7 @@
 - subscription /recipe/parsed (ParsedRecipe): recipes run one at a time, queued up to queue_limit
 - /bakebot/status (ExecutionStatus) on every state change; /bakebot/help_request (HelpRequest) and the
   /bakebot/help_response (HelpResponse) service for the user-interaction states
-- clients of /recipe/parse, /akg/resolve_action, /pr2/world_state, /pr2/run_primitive (clients.py facades)
+- clients of /recipe/parse, /akg/resolve_action, /pr2/world_state, /pr2/run_primitive (clients.py facades; messages <-> data in convert.py)
 
 All recipe work runs on one worker thread; ROS callbacks only convert messages and queue jobs. The
 node is spun by a MultiThreadedExecutor so client responses arrive while a recipe waits on them.
@@ -38,8 +38,8 @@ from bakebot_interfaces.msg import ExecutionStatus, HelpRequest, ParsedRecipe, P
     StepOutcome
 from bakebot_interfaces.srv import HelpResponse, PlanRecipe
 
-from .clients import ClientTimeouts, RosBridgeClient, RosParserClient, RosReasonerClient, param_to_msg, \
-    parsed_to_dict
+from .clients import ClientTimeouts, RosBridgeClient, RosParserClient, RosReasonerClient
+from .convert import param_to_msg, parsed_from_msg
 from .executor import ERROR, ExecConfig, PlanExecutor, RecipeJob, RecipeRunner, RunReport, \
     StatusEvent
 from .help import HelpDesk, HelpQuestion
@@ -355,7 +355,7 @@ class ExecutiveNode(Node):
             self._publish_status(StatusEvent(ERROR, message=f'parse error: {msg.error or "parser refused"}'),
                                  '' if busy else rid)
             return
-        why = self._enqueue(_Job(RecipeJob(rid, msg.text, parsed_to_dict(msg), source='topic')))
+        why = self._enqueue(_Job(RecipeJob(rid, msg.text, parsed_from_msg(msg), source='topic')))
         if why:
             self._refuse(rid, why)
 

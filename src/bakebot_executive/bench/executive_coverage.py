@@ -10,12 +10,16 @@ the robot. Baseline in the same run: the same plans with BakeBot's five robot pr
     source env.sh && python src/bakebot_executive/bench/executive_coverage.py [--weights W]
 """
 import argparse
+from pathlib import Path
 import sys
 import time
 
 from bakebot_executive import corpus as C
 from bakebot_executive import inference as I
-from bakebot_executive.clients import CallStatus, FakeBridge, Resolution
+from bakebot_executive.clients import CallStatus, Resolution
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / 'test'))  # the executive's test fakes
+from fakes import FakeBridge  # noqa: E402
 from bakebot_executive.executor import ExecConfig, PlanExecutor
 from bakebot_executive.help import HelpDesk
 from bakebot_executive.machine import AssemblyConfig, assemble

@@ -22,7 +22,8 @@ from bakebot_interfaces.action import RunPrimitive
 from bakebot_interfaces.msg import ObjectState
 from bakebot_interfaces.srv import WorldState
 
-from bakebot_executive.clients import FakeBridge, param_from_msg
+from bakebot_executive.convert import param_from_msg
+from fakes import FakeBridge
 from bakebot_executive.primitives import MotionPrimitive
 
 
@@ -78,21 +79,21 @@ class FakeBridgeNode(Node):
             if gh.is_cancel_requested:
                 print(f'CANCELED {g.primitive}', flush=True)
                 gh.canceled()
-                res.failure_reason = 'canceled'
+                res.outcome, res.failure_reason = RunPrimitive.Result.CANCELED, 'canceled'
                 return res
             fb = RunPrimitive.Feedback(motion_index=i, motion_total=steps, motion=f'{g.primitive}_{i}')
             gh.publish_feedback(fb)
             time.sleep(self.opts.primitive_s / steps)
         if self.fails.get(g.primitive, 0) > 0:
             self.fails[g.primitive] -= 1
-            res.success = False
+            res.outcome = RunPrimitive.Result.FAILED
             res.failure_reason = f'{g.primitive}: grasp failed (scripted)'
             print(f'FAILED {g.primitive}', flush=True)
             gh.succeed()
             return res
         with self.lock:
             r = self.world.run_primitive(goal)
-        res.success = r.ok
+        res.outcome = r.status.value   # the fake's PrimitiveStatus: the same strings as the Result constants
         res.failure_reason = r.reason
         res.motion_steps_done = steps
         res.sim_duration_s = self.opts.primitive_s

@@ -10,7 +10,7 @@ from rclpy.node import Node
 from bakebot_interfaces.msg import ActionArgument, ActionVerb, ParsedRecipe, RecipeSentence
 from bakebot_interfaces.srv import ParseRecipe, ResolveAction
 
-from bakebot_executive.clients import param_to_msg
+from bakebot_executive.convert import param_to_msg
 
 
 def to_msg(d):

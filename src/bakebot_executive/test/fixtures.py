@@ -64,6 +64,6 @@ AKG_TABLE = {
 
 def afghan_resolutions() -> dict:
     """{verb index: Resolution} for afghan_parsed()."""
-    from bakebot_executive.clients import FakeReasoner
+    from fakes import FakeReasoner
     r = FakeReasoner(AKG_TABLE)
     return {v['index']: r.resolve(v['lemma']) for v in afghan_parsed()['verbs']}

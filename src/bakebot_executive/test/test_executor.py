@@ -4,7 +4,8 @@ import time
 
 from fixtures import afghan_parsed, afghan_plan, afghan_resolutions
 
-from bakebot_executive.clients import FakeBridge, PrimitiveResult, PrimitiveStatus
+from bakebot_executive.clients import PrimitiveResult, PrimitiveStatus
+from fakes import FakeBridge
 from bakebot_executive.executor import ExecConfig, PlanExecutor
 from bakebot_executive.help import HelpDesk
 from bakebot_executive.machine import assemble

@@ -2,9 +2,9 @@
 import threading
 
 from fake_inference import FakeInferencer, simple_parse
+from fakes import FakeBridge, FakeParser, FakeReasoner
 from fixtures import AFGHAN_TEXT, AKG_TABLE, afghan_parsed
 
-from bakebot_executive.clients import FakeBridge, FakeParser, FakeReasoner
 from bakebot_executive.executor import ExecConfig, PlanExecutor, RecipeJob, RecipeRunner
 from bakebot_executive.help import HelpDesk
 

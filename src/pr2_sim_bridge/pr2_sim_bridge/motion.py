@@ -101,7 +101,7 @@ class Motion:
         self.ik_backend = 'pinocchio'
         self.speed = float(world.cfg['robot']['arm_speed_rad_s'])
         self.step_cb: Callable[[], None] | None = None    # called every physics step (cancel checks)
-        self.cancelled: Callable[[], bool] = lambda: False
+        self.canceled: Callable[[], bool] = lambda: False
         self.tool_speed = 0.25              # m/s cap along Cartesian paths
         self._min_times = None
         self.stats = {'ik_calls': 0, 'ik_failures': 0, 'plans': 0, 'plan_failures': 0}
@@ -199,8 +199,8 @@ class Motion:
             samples = self._dense_samples(arm, path, self._min_times)
         if samples is not None:
             for q in samples[1:]:
-                if self.cancelled():
-                    return MotionResult(False, 'cancelled', steps)
+                if self.canceled():
+                    return MotionResult(False, 'canceled', steps)
                 with w.lock:
                     for nm, v in zip(names, q):
                         w.targets[nm] = float(v)
@@ -216,8 +216,8 @@ class Motion:
             t_seg = max(self._segment_time(arm, q_prev, q_next), w.dt)
             n = max(1, int(math.ceil(t_seg / w.dt)))
             for k in range(1, n + 1):
-                if self.cancelled():
-                    return MotionResult(False, 'cancelled', steps)
+                if self.canceled():
+                    return MotionResult(False, 'canceled', steps)
                 s = k / n
                 s = s * s * (3 - 2 * s) if n > 3 else s   # smooth start/stop per segment
                 q = q_prev + (q_next - q_prev) * s
@@ -523,8 +523,8 @@ class Motion:
         riding = self._ride_along()
         try:
             for k in range(1, n + 1):
-                if self.cancelled():
-                    return MotionResult(False, 'cancelled', steps)
+                if self.canceled():
+                    return MotionResult(False, 'canceled', steps)
                 s = k / n
                 s = s * s * (3 - 2 * s)
                 w.set_base_pose(x0 + (x - x0) * s, y0 + (y - y0) * s, yaw0 + (yaw - yaw0) * s)

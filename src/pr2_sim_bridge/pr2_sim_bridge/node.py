@@ -221,9 +221,10 @@ class Pr2SimBridge(Node):
         response.oven_setpoint_c = float(oven['setpoint_c'])
         response.oven_door_angle_rad = float(oven['door_angle_rad'])
         response.oven_contents = list(oven['contents'])
+        # debug only (people, tools): the contract is the fields above
         st['perception_errors_m'] = dict(self.prims.perception_errors)
         st['metrics'] = self.prims.metrics
-        response.json = json.dumps(st)
+        response.debug_json = json.dumps(st)
         return response
 
     def _reset(self, request, response):
@@ -259,7 +260,7 @@ class Pr2SimBridge(Node):
         goal = goal_handle.request
         result = RunPrimitive.Result()
         if not self._busy.acquire(blocking=False):
-            result.success = False
+            result.outcome = RunPrimitive.Result.UNAVAILABLE
             result.failure_reason = 'busy: another primitive is running'
             goal_handle.abort()
             return result
@@ -273,17 +274,18 @@ class Pr2SimBridge(Node):
 
             res = self.prims.run(goal.primitive, goal.target, goal.destination,
                                  params_to_dict(goal.parameters), feedback=feedback,
-                                 cancelled=lambda: goal_handle.is_cancel_requested)
+                                 canceled=lambda: goal_handle.is_cancel_requested)
         finally:
             self._busy.release()
-        result.success = res.success
+        result.outcome = res.outcome
         result.failure_reason = res.failure_reason
         result.detail = res.detail
         result.sim_duration_s = float(res.sim_duration_s)
         result.motion_steps_done = int(res.motion_steps_done)
         if goal_handle.is_cancel_requested and not res.success:
+            result.outcome = RunPrimitive.Result.CANCELED
             goal_handle.canceled()
-            self.get_logger().info(f'{goal.primitive} cancelled')
+            self.get_logger().info(f'{goal.primitive} canceled')
         elif res.success:
             goal_handle.succeed()
             self.get_logger().info(f'{goal.primitive}: {res.detail}')

@@ -1,6 +1,6 @@
 """Baking motion primitives of the simulated PR2 (BakeBot 4.4), checked in the world.
 
-``Primitives(world, motion, camera).run(name, target, destination, params, feedback, cancelled)`` runs one
+``Primitives(world, motion, camera).run(name, target, destination, params, feedback, canceled)`` runs one
 primitive and returns a :class:`PrimitiveResult`. Every primitive is a sequence of motion steps (feedback
 once per step). Primitives act on PERCEIVED poses (head camera -> tabletop segmentation -> layout
 matching, oven handle in the point cloud); the simulator's ground truth is used only to CHECK the outcome
@@ -37,16 +37,25 @@ SUPPORTED = ('mise_en_place', 'pour', 'mix', 'scrape', 'preheat', 'bake', 'greas
              'drain', 'cool', 'refrigerate', 'wait') + CUT_PRIMITIVES
 
 
+# how a primitive ended: the outcome constants of RunPrimitive.Result (same strings)
+SUCCEEDED, FAILED, UNSUPPORTED, CANCELED, UNAVAILABLE = 'succeeded', 'failed', 'unsupported', 'canceled', 'unavailable'
+
+
 @dataclass
 class PrimitiveResult:
     """Outcome of one primitive (mirrors RunPrimitive.Result)."""
 
-    success: bool
+    outcome: str                  # SUCCEEDED | FAILED | UNSUPPORTED | CANCELED | UNAVAILABLE
     failure_reason: str = ''
     detail: str = ''
     sim_duration_s: float = 0.0
     motion_steps_done: int = 0
     data: dict = field(default_factory=dict)
+
+    @property
+    def success(self) -> bool:
+        """True when the primitive succeeded."""
+        return self.outcome == SUCCEEDED
 
 
 @dataclass
@@ -57,9 +66,9 @@ class Settings:
     min_mix_containment: float = 0.97        # fraction that must stay in the bowl while mixing
     min_scrape_transfer: float = 0.85
     default_pouring_angle_rad: float = 0.7854
-    default_pouring_duration_s: float = 2.0
+    default_pouring_duration_s: float = 3.0   # the executive's default_pouring_duration_s too
     default_radius_fraction: float = 0.7
-    default_repetitions: int = 3
+    default_repetitions: int = 10             # mixing circles; the executive's default_mix_repetitions too
     grasp_tolerance_m: float = 0.012         # tool point vs. the real rim when the fingers close
     perception_gate_m: float = 0.08
     bowl_error_target_m: float = 0.01
@@ -76,8 +85,8 @@ class Settings:
     wait_max_s: float = 86400.0
 
 
-class Cancelled(Exception):
-    """Raised inside a primitive when the goal is cancelled."""
+class Canceled(Exception):
+    """Raised inside a primitive when the goal is canceled."""
 
 
 class StepFailed(Exception):
@@ -102,7 +111,7 @@ class Primitives:
         self.cam = camera or P.HeadCamera(world)
         self.s = settings or Settings()
         self.feedback: Callable[[int, int, str, str], None] | None = None
-        self.cancelled: Callable[[], bool] = lambda: False
+        self.canceled: Callable[[], bool] = lambda: False
         self.perception_errors: dict[str, float] = {}
         self.metrics: dict[str, list] = {'pour_transfer': [], 'mix_containment': [], 'scrape_transfer': []}
         self._step_i = 0
@@ -111,19 +120,19 @@ class Primitives:
 
     # ================================================================== entry point
     def run(self, primitive: str, target: str = '', destination: str = '', params: dict | None = None,
-            feedback: Callable | None = None, cancelled: Callable[[], bool] | None = None) -> PrimitiveResult:
+            feedback: Callable | None = None, canceled: Callable[[], bool] | None = None) -> PrimitiveResult:
         """Run one primitive; never raises for bad input (the result says what went wrong)."""
         name = (primitive or '').strip().lower()
         params = dict(params or {})
         self.feedback = feedback
-        self.cancelled = cancelled or (lambda: False)
-        self.m.cancelled = self.cancelled
+        self.canceled = canceled or (lambda: False)
+        self.m.canceled = self.canceled
         self._step_i = 0
         self._step_n = 0
         t0 = self.w.sim_time
-        ok, reason, detail, data = False, '', '', {}
+        ok, reason, detail, data, outcome = False, '', '', {}, FAILED
         if name not in SUPPORTED:
-            return PrimitiveResult(False, f"unsupported primitive '{primitive}'")
+            return PrimitiveResult(UNSUPPORTED, f"unsupported primitive '{primitive}'")
         fn = getattr(self, '_p_' + ('cut' if name in CUT_PRIMITIVES else name))
         try:
             tgt = normalize_name(target or '')
@@ -132,19 +141,19 @@ class Primitives:
             dst = ALIASES.get(dst, dst) if dst not in self.w.objects else dst
             ok, detail, data = fn(name, tgt, dst, params)
             reason = '' if ok else detail
-        except Cancelled:
-            ok, reason, detail, data = False, 'cancelled', 'cancelled by the client', {}
+        except Canceled:
+            ok, reason, detail, data, outcome = False, 'canceled', 'canceled by the client', {}, CANCELED
         except StepFailed as exc:
             ok, reason, detail, data = False, str(exc), str(exc), {}
         except Exception as exc:  # noqa: BLE001 - bad input or a sim error must not kill the bridge
             ok, reason, detail, data = False, f'{type(exc).__name__}: {exc}', '', {}
             self._release_all()
         finally:
-            self.m.cancelled = lambda: False
+            self.m.canceled = lambda: False
             if not ok:
                 self._release_all()
             self._tidy()
-        return PrimitiveResult(ok, reason, detail, self.w.sim_time - t0, self._step_i, data)
+        return PrimitiveResult(SUCCEEDED if ok else outcome, reason, detail, self.w.sim_time - t0, self._step_i, data)
 
     def _release_all(self) -> None:
         """After a failure: let go of whatever is held (it drops where it is) and tuck the arms."""
@@ -159,7 +168,7 @@ class Primitives:
         for arm in ('r', 'l'):
             try:
                 self._home_arm(arm)
-            except (StepFailed, Cancelled):
+            except (StepFailed, Canceled):
                 pass
 
     def _tidy(self) -> None:
@@ -171,15 +180,15 @@ class Primitives:
         self._step_n = max(self._step_n, n)
 
     def _step(self, motion: str, detail: str = '') -> None:
-        if self.cancelled():
-            raise Cancelled()
+        if self.canceled():
+            raise Canceled()
         self._step_i += 1
         if self.feedback:
             self.feedback(self._step_i, max(self._step_n, self._step_i), motion, detail)
 
     def _ok(self, r: MotionResult, what: str) -> None:
-        if r.reason == 'cancelled':
-            raise Cancelled()
+        if r.reason == 'canceled':
+            raise Canceled()
         if not r.ok:
             raise StepFailed(f'{what}: {r.reason}')
 
@@ -335,8 +344,8 @@ class Primitives:
             pos, quat, u = self._rim_grasp_pose(name, clock)
             pre = pos + u * 0.07 + np.array([0, 0, 0.03])   # above the table: the fingers clear it
             r = self.m.move_arm_to_pose(arm, pre, quat)
-            if r.reason == 'cancelled':
-                raise Cancelled()
+            if r.reason == 'canceled':
+                raise Canceled()
             if not r.ok:
                 tried.append(f'{clock}: {r.reason}')
                 continue
@@ -785,8 +794,8 @@ class Primitives:
         while oven.temperature_c < t_c - tol:
             if self.w.sim_time - t0 > self.s.max_preheat_s:
                 return False, f'oven still at {oven.temperature_c:.0f} degC after {self.s.max_preheat_s:.0f} s', {}
-            if self.cancelled():
-                raise Cancelled()
+            if self.canceled():
+                raise Canceled()
             self.w.advance_clock(5.0)
         return True, f'oven at {oven.temperature_c:.1f} degC (set {t_c:.0f}) after {self.w.sim_time - t0:.0f} s', \
             {'preheat_s': self.w.sim_time - t0}
@@ -1018,8 +1027,8 @@ class Primitives:
         # the recipe time counts while the oven is closed and hot (it cooled a little with the door open)
         t_limit = self.w.sim_time + 2 * duration + 600
         while self.w.bake_log.get(target, 0.0) < duration - 1e-6 and self.w.sim_time < t_limit:
-            if self.cancelled():
-                raise Cancelled()
+            if self.canceled():
+                raise Canceled()
             self.w.advance_clock(min(10.0, max(1.0, duration - self.w.bake_log.get(target, 0.0))))
         baked = self.w.bake_log.get(target, 0.0)
         for pt in self.w.particles:
@@ -1079,8 +1088,8 @@ class Primitives:
         self.w.sleep()
         t_end = self.w.sim_time + d
         while self.w.sim_time < t_end - 1e-6:
-            if self.cancelled():
-                raise Cancelled()
+            if self.canceled():
+                raise Canceled()
             self.w.advance_clock(min(30.0, t_end - self.w.sim_time))
         obj = target if target in self.w.objects else ''
         if obj and name in ('cool', 'refrigerate'):

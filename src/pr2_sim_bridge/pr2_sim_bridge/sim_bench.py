@@ -99,7 +99,7 @@ def measure_joint_states(args) -> int:
         r = run_goal('pour', 'butter', 'mixing_bowl')
         busy = stamps[i0:]
         rx = recv[i0:]
-        out = {'n': len(busy), 'during': 'pour', 'pour_success': bool(r.success),
+        out = {'n': len(busy), 'during': 'pour', 'pour_success': r.outcome == RunPrimitive.Result.SUCCEEDED,
                'pour_sim_s': round(r.sim_duration_s, 2), 'pour_wall_s': round(time.monotonic() - t0, 2),
                'rate_hz_stamps': round((len(busy) - 1) / (busy[-1] - busy[0]), 2) if len(busy) > 1 else 0.0,
                'rate_hz_received': round((len(rx) - 1) / (rx[-1] - rx[0]), 2) if len(rx) > 1 else 0.0,

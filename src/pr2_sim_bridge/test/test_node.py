@@ -105,7 +105,7 @@ def test_world_state_and_reset(bridge):
     res = _call(node, WorldState, '/pr2/world_state', WorldState.Request())
     assert res.ok and res.base_location == 'table'
     assert {'mixing_bowl', 'cookie_sheet', 'oven'} <= {o.name for o in res.objects}
-    assert res.oven_door_angle_rad == pytest.approx(0.0, abs=0.01) and '"oven"' in res.json
+    assert res.oven_door_angle_rad == pytest.approx(0.0, abs=0.01) and '"oven"' in res.debug_json
     res = _call(node, Trigger, '/pr2/reset', Trigger.Request())
     assert res.success, res.message
 
@@ -136,15 +136,17 @@ def test_run_primitive_feedback_failure_and_cancel(bridge):
     client = ActionClient(node, RunPrimitive, '/pr2/run_primitive')
     assert client.wait_for_server(timeout_sec=20.0)
     _, res = _run(client, _goal('juggle', 'egg'))
-    assert not res.result.success and res.result.failure_reason == "unsupported primitive 'juggle'"
+    assert res.result.outcome == RunPrimitive.Result.UNSUPPORTED
+    assert res.result.failure_reason == "unsupported primitive 'juggle'"
     fb = []
     _, res = _run(client, _goal('preheat', 'oven', temperature_c=180.0), feedback=lambda m: fb.append(m.feedback))
-    assert res.status == GoalStatus.STATUS_SUCCEEDED and res.result.success, res.result.failure_reason
+    assert res.status == GoalStatus.STATUS_SUCCEEDED and res.result.outcome == RunPrimitive.Result.SUCCEEDED, \
+        res.result.failure_reason
     assert [f.motion for f in fb] == ['set_thermostat', 'wait_preheat'] and fb[-1].motion_total == 2
     ws = _call(node, WorldState, '/pr2/world_state', WorldState.Request())
     assert ws.oven_setpoint_c == 180.0 and ws.oven_temperature_c > 170.0
     _, res = _run(client, _goal('mise_en_place', ingredient='butter'))
-    assert res.result.success, res.result.failure_reason
+    assert res.result.outcome == RunPrimitive.Result.SUCCEEDED, res.result.failure_reason
     # cancel a pour after its first motion step
     fb = []
     fut = client.send_goal_async(_goal('pour', 'butter', 'mixing_bowl'), feedback_callback=lambda m: fb.append(m))
@@ -153,9 +155,10 @@ def test_run_primitive_feedback_failure_and_cancel(bridge):
     _wait(lambda: len(fb) >= 2, 60.0, 'pour feedback')
     handle.cancel_goal_async()
     res = handle.get_result_async()
-    _wait(res.done, 60.0, 'cancelled pour')
+    _wait(res.done, 60.0, 'canceled pour')
     assert res.result().status == GoalStatus.STATUS_CANCELED
-    assert res.result().result.failure_reason == 'cancelled'
+    assert res.result().result.failure_reason == 'canceled'
+    assert res.result().result.outcome == RunPrimitive.Result.CANCELED
     ws = _call(node, WorldState, '/pr2/world_state', WorldState.Request())
     butter = [o for o in ws.objects if o.name == 'butter'][0]
     assert butter.particle_count > 0 and not butter.holder.endswith('gripper')

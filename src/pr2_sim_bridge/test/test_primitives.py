@@ -3,7 +3,7 @@ import math
 
 import pytest
 
-from pr2_sim_bridge.primitives import SUPPORTED, Primitives
+from pr2_sim_bridge.primitives import CANCELED, FAILED, SUPPORTED, UNSUPPORTED, Primitives
 from pr2_sim_bridge.world import World
 
 
@@ -17,9 +17,9 @@ def prims():
 
 def test_unsupported_and_bad_input_fail_with_reasons(prims):
     r = prims.run('juggle', 'egg')
-    assert not r.success and r.failure_reason == "unsupported primitive 'juggle'"
+    assert r.outcome == UNSUPPORTED and r.failure_reason == "unsupported primitive 'juggle'"
     r = prims.run('pour', 'unicorn_milk', 'mixing_bowl')
-    assert not r.success and "no object 'unicorn_milk'" in r.failure_reason
+    assert r.outcome == FAILED and "no object 'unicorn_milk'" in r.failure_reason
     r = prims.run('preheat', 'oven', '', {'temperature_c': 900})
     assert not r.success and 'outside' in r.failure_reason
     r = prims.run('preheat', 'oven', '', {'temperature_c': 'hot'})
@@ -72,11 +72,11 @@ def test_mise_en_place_then_pour_moves_the_particles(prims):
 def test_cancel_stops_a_primitive(prims):
     calls = {'n': 0}
 
-    def cancelled():
+    def canceled():
         calls['n'] += 1
         return calls['n'] > 3
-    r = prims.run('pour', 'brown_sugar', 'mixing_bowl', cancelled=cancelled)
-    assert not r.success and r.failure_reason == 'cancelled'
+    r = prims.run('pour', 'brown_sugar', 'mixing_bowl', canceled=canceled)
+    assert r.outcome == CANCELED and r.failure_reason == 'canceled'
     assert prims.w.held('r') is None and prims.w.held('l') is None
 
 

@@ -9,4 +9,5 @@ string lemma_untrimmed # lemma before prefix trimming ("preheat")
 string particle        # "in" of "add in", "aside" of "set aside"
 int32 start            # character offsets into ParsedRecipe.text
 int32 end
+bool negated            # an instruction NOT to do it ("do not overmix")
 ActionArgument[] arguments
