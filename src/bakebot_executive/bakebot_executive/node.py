@@ -4,7 +4,8 @@
 - subscription /recipe/parsed (ParsedRecipe): recipes run one at a time, queued up to queue_limit
 - /bakebot/status (ExecutionStatus) on every state change; /bakebot/help_request (HelpRequest) and the
   /bakebot/help_response (HelpResponse) service for the user-interaction states
-- clients of /recipe/parse, /akg/resolve_action, /pr2/world_state, /pr2/run_primitive (clients.py facades; messages <-> data in convert.py)
+- clients of /recipe/parse, /akg/resolve_action, /pr2/world_state, /pr2/run_primitive (clients.py facades;
+  messages <-> data in convert.py)
 
 All recipe work runs on one worker thread; ROS callbacks only convert messages and queue jobs. The
 node is spun by a MultiThreadedExecutor so client responses arrive while a recipe waits on them.
@@ -45,7 +46,7 @@ from .executor import ERROR, ExecConfig, PlanExecutor, RecipeJob, RecipeRunner, 
 from .help import HelpDesk, HelpQuestion
 from .machine import AssemblyConfig
 from .primitives import ROBOT_PRIMITIVES, Defaults
-from .speech import Speaker
+from .speech import DEFAULT_WAV_DIR, Speaker
 
 _SAFE_ID = re.compile(r'[^A-Za-z0-9_.-]+')
 _ARG_UNITS = (('_c', 'degC'), ('_s', 's'), ('_rad', 'rad'), ('_m', 'm'))
@@ -75,56 +76,61 @@ def plan_to_msgs(plan: dict) -> list:
                                    actions=actions))
     return out
 
+# the config dataclasses hold the defaults (one place each); config/bakebot_executive.yaml repeats them
+_E, _T, _D, _A = ExecConfig(), ClientTimeouts(), Defaults(), AssemblyConfig()
+
 # name: (default, description, range) - units in the names (REP-103: s, rad, degC as *_c)
 PARAMETERS: dict[str, tuple[Any, str, tuple | None]] = {
     'bag_dir': ('bags', 'folder of the recorder bags; result bag_path = <bag_dir>/<recipe_id>', None),
     'queue_limit': (3, 'recipes waiting behind the running one; more are refused (action goals go before '
                        'queued /recipe/parsed recipes and may displace the newest of them)', (0, 100)),
-    'max_attempts': (3, 'bridge tries per baking primitive (replanning in between) before asking a person',
-                     (1, 20)),
-    'precondition_policy': ('help', 'unmet STRIPS precondition of a baking primitive: help | run | fail', None),
-    'unavailable_wait_s': (60.0, 's a recipe pauses for a missing bridge/reasoner/parser before failing',
-                           (0.0, 3600.0)),
-    'availability_poll_s': (0.5, 's between availability checks while paused', (0.01, 10.0)),
+    'max_attempts': (_E.max_attempts,
+                     'bridge tries per baking primitive (replanning in between) before asking a person', (1, 20)),
+    'precondition_policy': (_E.precondition_policy,
+                            'unmet STRIPS precondition of a baking primitive: help | run | fail', None),
+    'unavailable_wait_s': (_E.unavailable_wait_s,
+                           's a recipe pauses for a missing bridge/reasoner/parser before failing', (0.0, 3600.0)),
+    'availability_poll_s': (_E.availability_poll_s, 's between availability checks while paused', (0.01, 10.0)),
     'help_timeout_s': (120.0, 's to wait for /bakebot/help_response (0 = forever)', (0.0, 86400.0)),
     'help_default': ('skip', 'answer applied when help_timeout_s passes: done | skip | abort', None),
     'speech_mode': ('auto', 'espeak-ng: auto (play if an audio device exists, else write a WAV) | play | wav | off',
                     None),
-    'speech_wav_dir': ('speech', 'folder of the WAV files in wav mode', None),
+    'speech_wav_dir': (DEFAULT_WAV_DIR, 'folder of the WAV files in wav mode', None),
     'speech_voice': ('en', 'espeak-ng voice', None),
     'speech_speed_wpm': (160, 'espeak-ng speed, words per minute', (80, 450)),
-    'human_on_akg_none': (True, 'ask a person for actions whose verb the AKG does not know (match_kind none)',
-                          None),
+    'human_on_akg_none': (_A.human_on_akg_none,
+                          'ask a person for actions whose verb the AKG does not know (match_kind none)', None),
     'robot_primitives': (list(ROBOT_PRIMITIVES), 'plan primitives the robot has motion primitives for', None),
-    'server_wait_s': (2.0, 's to wait for a service/action server before calling it unavailable', (0.0, 60.0)),
-    'service_timeout_s': (5.0, 's for a service answer (resolve, world state)', (0.1, 600.0)),
-    'parse_timeout_s': (30.0, 's for a /recipe/parse answer', (0.1, 600.0)),
-    'primitive_timeout_s': (600.0, 's for one /pr2/run_primitive result', (1.0, 86400.0)),
-    'bridge_liveness_timeout_s': (3.0, 's of heartbeat silence after which the bridge counts as lost',
-                                  (0.1, 60.0)),
+    'server_wait_s': (_T.server_wait_s, 's to wait for a service/action server before calling it unavailable',
+                      (0.0, 60.0)),
+    'service_timeout_s': (_T.service_call_s, 's for a service answer (resolve, world state)', (0.1, 600.0)),
+    'parse_timeout_s': (_T.parse_call_s, 's for a /recipe/parse answer', (0.1, 600.0)),
+    'primitive_timeout_s': (_T.primitive_timeout_s, 's for one /pr2/run_primitive result', (1.0, 86400.0)),
+    'bridge_liveness_timeout_s': (_T.liveness_timeout_s,
+                                  's of heartbeat silence after which the bridge counts as lost', (0.1, 60.0)),
     'bridge_heartbeat_topic': ('/joint_states', 'bridge heartbeat topic (empty: discovery only)', None),
-    'cancel_timeout_s': (5.0, 's to wait for the bridge to confirm a canceled goal', (0.1, 60.0)),
+    'cancel_timeout_s': (_T.cancel_wait_s, 's to wait for the bridge to confirm a canceled goal', (0.1, 60.0)),
     'inferencer': ('bakebot_executive.inference:PlanInferencer.load_default',
                    'module:callable returning the plan inferencer (infer(parsed, core_of=...))', None),
     'plan_weights': ('', 'plan model weights file passed to the inferencer factory ("" = its packaged default)',
                      None),
-    'grasp_orientations': (['12', '3', '6', '9'], 'bowl grasp orientations, tried in order on failure', None),
-    'default_pouring_angle_max_rad': (1.5, 'rad, pour tilt when the AKG gives none (bridge: (0, pi/2])',
-                                      (0.01, 1.5707)),
-    'mise_en_place_consistency': (True, 'send consistency_<ingredient> (AKG) with mise_en_place', None),
-    'default_pouring_duration_s': (3.0, 's, pour duration when the AKG gives none', (0.0, 600.0)),
-    'default_mix_motion': ('circular', 'mix motion when the AKG gives none', None),
-    'default_mix_radius_fraction_max': (0.7, '1, mixing radius / bowl radius when the AKG gives none',
-                                        (0.0, 1.0)),
-    'default_mix_repetitions': (10, 'mixing repetitions when the AKG gives none', (1, 1000)),
-    'retry_radius_scale': (0.8, '1, mixing radius factor per retry (another approach)', (0.1, 1.0)),
-    'default_cut_repetitions': (4, 'cuts when the AKG gives none', (1, 1000)),
-    'default_cut_position': ('slicing_position', 'cut position when the AKG gives none', None),
-    'default_cut_tool': ('knife', 'cutting tool when the AKG gives none', None),
-    'default_bake_temperature_c': (180.0, 'degC when neither recipe nor oven give one', (0.0, 300.0)),
-    'default_bake_duration_s': (900.0, 's when the recipe gives none', (0.0, 86400.0)),
-    'default_cool_duration_s': (60.0, 's for cool/refrigerate without a duration', (0.0, 86400.0)),
-    'default_wait_duration_s': (60.0, 's for wait without a duration', (0.0, 86400.0)),
+    'grasp_orientations': (list(_D.grasp_orientations), 'bowl grasp orientations, tried in order on failure', None),
+    'default_pouring_angle_max_rad': (_D.pouring_angle_max_rad,
+                                      'rad, pour tilt when the AKG gives none (bridge: (0, pi/2])', (0.01, 1.5707)),
+    'mise_en_place_consistency': (_A.consistency, 'send consistency_<ingredient> (AKG) with mise_en_place', None),
+    'default_pouring_duration_s': (_D.pouring_duration_s, 's, pour duration when the AKG gives none', (0.0, 600.0)),
+    'default_mix_motion': (_D.mix_motion, 'mix motion when the AKG gives none', None),
+    'default_mix_radius_fraction_max': (_D.mix_radius_fraction_max,
+                                        '1, mixing radius / bowl radius when the AKG gives none', (0.0, 1.0)),
+    'default_mix_repetitions': (_D.mix_repetitions, 'mixing repetitions when the AKG gives none', (1, 1000)),
+    'retry_radius_scale': (_D.retry_radius_scale, '1, mixing radius factor per retry (another approach)', (0.1, 1.0)),
+    'default_cut_repetitions': (_D.cut_repetitions, 'cuts when the AKG gives none', (1, 1000)),
+    'default_cut_position': (_D.cut_position, 'cut position when the AKG gives none', None),
+    'default_cut_tool': (_D.cut_tool, 'cutting tool when the AKG gives none', None),
+    'default_bake_temperature_c': (_D.bake_temperature_c, 'degC when neither recipe nor oven give one', (0.0, 300.0)),
+    'default_bake_duration_s': (_D.bake_duration_s, 's when the recipe gives none', (0.0, 86400.0)),
+    'default_cool_duration_s': (_D.cool_duration_s, 's for cool/refrigerate without a duration', (0.0, 86400.0)),
+    'default_wait_duration_s': (_D.wait_duration_s, 's for wait without a duration', (0.0, 86400.0)),
 }
 
 

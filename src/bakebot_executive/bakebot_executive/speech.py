@@ -35,10 +35,13 @@ def audio_device_present() -> bool:
     return snd.is_dir() and any(p.name.startswith('pcm') for p in snd.iterdir())
 
 
+DEFAULT_WAV_DIR = 'log/speech'   # next to the node logs (config/bakebot_executive.yaml speech_wav_dir)
+
+
 class Speaker:
     """Speaks or records text with espeak-ng."""
 
-    def __init__(self, mode: str = 'auto', wav_dir: str = 'speech', voice: str = 'en', speed_wpm: int = 160,
+    def __init__(self, mode: str = 'auto', wav_dir: str = DEFAULT_WAV_DIR, voice: str = 'en', speed_wpm: int = 160,
                  binary: str = 'espeak-ng', timeout_s: float = 10.0) -> None:
         """Configure; nothing is run here."""
         if mode not in ('auto', 'play', 'wav', 'off'):

@@ -34,7 +34,7 @@ class GraphSettings:
     resolve_timeout_s: float = 5.0
     goal_timeout_s: float = 10.0
     help_timeout_s: float = 5.0
-    camera_topic: str = ''
+    camera_topic: str = '/head_camera/rgb/image_raw'   # '' = none
     plan_service: str = '/bakebot/plan_recipe'
     plan_timeout_s: float = 30.0
     world_state_service: str = '/pr2/world_state'
@@ -136,7 +136,7 @@ class RosGraphBackend:
         if resp is None:
             return
         world = convert.to_plain(resp)
-        world.pop('json', None)
+        world.pop('debug_json', None)  # debug only: the kitchen view reads the ObjectState list
         with self._lock:
             self._world, self._world_wall = world, time.monotonic()
 
