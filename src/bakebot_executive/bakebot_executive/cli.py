@@ -9,6 +9,7 @@ from pathlib import Path
 from typing import Sequence
 
 from . import corpus as C
+from . import grounding as G
 from . import inference as I
 from . import kitchen as K
 from . import model as M
@@ -125,27 +126,27 @@ def verb_lemmas(recipe: C.Recipe) -> set[str]:
     return {str(v.get('lemma') or '').lower() for v in parse_recipe(recipe).get('verbs') or []} - {''}
 
 
-def recipe_contexts(recipe: C.Recipe, core_of, known_verbs: frozenset | None = None) -> list:
-    """Parse the recipe's instruction text and build gold-aligned sentence contexts."""
-    return C.gold_contexts(recipe, parse_recipe(recipe).get('verbs') or [], core_of, known_verbs)
+def recipe_contexts(recipe: C.Recipe, core_of, with_akg: bool | None = None) -> list:
+    """Parse the recipe's instruction text and build gold-aligned, grounded sentence contexts."""
+    ctxs = C.gold_contexts(recipe, parse_recipe(recipe).get('verbs') or [], None)
+    akg = core_of is not None if with_akg is None else with_akg
+    ctxs = [I.prepare(c, core_of, akg) for c in ctxs]
+    I.add_neighbour_features(ctxs)
+    return ctxs
 
 
 def training_data(recipes: Sequence[C.Recipe], core_of) -> list[list[M.TrainingSentence]]:
-    """Training sentences.  With cores, each recipe gets core features only for verbs that no
-    *other* training recipe uses (jackknife), matching inference, where cores back off for verbs
-    unseen in training."""
-    lemmas = [verb_lemmas(r) for r in recipes]
+    """Training sentences with their grounded readings, replayed along the gold plan."""
     data = []
-    for i, r in enumerate(recipes):
-        known = None
-        if core_of is not None:
-            known = frozenset(set().union(*(lemmas[:i] + lemmas[i + 1:])))
-        ctxs = recipe_contexts(r, core_of, known)
+    for r in recipes:
+        ctxs = recipe_contexts(r, core_of)
         golds = C.gold_plans(r, ctxs)
         st = K.KitchenState.initial(r.world_ingredients)
         sents = []
-        for ctx, gold in zip(ctxs, golds):
-            sents.append(M.TrainingSentence(ctx, st, gold))
+        for i, (ctx, gold) in enumerate(zip(ctxs, golds)):
+            cands = [(c.actions, c.decisions) for c in
+                     G.candidates(ctx, st, ctx.frames, I._last_mention(ctxs, i))]
+            sents.append(M.TrainingSentence(ctx, st, gold, cands))
             st = K.run(st, gold)
         data.append(sents)
     return data
@@ -168,9 +169,11 @@ def train_main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument('--seed', type=int, default=0)
     ap.add_argument('--limit', type=int, default=0, help='train on the first N recipes only')
     ap.add_argument('-q', '--quiet', action='store_true')
+    ap.add_argument('--risec', help='RISeC folder (train/, dev/) for the RISeC annotations '
+                                    '(default $BAKEBOT_RISEC_DIR; without it only the own recipes train)')
     args = ap.parse_args(argv)
     log = (lambda m: None) if args.quiet else (lambda m: print(m, file=sys.stderr))
-    recipes = C.load_split('train')
+    recipes = C.load_split('train', risec=args.risec, skip_missing_risec=True)
     if args.limit:
         recipes = recipes[:args.limit]
     problems = C.check(recipes)
@@ -189,8 +192,6 @@ def train_main(argv: Sequence[str] | None = None) -> int:
             f'{core_name if fn else "off"})')
         data = training_data(recipes, fn)
         meta = {'variant': name}
-        if fn is not None:
-            meta['known_verbs'] = sorted(set().union(*(verb_lemmas(r) for r in recipes)))
         models[name] = M.train(data, epochs=args.epochs, lr=args.lr, l2=args.l2, seed=args.seed,
                                meta=meta, log=log, optimizer=args.optimizer)
         log(f'  {models[name].n_weights()} weights')
@@ -211,8 +212,7 @@ def evaluate(inferencer: I.PlanInferencer, recipes: Sequence[C.Recipe], variant:
     n_sent = n_sent_ok = n_rec_ok = n_nohuman = n_gold_nohuman = 0
     per_recipe = []
     for r in recipes:
-        ctxs = recipe_contexts(r, core_of if variant == 'with_akg' else None,
-                               inferencer.known_verbs(variant) if variant == 'with_akg' else None)
+        ctxs = recipe_contexts(r, core_of, variant == 'with_akg')
         golds = C.gold_plans(r, ctxs)
         plan = inferencer.decode(ctxs, r.world_ingredients, variant)
         ok_all = True
@@ -286,9 +286,9 @@ def eval_main(argv: Sequence[str] | None = None) -> int:
     return 0
 
 
-def cross_validate(k: int, epochs: int, as_json: bool) -> int:
+def cross_validate(k: int, epochs: int, as_json: bool, risec: str | None = None) -> int:
     """K-fold cross-validation on the training split only (the test split is never touched)."""
-    recipes = C.load_split('train')
+    recipes = C.load_split('train', risec=risec, skip_missing_risec=True)
     core_of, core_name = I.default_core_of()
     variants = {'without_akg': None}
     if core_of is not None:
@@ -299,7 +299,7 @@ def cross_validate(k: int, epochs: int, as_json: bool) -> int:
         for fold in range(k):
             held = [r for i, r in enumerate(recipes) if i % k == fold]
             train = [r for i, r in enumerate(recipes) if i % k != fold]
-            meta = {'known_verbs': sorted(set().union(*(verb_lemmas(r) for r in train)))} if fn else {}
+            meta = {}
             m = M.train(training_data(train, fn), epochs=epochs, lr=TRAIN_DEFAULTS['lr'],
                         l2=TRAIN_DEFAULTS['l2'], seed=0, meta=meta,
                         optimizer=TRAIN_DEFAULTS['optimizer'])

@@ -190,15 +190,12 @@ def expand_plan(plan: str, state: K.KitchenState, options: K.ActionOptions) -> t
             raise ValueError(f'bad plan item {item!r}')
         name, raw = m.group(1), [x.strip() for x in (m.group(2) or '').split(',') if x.strip()]
         a = _build(name, raw, st, options)
-        if not K.applicable(st, a):
-            implied = K.implied_steps(st, a)
-            if not implied:
-                raise ValueError(f'{item.strip()}: {K.why_not(st, a)}')
-            for step in implied:
-                st = K.apply(st, step)
-                actions.append(step)
-        st = K.apply(st, a)
-        actions.append(a)
+        steps = K.with_implied(st, a)
+        if not steps:
+            raise ValueError(f'{item.strip()}: {K.why_not(st, a)}')
+        for step in steps:
+            st = K.apply(st, step)
+            actions.append(step)
     return tuple(actions)
 
 

@@ -440,24 +440,23 @@ class RecipeRunner:
             return self._end('canceled', 'canceled before execution', CANCELED, t0)
         return self.executor.run(assembled, job.cancel)
 
-    def _core_lookup(self, parsed: dict, resolutions: dict) -> Callable[..., str | None]:
-        """core_of for the inferencer: the AKG action core of a verb (lemma, verb dict or verb index)."""
+    @staticmethod
+    def _core_lookup(parsed: dict, resolutions: dict) -> Callable[..., Any]:
+        """Sense lookup for the inferencer: the reasoner's resolution of a verb, resolved before
+        inference starts (verb dict, verb index or lemma; None when unknown).  It never calls a server."""
         by_lemma = {str(v.get('lemma', '')): resolutions.get(int(v.get('index', i)))
                     for i, v in enumerate(parsed.get('verbs', []) or [])}
 
-        def core_of(verb: Any, *_a: Any, **_k: Any) -> str | None:
-            """AKG action core of a verb, None when unknown."""
+        def sense_of(verb: Any, *_a: Any, **_k: Any) -> Any:
+            """The AKG resolution of a verb, None when unknown."""
             if isinstance(verb, Mapping):
                 r = resolutions.get(int(verb.get('index', -1))) or by_lemma.get(str(verb.get('lemma', '')))
             elif isinstance(verb, int):
                 r = resolutions.get(verb)
             else:
                 r = by_lemma.get(str(verb))
-                if r is None and str(verb):
-                    r = self.reasoner.resolve(str(verb))
-                    by_lemma[str(verb)] = r
-            return r.action_core if r is not None and r.matched else None
-        return core_of
+            return r if r is not None and getattr(r, 'matched', True) else None
+        return sense_of
 
     def preview(self, text: str) -> tuple[dict | None, dict | None, str]:
         """The inferred plan of a recipe text without executing it: (plan, parsed, error).

@@ -156,13 +156,13 @@ def find_mentions(text: str, ingredients: Sequence[str]) -> list[Mention]:
         for i in range(len(stems) - n + 1):
             if stems[i:i + n] == parts and not any(claimed[i:i + n]):
                 for j in range(i, i + n):
-                    claimed[j] = True
+                    claimed[j] = n      # how long the name that claimed the word is
                 found[ing] = Mention(ing, 'full', toks[i][1], toks[i + n - 1][2])
                 break
     # a plural head ("both sugars") refers to every ingredient with that head
     surface = [m.group() for m in _WORD.finditer(text.lower())]
     for i, s in enumerate(stems):
-        if surface[i] != s and surface[i].endswith('s'):
+        if surface[i] != s and surface[i].endswith('s') and not (claimed[i] or 0) > 1:
             sharing = [g for g in ingredients if singular(g.split('_')[-1]) == s]
             if len(sharing) > 1:
                 for g in sharing:
@@ -223,6 +223,8 @@ def durations_s(text: str) -> list[tuple[float, int]]:
         out.append((value * scale, m.start()))
     if re.search(r'\b(an|one) hour\b', text, re.I):
         out.append((3600.0, re.search(r'\b(an|one) hour\b', text, re.I).start()))
+    if re.search(r'\bover ?night\b', text, re.I):
+        out.append((28800.0, re.search(r'\bover ?night\b', text, re.I).start()))
     if re.search(r'\bhalf an hour\b', text, re.I):
         out.append((1800.0, re.search(r'\bhalf an hour\b', text, re.I).start()))
     out.sort(key=lambda x: x[1])
@@ -261,6 +263,7 @@ class SentenceContext:
     source_index: int | None = None         # the parser's sentence index it came from
     roles: dict[str, str] = field(default_factory=dict)  # ingredient -> parser argument role
     raw_cores: dict[int, str] = field(default_factory=dict)  # verb index -> core as the AKG names it
+    frames: list = field(default_factory=list)               # grounding.Frame per verb
 
     @property
     def mentioned(self) -> tuple[str, ...]:

@@ -16,10 +16,14 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Iterator, Sequence
 
-from . import beam as B
 from . import features as F
+from . import grounding as G
 from . import kitchen as K
 from . import model as M
+
+#: How a caller says what the AKG makes of each verb: a callable verb dict -> Sense-like (a
+#: reasoner Resolution, a dict with action_core/action_group/match_kind, a core string or None).
+SenseOf = Callable[[dict], Any]
 
 WEIGHTS_FILE = Path(__file__).resolve().parent / 'data' / 'plan_weights.json'
 
@@ -61,6 +65,8 @@ class SentencePlan:
     end: int
     actions: list[PlannedAction] = field(default_factory=list)
     parser_sentence_index: int | None = None   # the parser's sentence this one comes from
+    no_action_reason: str = ''                  # why a sentence yields no action ("yield", ...)
+    ingredients: list[str] = field(default_factory=list)   # ingredients the sentence names
 
     @property
     def needs_human(self) -> bool:
@@ -69,7 +75,8 @@ class SentencePlan:
     def to_dict(self) -> dict:
         return {'index': self.index, 'text': self.text, 'start': self.start, 'end': self.end,
                 'parser_sentence_index': self.parser_sentence_index,
-                'actions': [a.to_dict() for a in self.actions]}
+                'actions': [a.to_dict() for a in self.actions],
+                'no_action_reason': self.no_action_reason, 'ingredients': list(self.ingredients)}
 
 
 @dataclass
@@ -98,16 +105,15 @@ class RecipePlan:
 
 
 class PlanInferencer:
-    """Log-linear model + beam search over the whole recipe."""
+    """Grounded candidate plans per sentence, scored by the log-linear model, beam over the recipe."""
 
     def __init__(self, models: dict[str, M.LogLinearModel], meta: dict | None = None,
-                 beam_width: int = 8, sentence_width: int = 10, per_sentence: int = 4):
+                 beam_width: int = 8, per_sentence: int = 6):
         if 'without_akg' not in models:
             raise ValueError("weights need at least a 'without_akg' model")
         self.models = models
         self.meta = meta or {}
         self.beam_width = beam_width
-        self.sentence_width = sentence_width
         self.per_sentence = per_sentence
 
     @staticmethod
@@ -119,44 +125,19 @@ class PlanInferencer:
         models, meta = M.load(p)
         return PlanInferencer(models, meta)
 
-    def known_verbs(self, model_name: str) -> frozenset | None:
-        """Verb lemmas seen in training (cores are a back-off for the others), if recorded."""
-        known = self.models[model_name].meta.get('known_verbs')
-        return frozenset(known) if known is not None else None
-
-    def model_for(self, core_of) -> tuple[str, M.LogLinearModel]:
-        if core_of is not None and 'with_akg' in self.models:
+    def model_for(self, with_akg: bool) -> tuple[str, M.LogLinearModel]:
+        if with_akg and 'with_akg' in self.models:
             return 'with_akg', self.models['with_akg']
         return 'without_akg', self.models['without_akg']
 
-    def contexts(self, parsed: dict, names: Sequence[str], core_of=None,
-                 known_verbs: frozenset | None = None) -> list[F.SentenceContext]:
-        """Sentence contexts of the instruction sentences of `parsed`."""
-        verbs = [dict(v, index=v.get('index', i)) for i, v in enumerate(parsed.get('verbs') or [])
-                 if isinstance(v, dict)]
-        out = []
-        for k, s in enumerate(parsed.get('sentences') or []):
-            text = str(s.get('text', ''))
-            idx = int(s.get('index', k))
-            if not text.strip() or is_ingredient_line_block(text):
-                continue
-            start = int(s.get('start', 0))
-            sv = [v for v in verbs if int(v.get('sentence_index', -1)) == idx]
-            pieces = split_sentences(text)
-            for a, b in pieces:
-                # verbs by offset when the parser's sentence holds several of ours
-                pv = sv if len(pieces) == 1 else \
-                    [v for v in sv if a <= int(v.get('start', -1)) - start < b]
-                ctx = F.build_context(len(out), text[a:b], start + a, start + b, pv, names, core_of,
-                                      known_verbs)
-                ctx.source_index = idx
-                out.append(ctx)
-        F.add_neighbor_features(out)
-        return out
+    def infer(self, parsed: dict, core_of: SenseOf | None = None,
+              ingredients: Sequence[str] | None = None, senses: SenseOf | None = None) -> RecipePlan:
+        """Best plan for `parsed`; ingredient world names from `ingredients`, else from the text.
 
-    def infer(self, parsed: dict, core_of: Callable[[str], str | None] | None = None,
-              ingredients: Sequence[str] | None = None) -> RecipePlan:
-        """Best plan for `parsed`; ingredient world names from `ingredients`, else from the text."""
+        `senses` (or the older `core_of`) tells what the AKG makes of each verb; it is called with
+        the parser's verb dicts and must not block (resolve before inference starts).  Without it
+        the verbs are read through the lemma table only, and the model without AKG features scores.
+        """
         if not isinstance(parsed, dict) or not isinstance(parsed.get('sentences'), list):
             raise ValueError("parsed recipe must be a dict with a 'sentences' list")
         if not all(isinstance(s, dict) and isinstance(s.get('text', ''), str) for s in parsed['sentences']):
@@ -164,34 +145,136 @@ class PlanInferencer:
         if not isinstance(parsed.get('verbs') or [], list):
             raise ValueError("parsed 'verbs' must be a list")
         names = resolve_ingredients(parsed, ingredients)
-        name, model = self.model_for(core_of)
-        ctxs = self.contexts(parsed, names, core_of if name == 'with_akg' else None,
-                             self.known_verbs(name))
+        sense_fn = senses or core_of
+        name, _ = self.model_for(sense_fn is not None)
+        ctxs = contexts(parsed, names, sense_fn, with_akg=name == 'with_akg')
         return self.decode(ctxs, names, name)
 
     def decode(self, ctxs: Sequence[F.SentenceContext], names: Sequence[str],
                model_name: str = 'without_akg') -> RecipePlan:
-        """Beam-search the plan for prepared sentence contexts (used by infer and the evaluation)."""
+        """Beam over the recipe: each hypothesis extends by the best grounded readings of a sentence."""
         model = self.models[model_name]
-        name = model_name
         model.clear_cache()
         state0 = K.KitchenState.initial(names)
-        hyps = B.recipe_beam(model, ctxs, state0, width=self.beam_width,
-                             sentence_width=self.sentence_width, per_sentence=self.per_sentence)
-        best = hyps[0] if hyps else B.RecipeHypothesis(0.0, (), state0)
+        beam: list[tuple[float, tuple[G.Candidate, ...], K.KitchenState]] = [(0.0, (), state0)]
+        for i, ctx in enumerate(ctxs):
+            last = _last_mention(ctxs, i)
+            nxt = []
+            for score, plans, st in beam:
+                scored = []
+                for c in G.candidates(ctx, st, ctx.frames, last):
+                    scored.append((model.score_sequence(ctx, st, c.actions, c.decisions), c))
+                scored.sort(key=lambda x: -x[0])
+                for sc, c in scored[:self.per_sentence]:
+                    nxt.append((score + sc, plans + (c,), K.run(st, c.actions)))
+            nxt.sort(key=lambda h: -h[0])
+            seen, beam = set(), []
+            for h in nxt:
+                key = tuple(tuple(a.signature() for a in c.actions) for c in h[1])
+                if key not in seen:
+                    seen.add(key)
+                    beam.append(h)
+                if len(beam) == self.beam_width:
+                    break
+        best_score, best_plans, _ = beam[0] if beam else (0.0, (), state0)
         sentences, states, st = [], [], state0
-        for ctx, acts in zip(ctxs, best.plans):
-            planned = [attribute(ctx, a) for a in acts]
+        for ctx, cand in zip(ctxs, best_plans):
+            planned = [attribute(ctx, a, v) for a, v in
+                       zip(cand.actions, cand.verbs or (None,) * len(cand.actions))]
             sentences.append(SentencePlan(ctx.index, ctx.text, ctx.start, ctx.end, planned,
-                                          getattr(ctx, 'source_index', ctx.index)))
-            st = K.run(st, acts)
+                                          getattr(ctx, 'source_index', ctx.index),
+                                          '' if cand.actions else (cand.reason or 'no action'),
+                                          [m.ingredient for m in ctx.mentions]))
+            st = K.run(st, cand.actions)
             states.append(st)
         model.clear_cache()
-        return RecipePlan(sentences, list(names), best.score, name, states)
+        return RecipePlan(sentences, list(names), best_score, model_name, states)
 
 
-def attribute(ctx: F.SentenceContext, action: K.Action) -> PlannedAction:
-    """Attach the verb (global index) that the action realizes and that verb's AKG core."""
+def _last_mention(ctxs: Sequence[F.SentenceContext], i: int) -> str | None:
+    """The last ingredient the previous sentence named ("Brown the beef. Drain.")."""
+    if i > 0 and ctxs[i - 1].mentions:
+        return ctxs[i - 1].mentions[-1].ingredient
+    return None
+
+
+def sense_lookup(sense_fn: SenseOf | None) -> Callable[[dict], G.Sense] | None:
+    """Wrap a caller's verb -> resolution callable into verb -> Sense (failures are 'none')."""
+    if sense_fn is None:
+        return None
+
+    def sense_of(verb: dict) -> G.Sense:
+        """Called with the verb dict; a lookup keyed by lemma (a dict's .get) is asked the lemma."""
+        try:
+            try:
+                value = sense_fn(verb)
+            except TypeError:
+                value = None
+            if value is None:
+                value = sense_fn(str(verb.get('lemma') or ''))
+            return G.Sense.of(value)
+        except Exception:  # noqa: BLE001 - a failing lookup must not break inference
+            return G.Sense()
+    return sense_of
+
+
+def prepare(ctx: F.SentenceContext, sense_fn: SenseOf | None, with_akg: bool) -> F.SentenceContext:
+    """Ground a sentence context: its frames, its cores and its context features (in place)."""
+    sense_of = sense_lookup(sense_fn)
+    ctx.frames = G.build_frames(ctx, sense_of)
+    for f in ctx.frames:
+        if f.sense.core and f.index is not None:
+            ctx.cores.append((f.index, F.normalize_core(f.sense.core)))
+            ctx.raw_cores[f.index] = f.sense.core
+    ctx.context = G.frame_features(ctx.frames, with_akg, ctx)
+    return ctx
+
+
+def contexts(parsed: dict, names: Sequence[str], sense_fn: SenseOf | None = None,
+             with_akg: bool = True) -> list[F.SentenceContext]:
+    """Grounded sentence contexts of the instruction sentences of `parsed`."""
+    verbs = [dict(v, index=v.get('index', i)) for i, v in enumerate(parsed.get('verbs') or [])
+             if isinstance(v, dict)]
+    out = []
+    for k, s in enumerate(parsed.get('sentences') or []):
+        text = str(s.get('text', ''))
+        idx = int(s.get('index', k))
+        if not text.strip() or is_ingredient_line_block(text):
+            continue
+        start = int(s.get('start', 0))
+        sv = [v for v in verbs if int(v.get('sentence_index', -1)) == idx]
+        pieces = split_sentences(text)
+        for a, b in pieces:
+            # verbs by offset when the parser's sentence holds several of ours
+            pv = sv if len(pieces) == 1 else \
+                [v for v in sv if a <= int(v.get('start', -1)) - start < b]
+            ctx = F.build_context(len(out), text[a:b], start + a, start + b, pv, names, None)
+            ctx.source_index = idx
+            out.append(prepare(ctx, sense_fn, with_akg))
+    add_neighbour_features(out)
+    return out
+
+
+def add_neighbour_features(ctxs: Sequence[F.SentenceContext]) -> None:
+    """What the next sentence does first (BakeBot's features look across sentence boundaries)."""
+    for i, ctx in enumerate(ctxs):
+        nxt = ctxs[i + 1] if i + 1 < len(ctxs) else None
+        fam = nxt.frames[0].family if nxt is not None and nxt.frames else 'end'
+        ctx.context = sorted(set(ctx.context) | {'nextfam=' + fam})
+        if re.search(r'\b(last|finally|lastly)\b', ctx.text, re.I):
+            ctx.context = sorted(set(ctx.context) | {'says_last'})
+
+
+def attribute(ctx: F.SentenceContext, action: K.Action, verb_index: int | None = None) -> PlannedAction:
+    """Attach the verb (global index) that the action realizes and that verb's AKG core.
+
+    The grounding knows which verb produced an action; implied steps (a scrape before a bake)
+    and sentences without parser verbs fall back to the closest verb."""
+    if verb_index is not None and action.primitive not in ('scrape', 'preheat') or \
+            verb_index is not None and any(int(v.get('index', -1)) == verb_index and
+                                           F.stem(v.get('lemma_untrimmed') or v.get('lemma') or '') ==
+                                           F.stem(action.primitive) for v in ctx.verbs):
+        return PlannedAction(action.primitive, action.arg, verb_index, ctx.raw_cores.get(verb_index))
     verb = None
     ing = action.arg.get('ingredient') or action.arg.get('object')
     m = ctx.mention(ing) if isinstance(ing, str) else None
@@ -344,13 +427,15 @@ def default_core_of() -> tuple[Callable[[str], str | None] | None, str]:
         reasoner = Reasoner.from_default_graph()
     except Exception:
         return None, 'none'
-    cache: dict[str, str | None] = {}
+    cache: dict[str, G.Sense] = {}
 
-    def core_of(lemma: str) -> str | None:
+    def core_of(verb: Any) -> G.Sense:
+        """The in-process reasoner's reading of a verb (dict or lemma), cached per lemma."""
+        lemma = str(verb.get('lemma') or '') if isinstance(verb, dict) else str(verb)
         if lemma not in cache:
             try:
-                cache[lemma] = reasoner.resolve(lemma).action_core or None
-            except Exception:
-                cache[lemma] = None
+                cache[lemma] = G.Sense.of(reasoner.resolve(lemma))
+            except Exception:  # noqa: BLE001
+                cache[lemma] = G.Sense()
         return cache[lemma]
     return core_of, 'akg_reasoner'

@@ -376,7 +376,7 @@ def implied_steps(state: KitchenState, action: Action) -> list[Action]:
     bake with food in the working vessel and an empty sheet: scrape first; bake at T with the oven
     not at T: preheat(T) first; AKG `requiresPriorTask` of the cutting groups (dice needs julienne
     needs slice, quarter needs halve).  Empty when `action` is applicable as it is or when nothing
-    makes it applicable.
+    makes it applicable.  A bake at a temperature the oven is not at always gets its preheat.
     """
     p, a = action.primitive, action.arg
     out: list[Action] = []
@@ -404,15 +404,22 @@ def implied_steps(state: KitchenState, action: Action) -> list[Action]:
     return out if applicable(st, action) else []
 
 
+def with_implied(state: KitchenState, action: Action) -> list[Action]:
+    """`action` preceded by its implied steps; [] when it cannot be made applicable."""
+    steps = implied_steps(state, action)
+    if steps or applicable(state, action):
+        return steps + [action]
+    return []
+
+
 def close_plan(state: KitchenState, actions: Iterable[Action]) -> tuple[Action, ...]:
     """`actions` with the implied steps inserted (see `implied_steps`); ValueError if one still fails."""
     out: list[Action] = []
     st = state
     for action in actions:
-        if not applicable(st, action):
-            for step in implied_steps(st, action):
-                st = apply(st, step)
-                out.append(step)
+        for step in implied_steps(st, action):
+            st = apply(st, step)
+            out.append(step)
         st = apply(st, action)
         out.append(action)
     return tuple(out)

@@ -61,9 +61,11 @@ class LogLinearModel:
     def clear_cache(self) -> None:
         self._cache.clear()
 
-    def score_sequence(self, ctx, state: K.KitchenState, seq: Sequence[K.Action]) -> float:
-        """R(d_j, S..) of one full sentence sequence."""
-        return sum(self.descriptor_score(ctx, d) * n for d, n in descriptor_counts(ctx, state, seq).items())
+    def score_sequence(self, ctx, state: K.KitchenState, seq: Sequence[K.Action],
+                       decisions: Sequence[str] = ()) -> float:
+        """R(d_j, S..) of one full sentence sequence (and the grounding decisions behind it)."""
+        return sum(self.descriptor_score(ctx, d) * n
+                   for d, n in descriptor_counts(ctx, state, seq, decisions).items())
 
     # --- persistence -----------------------------------------------------------------------------
     def to_json(self) -> dict:
@@ -81,9 +83,11 @@ class LogLinearModel:
         return sum(len(r) for r in self.w.values())
 
 
-def descriptor_counts(ctx, state: K.KitchenState, seq: Sequence[K.Action]) -> Counter:
-    """D-multiset of a full sentence sequence (local descriptors of each step plus stop ones)."""
-    counts: Counter = Counter()
+def descriptor_counts(ctx, state: K.KitchenState, seq: Sequence[K.Action],
+                      decisions: Sequence[str] = ()) -> Counter:
+    """D-multiset of a full sentence sequence (local descriptors of each step plus stop ones, plus
+    the grounding decisions that produced it)."""
+    counts: Counter = Counter('dec=' + d for d in decisions)
     st = state
     prev: tuple[K.Action, ...] = ()
     for action in seq:
@@ -127,6 +131,35 @@ class TrainingSentence:
     ctx: F.SentenceContext
     state: K.KitchenState
     gold: tuple[K.Action, ...]
+    #: the grounded readings of the sentence, (actions, decisions); None: beam n-best + perturbations
+    candidates: list | None = None
+
+
+def candidate_set(model: 'LogLinearModel', ex: TrainingSentence, beam_width: int, nbest: int
+                  ) -> tuple[list[tuple], list[tuple[str, ...]]]:
+    """(sequences, decisions) to normalize over, the gold first.
+
+    With grounded candidates, the gold takes the decisions of the candidate that equals it (none
+    when no reading produces it: the model then learns from its action descriptors alone).
+    """
+    gold_key = tuple(a.signature() for a in ex.gold)
+    if ex.candidates is not None:
+        seqs, decs = [ex.gold], [()]
+        for acts, dec in ex.candidates:
+            key = tuple(a.signature() for a in acts)
+            if key == gold_key:
+                decs[0] = tuple(dec)
+                continue
+            seqs.append(tuple(acts))
+            decs.append(tuple(dec))
+        return seqs, decs
+    cands = {gold_key: ex.gold}
+    for c in B.sentence_beam(model, ex.ctx, ex.state, width=beam_width, k=nbest):
+        cands.setdefault(tuple(a.signature() for a in c.actions), c.actions)
+    for p in perturbations(ex.ctx, ex.state, ex.gold):
+        cands.setdefault(tuple(a.signature() for a in p), p)
+    seqs = list(cands.values())
+    return seqs, [()] * len(seqs)
 
 
 def train(data: Sequence[Sequence[TrainingSentence]], epochs: int = 12, lr: float = 0.3,
@@ -152,13 +185,10 @@ def train(data: Sequence[Sequence[TrainingSentence]], epochs: int = 12, lr: floa
         nll = 0.0
         for ex in order:
             model.clear_cache()
-            cands = {tuple(a.signature() for a in ex.gold): ex.gold}
-            for c in B.sentence_beam(model, ex.ctx, ex.state, width=beam_width, k=nbest):
-                cands.setdefault(tuple(a.signature() for a in c.actions), c.actions)
-            for p in perturbations(ex.ctx, ex.state, ex.gold):
-                cands.setdefault(tuple(a.signature() for a in p), p)
-            seqs = list(cands.values())
-            counts = [descriptor_counts(ex.ctx, ex.state, s) for s in seqs]
+            seqs, decs = candidate_set(model, ex, beam_width, nbest)
+            if len(seqs) < 2:
+                continue
+            counts = [descriptor_counts(ex.ctx, ex.state, s, d) for s, d in zip(seqs, decs)]
             scores = np.array([sum(model.descriptor_score(ex.ctx, d) * n for d, n in c.items())
                                for c in counts])
             scores -= scores.max()

@@ -35,7 +35,9 @@ def test_core_of_reports_akg_cores_to_the_inferencer():
     inf = FakeInferencer()
     r, _ = _runner(inferencer=lambda: inf)
     r.run(RecipeJob('r1', 'Add butter. Frobnicate it.'))
-    assert ('add', 'Pouring') in inf.core_calls and ('frobnicate', None) in inf.core_calls
+    calls = dict(inf.core_calls)
+    assert calls['add'].action_core == 'Pouring' and calls['add'].action_group == 'Pouring'
+    assert calls['frobnicate'] is None
 
 
 def test_parse_error_is_an_error_status_with_the_message():

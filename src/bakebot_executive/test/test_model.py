@@ -95,7 +95,7 @@ def test_context_features_use_cores_only_when_given():
 
 
 def test_training_learns_tiny_corpus(tmp_path):
-    recipes = C.load_split('train')[:3]
+    recipes = C.load_split('own-train')[:3]
     data = []
     for r in recipes:
         ctxs = C.gold_contexts(r, [], None)

@@ -1,0 +1,556 @@
+"""Grounding: a sentence's parsed verbs become candidate plans, each argument tied to the kitchen.
+
+Every verb of a sentence gets a *frame*: its family (what the kitchen can do with it: from its AKG
+action group, `data/verb_families.yaml`), the ingredients its arguments name (directly or through a
+group reference: "the dry ingredients", "everything", "the batter"), where it puts things (the
+working vessel, the oven vessel, the oven) and its numbers.  `candidates(ctx, state)` compiles the
+frames into action sequences in the kitchen's state; where the reading of a verb is uncertain (an
+AKG match that is not direct, a verb with two readings) each reading is a separate candidate, and
+the log-linear model chooses (BakeBot's reward over candidate state sequences).  A verb that the
+kitchen cannot do becomes a `human` step with the reason; it is never replaced by a primitive.
+"""
+from __future__ import annotations
+
+import itertools
+import re
+from dataclasses import dataclass, field
+from functools import lru_cache
+from pathlib import Path
+from typing import Any, Callable, Sequence
+
+import yaml
+
+from . import features as F
+from . import kitchen as K
+
+FAMILIES_FILE = Path(__file__).resolve().parent / 'data' / 'verb_families.yaml'
+ROBOT_FAMILIES = frozenset('''pour mix scrape place spread sprinkle reserve remove preheat bake cool
+refrigerate wait grease drain peel core cut slice dice halve quarter julienne'''.split())
+MAX_CANDIDATES = 24
+#: Families of operations on an ingredient in its own bowl; coordinated ones share one object.
+SHARES_OBJECT = frozenset('peel core cut slice dice halve quarter julienne drain'.split())
+
+
+@dataclass(frozen=True)
+class Sense:
+    """What the AKG says of a verb: action core, action group and how it matched."""
+
+    core: str | None = None
+    group: str | None = None
+    match: str = 'none'        # direct | synonym | similarity | prefix | llm | none
+
+    @staticmethod
+    def of(value: Any) -> 'Sense':
+        """Accept a Sense, a reasoner Resolution-like object, a dict, a core string or None."""
+        if value is None:
+            return Sense()
+        if isinstance(value, Sense):
+            return value
+        if isinstance(value, str):
+            return Sense(value or None, None, 'direct' if value else 'none')
+        get = value.get if isinstance(value, dict) else (lambda k, d=None: getattr(value, k, d))
+        core = get('action_core') or get('core') or None
+        if get('matched', True) is False or get('ok', True) is False:
+            core = None
+        kind = str(get('match_kind') or get('match') or ('direct' if core else 'none'))
+        return Sense(core, (get('action_group') or get('group') or None) if core else None,
+                     kind if core else 'none')
+
+
+@lru_cache(maxsize=4)
+def load_families(path: str = str(FAMILIES_FILE)) -> tuple[dict[str, str], dict[str, str]]:
+    """(AKG group -> family, verb lemma -> family) from the data file."""
+    data = yaml.safe_load(Path(path).read_text())
+    return dict(data.get('groups') or {}), dict(data.get('lemmas') or {})
+
+
+# --- words that tell where things go and what a phrase refers to ------------------------------------
+
+OVEN_VESSEL = re.compile(r'\b(pans?|sheets?|trays?|tins?|(?:baking|casserole|pie|souffle|gratin|'
+                         r'serving|shallow|ovenproof|oven-proof) dish(?:es)?|dish(?:es)?|casseroles?|'
+                         r'cups|muffin|ramekins?|plates?|molds?|moulds?|loaf|crust|shells?|'
+                         r'cases|liners|jelly ?roll)\b', re.I)
+WORK_VESSEL = re.compile(r'\b(bowls?|pots?|saucepans?|skillets?|blender|processor|mixer|jars?|'
+                         r'pitchers?|glass(?:es)?|shaker|container|dutch oven|wok|stockpot|kettle)\b',
+                         re.I)
+OVEN = re.compile(r'\boven\b', re.I)
+FRIDGE = re.compile(r'\b(refrigerator|fridge|freezer|icebox)\b', re.I)
+CUT_RESULT = [(re.compile(r'\b(in|into) (half|halves)\b', re.I), 'halve'),
+              (re.compile(r'\b(in|into) quarters\b', re.I), 'quarter'),
+              (re.compile(r'\binto (\w+ )?(cubes|dice)\b', re.I), 'dice'),
+              (re.compile(r'\binto (\w+ )?(strips|matchsticks|sticks)\b', re.I), 'julienne'),
+              (re.compile(r'\binto (\w+ )?(slices|rounds)\b', re.I), 'slice')]
+ASIDE = re.compile(r'\baside\b', re.I)
+REF_ALL = re.compile(r'\b(all (?:of )?(?:the )?(?:remaining )?ingredients|everything|the rest|'
+                     r'(?:the )?remaining ingredients|rest of (?:the )?ingredients|'
+                     r'all remaining|other ingredients)\b', re.I)
+REF_DRY = re.compile(r'\bdry ingredients\b', re.I)
+REF_WET = re.compile(r'\b(wet|liquid) ingredients\b', re.I)
+REF_BOWL = re.compile(r'\b(mixture|batter|dough|sauce|filling|mix|paste|it|them|this|contents)\b', re.I)
+PRODUCT_AFTER = re.compile(r'^\s*[-\s]*(mixture|batter|dough|mix|paste|sauce|filling|crust|'
+                           r'layer|topping|glaze|syrup|dressing|marinade|liquid)\b', re.I)
+#: Verbs that, with "oven" as their object, switch it on ("Heat oven to 325 degrees").
+OVEN_ON = frozenset(['heat', 'warm', 'set', 'turn on', 'turn', 'switch on', 'light'])
+NOT_AN_ACTION = re.compile(r'^\s*(makes?|yields?|serves?|servings?|enjoy|note|tip|variation)\b',
+                           re.I)
+
+
+@dataclass
+class Frame:
+    """One verb of a sentence, grounded to the kitchen."""
+
+    verb: dict
+    lemma: str
+    family: str
+    readings: tuple[str, ...]           # alternatives, the first is the default
+    sense: Sense
+    ingredients: list[str] = field(default_factory=list)   # named, in text order
+    refs: list[str] = field(default_factory=list)          # 'all' | 'dry' | 'wet' | 'bowl'
+    dest: str = ''                     # 'oven_vessel' | 'work_vessel' | 'oven' | 'aside' | ''
+    duration_s: float | None = None
+    temperature_c: float | None = None
+
+    @property
+    def index(self) -> int | None:
+        return int(self.verb['index']) if 'index' in self.verb else None
+
+
+def verb_lemma(verb: dict) -> str:
+    """Untrimmed lowercase lemma, with the particle ("set aside") when the verb has one."""
+    lemma = str(verb.get('lemma_untrimmed') or verb.get('lemma') or '').lower().strip()
+    particle = str(verb.get('particle') or '').lower().strip()
+    return f'{lemma} {particle}' if particle else lemma
+
+
+def family_of(verb: dict, sense: Sense, families: tuple[dict, dict] | None = None) -> tuple[str, tuple[str, ...]]:
+    """(family, readings) of a verb: the lemma table first, then its AKG group.
+
+    A non-direct AKG match (synonym, similarity, prefix, llm) is uncertain: the verb may also be a
+    step for a person, so that reading is offered too.  An unknown verb is a `human` step.
+    """
+    groups, lemmas = families or load_families()
+    full = verb_lemma(verb)
+    base = full.split(' ')[0]
+    if full in lemmas:
+        fam = lemmas[full]
+        return fam, (fam,)
+    if base in lemmas:
+        fam = lemmas[base]
+        if ' ' in full and fam in ('mix', 'pour') and full.endswith(' together'):
+            return 'mix', ('mix',)
+        return fam, (fam,)
+    if sense.core and sense.group in groups:
+        fam = groups[sense.group]
+        if sense.match in ('direct',):
+            return fam, (fam,)
+        return fam, ((fam, 'human') if fam != 'human' else ('human',))
+    return 'human', ('human',)
+
+
+def _arg_spans(verb: dict, ctx_start: int, roles: Sequence[str] | None = None) -> list[tuple[int, int, str, str]]:
+    out = []
+    for arg in verb.get('arguments') or []:
+        role = str(arg.get('role') or '')
+        if roles is not None and role not in roles:
+            continue
+        a, b = int(arg.get('start', -1)), int(arg.get('end', -1))
+        if a < 0 or b <= a:
+            continue
+        out.append((a - ctx_start, b - ctx_start, role, str(arg.get('text') or '')))
+    return out
+
+
+def _dest_kind(text: str) -> str:
+    if ASIDE.search(text):
+        return 'aside'
+    if FRIDGE.search(text):
+        return 'fridge'
+    if OVEN_VESSEL.search(text):
+        return 'oven_vessel'
+    if OVEN.search(text) and not WORK_VESSEL.search(text):
+        return 'oven'
+    if WORK_VESSEL.search(text):
+        return 'work_vessel'
+    return ''
+
+
+def build_frames(ctx: F.SentenceContext, sense_of: Callable[[dict], Sense] | None = None,
+                 families: tuple[dict, dict] | None = None) -> list[Frame]:
+    """Ground the sentence's verbs (negated ones are dropped: "do not overmix")."""
+    text = ctx.text
+    verbs = [v for v in ctx.verbs if not v.get('negated')]
+    if not ctx.verbs:
+        verbs = _leading_verb(ctx)
+    # ingredient mentions that name an intermediate product ("the flour mixture") are the bowl
+    mentions = [m for m in ctx.mentions if not PRODUCT_AFTER.match(text[m.end:])]
+    frames: list[Frame] = []
+    claimed: set[str] = set()
+    for k, verb in enumerate(verbs):
+        sense = sense_of(verb) if sense_of else Sense()
+        after = re.split(r'[;,.]| and | then ', text[int(verb.get('end', 0)) - ctx.start:])[0]
+        m = re.search(r'\b(together|aside)\b', after, re.I)
+        if not verb.get('particle') and m:
+            verb = dict(verb, particle=m.group(1).lower())
+        if re.search(r'\boven\b', after, re.I) and verb_lemma(verb) in OVEN_ON:
+            verb = dict(verb, lemma_untrimmed='preheat', particle='')
+        fam, readings = family_of(verb, sense, families)
+        if fam == 'pour' and readings == ('pour',):
+            readings = ('pour', 'mix')       # "Add cornflakes last." may close the mixing (Fig. 4)
+        if fam == 'cut':
+            fam = next((op for rx, op in CUT_RESULT if rx.search(after)), fam)
+            readings = (fam,) + tuple(r for r in readings if r != 'cut')
+        spans = _arg_spans(verb, ctx.start)
+        obj_spans = [(a, b) for a, b, role, _ in spans if role not in ('condition', 'manner', 'purpose',
+                                                                       'temperature', 'duration')]
+        frame = Frame(verb, verb_lemma(verb), fam, readings, sense)
+        for m in mentions:
+            if any(a <= m.start < b for a, b in obj_spans) and m.ingredient not in claimed:
+                frame.ingredients.append(m.ingredient)
+                claimed.add(m.ingredient)
+        if fam == 'sprinkle' and re.search(r'\bwith\b', after, re.I):
+            # "Top the salmon with onion": what comes before "with" is the food, not the topping
+            cut_at = int(verb.get('end', 0)) - ctx.start + re.search(r'\bwith\b', after, re.I).start()
+            frame.ingredients = [x for x in frame.ingredients
+                                 if all(m.start >= cut_at for m in mentions if m.ingredient == x)]
+        if fam == 'cut' and len(frame.ingredients) > 1 and re.search(r'\binto\b', after, re.I):
+            frame.readings = ('mix', 'cut')       # "cut the butter into the flour"
+        arg_text = ' '.join(t for _, _, role, t in spans if role not in ('condition',))
+        dest_text = ' '.join(t for _, _, role, t in spans if role in ('destination', 'location', 'source'))
+        frame.dest = _dest_kind(dest_text) or _dest_kind(after if FRIDGE.search(after) else '') or \
+            ('aside' if fam == 'reserve' else '')
+        if frame.dest == 'fridge' and fam in ('place', 'wait', 'human', 'remove'):
+            frame.family, frame.readings = 'refrigerate', ('refrigerate',)
+        if REF_DRY.search(arg_text):
+            frame.refs.append('dry')
+        if REF_WET.search(arg_text):
+            frame.refs.append('wet')
+        if REF_ALL.search(arg_text):
+            frame.refs.append('all')
+        obj_text = ' '.join(t for _, _, role, t in spans if role == 'object')
+        if REF_BOWL.search(obj_text) and not frame.refs:
+            frame.refs.append('bowl')
+        for _, _, role, t in spans:
+            pass
+        frame.duration_s = _value(verb, 'duration')
+        frame.temperature_c = _value(verb, 'temperature')
+        frames.append(frame)
+    # mentions no verb argument holds go to the closest verb before them that takes ingredients
+    for m in mentions:
+        if m.ingredient in claimed:
+            continue
+        owner = None
+        for frame in frames:
+            if int(frame.verb.get('start', 0)) - ctx.start <= m.start:
+                owner = frame
+        if owner is None and frames:
+            owner = frames[0]
+        if owner is not None:
+            owner.ingredients.append(m.ingredient)
+            claimed.add(m.ingredient)
+    # coordinated operations share their object ("Peel, core and slice the apples")
+    for i, frame in enumerate(frames):
+        if frame.family in SHARES_OBJECT and not frame.ingredients and set(frame.refs) <= {'bowl'}:
+            for j in sorted(range(len(frames)), key=lambda j: (abs(j - i), -j)):
+                if j != i and frames[j].family in SHARES_OBJECT and frames[j].ingredients:
+                    frame.ingredients = list(frames[j].ingredients)
+                    break
+    # "let cool", "allow to stand": the helper verb gives nothing when another verb follows
+    for i, frame in enumerate(frames):
+        if frame.family == 'aux':
+            frame.family, frame.readings = ('none', ('none',)) if i + 1 < len(frames) else \
+                ('wait', ('wait',))
+    # the sentence's numbers go to the verb that uses them when the parser left them unattached
+    for frame in frames:
+        if frame.family in ('bake', 'wait', 'cool', 'refrigerate'):
+            if frame.duration_s is None and sum(f.family in ('bake', 'wait', 'cool', 'refrigerate')
+                                                for f in frames) == 1:
+                frame.duration_s = ctx.duration_s
+        if frame.family in ('bake', 'preheat') and frame.temperature_c is None:
+            frame.temperature_c = ctx.temperature_c
+    return frames
+
+
+def _leading_verb(ctx: F.SentenceContext) -> list[dict]:
+    """The parser found no verb: read the first word as the imperative verb ("Blorp the flour.").
+
+    Only when the sentence starts with a word that is not an ingredient, a number or a yield/note
+    word; its arguments are the rest of the sentence.
+    """
+    m = re.match(r'\s*([A-Za-z]+)', ctx.text)
+    if not m or NOT_AN_ACTION.match(ctx.text) or any(x.start == m.start(1) for x in ctx.mentions):
+        return []
+    word = m.group(1).lower()
+    if word in F.STOP or len(word) < 3:
+        return []
+    a, b = ctx.start + m.start(1), ctx.start + m.end(1)
+    rest = ctx.text[m.end(1):].strip()
+    return [{'index': -1, 'lemma': word, 'lemma_untrimmed': word, 'surface': m.group(1), 'start': a,
+             'end': b, 'sentence_index': ctx.source_index, 'synthesized': True,
+             'arguments': [{'role': 'object', 'text': rest, 'start': b + 1, 'end': ctx.start + len(ctx.text)}]
+             if rest else []}]
+
+
+def _value(verb: dict, role: str) -> float | None:
+    for arg in verb.get('arguments') or []:
+        if arg.get('role') == role and arg.get('value') not in (None, ''):
+            try:
+                v = float(arg['value'])
+            except (TypeError, ValueError):
+                continue
+            if role == 'duration':
+                v = _lower_end(str(arg.get('text') or ''), v)
+            return float(round(v)) if role == 'temperature' else v
+    return None
+
+
+def _lower_end(text: str, value: float) -> float:
+    """The parser gives a range's middle ("25-30 minutes" -> 1650 s); plans use its lower end."""
+    durs = F.durations_s(text)
+    return durs[0][0] if durs else value
+
+
+# --- compiling frames into actions --------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class Candidate:
+    """One reading of a sentence: its actions and the choices that produced it."""
+
+    actions: tuple[K.Action, ...]
+    decisions: tuple[str, ...]
+    reason: str = ''                   # why an empty plan is empty
+    verbs: tuple[int | None, ...] = ()  # the parser verb index each action realizes
+
+
+def referred(frame: Frame, state: K.KitchenState) -> list[str]:
+    """Unused ingredients the frame names, then those its group references take, in order."""
+    out = [x for x in frame.ingredients if x in state.unused]
+    for ref in frame.refs:
+        if ref == 'all':
+            extra = list(state.unused)
+        elif ref == 'dry':
+            extra = [x for x in state.unused if F.is_dry(x)]
+        elif ref == 'wet':
+            extra = [x for x in state.unused if not F.is_dry(x)]
+        else:
+            extra = []
+        out += [x for x in extra if x not in out]
+    return out
+
+
+def compile_frame(frame: Frame, reading: str, state: K.KitchenState, ctx: F.SentenceContext,
+                  last_ingredient: str | None) -> list[K.Action]:
+    """The actions of one verb under one reading (human steps carry the verb and the reason)."""
+    ings = referred(frame, state)
+    st = state
+    out: list[K.Action] = []
+
+    def emit(action: K.Action) -> bool:
+        nonlocal st
+        steps = K.with_implied(st, action)
+        for a in steps:
+            st = K.apply(st, a)
+            out.append(a)
+        return bool(steps)
+
+    def person(reason: str) -> list[K.Action]:
+        return [K.human(ctx.text.strip(), frame.lemma, reason)]
+
+    if reading in ('human',):
+        why = (f"no robot primitive for '{frame.lemma}'" if frame.family == 'human' or not frame.sense.core
+               else f"'{frame.lemma}' ({frame.sense.group or frame.sense.core}) is not something this "
+                    'kitchen can do')
+        return person(why)
+    if reading == 'none':
+        return []
+    if reading == 'pour' and not (frame.dest == 'work_vessel' and not ings and st.bowl):
+        for x in ings:
+            emit(K.pour(x))
+        if frame.dest == 'oven_vessel' and st.bowl and (not ings or 'bowl' in frame.refs):
+            emit(K.scrape())            # "pour the batter into the pan", "pour onto a sheet"
+        return out
+    if reading == 'mix':
+        for x in ings:
+            emit(K.pour(x))
+        if st.bowl:
+            emit(K.mix())
+        return out
+    if reading == 'scrape':
+        if frame.dest == 'work_vessel':
+            return person(f"'{frame.lemma}' into another vessel: the robot has one working vessel")
+        for x in ings:
+            emit(K.pour(x))
+        if st.bowl and not ings:
+            emit(K.scrape())
+        elif not out:
+            return person(f"'{frame.lemma}': nothing in the mixing bowl to move")
+        return out
+    if reading == 'place':
+        if frame.dest == 'oven':
+            emit(K.bake(st, frame.duration_s, frame.temperature_c))
+            return out or person("nothing on the cookie sheet to put in the oven")
+        if frame.dest == 'aside':
+            if st.bowl:
+                emit(K.place(K.MIXING_BOWL, K.TABLE))
+            return out
+        if ings:
+            for x in ings:
+                emit(K.pour(x))
+            return out
+        if frame.dest == 'oven_vessel' and st.bowl and not st.sheet:
+            emit(K.scrape())
+            return out
+        if frame.dest and last_ingredient in st.unused:
+            emit(K.pour(last_ingredient))      # "Place in a slow cooker." (what was just named)
+            return out
+        return person(f"'{frame.lemma}': no robot primitive for placing this")
+    if reading == 'spread':
+        if st.bowl and not st.sheet and not ings:
+            emit(K.scrape())
+            return out
+        return person(f"'{frame.lemma}': spreading on food is done by a person")
+    if reading == 'reserve':
+        if st.bowl:
+            emit(K.place(K.MIXING_BOWL, K.TABLE))
+        return out
+    if reading == 'remove':
+        if frame.dest == 'oven' or OVEN.search(ctx.text) and st.sheet_baked:
+            return []
+        return person(f"'{frame.lemma}': taking food out of a pan is done by a person")
+    if reading == 'sprinkle':
+        for x in ings:
+            emit(K.sprinkle(st, x))
+        if not out and not frame.ingredients:
+            return person(f"'{frame.lemma}': nothing to sprinkle")
+        return out
+    if reading == 'preheat':
+        if frame.temperature_c is None:
+            return person('preheat: the text gives no temperature')
+        emit(K.preheat(frame.temperature_c))
+        return out
+    if reading == 'bake':
+        if not emit(K.bake(st, frame.duration_s, frame.temperature_c)):
+            if frame.temperature_c is not None and st.oven_temp_c != frame.temperature_c:
+                emit(K.preheat(frame.temperature_c))
+            if not out:
+                return person(f"'{frame.lemma}': {K.why_not(st, K.bake(st, frame.duration_s))}")
+        return out
+    if reading == 'pour' and frame.dest == 'work_vessel' and not ings and st.bowl:
+        return person(f"'{frame.lemma}' into another vessel (a glass, a pot): done by a person")
+    if reading in ('cool', 'refrigerate'):
+        emit(K.cool(st, reading, frame.duration_s))
+        return out
+    if reading == 'wait':
+        if frame.duration_s is None:
+            return person(f"'{frame.lemma}' without a duration: a person judges when it is ready")
+        emit(K.wait(frame.duration_s))
+        return out
+    if reading == 'grease':
+        emit(K.grease())
+        return out
+    if reading in ('drain', 'peel', 'core') or reading in K.CUT_PRIOR:
+        if frame.ingredients and all(st.done(x, reading) for x in frame.ingredients):
+            return []                          # "rinse and drain": already drained
+        targets = ings or ([last_ingredient] if reading == 'drain' and last_ingredient in st.unused
+                           and not frame.ingredients else [])
+        if not targets and reading == 'drain' and last_ingredient and st.done(last_ingredient, 'drain'):
+            return []
+        for x in targets:
+            emit(K.ingredient_op(reading, x))
+        if not out:
+            return person(f"'{frame.lemma}': {'the food is no longer in its own bowl' if not targets else K.why_not(st, K.ingredient_op(reading, targets[0]))}")
+        return out
+    return person(f"no robot primitive for '{frame.lemma}'")
+
+
+def compile_sentence(frames: Sequence[Frame], readings: Sequence[str], state: K.KitchenState,
+                     ctx: F.SentenceContext, last_ingredient: str | None = None
+                     ) -> tuple[tuple[K.Action, ...], tuple[int | None, ...]]:
+    """(actions, verb index of each) for one reading per frame; consecutive human steps merge."""
+    out: list[K.Action] = []
+    verbs: list[int | None] = []
+    st = state
+    for frame, reading in zip(frames, readings):
+        acts = compile_frame(frame, reading, st, ctx, last_ingredient)
+        for a in acts:
+            if a.primitive == 'human' and out and out[-1].primitive == 'human':
+                continue
+            st = K.apply(st, a)
+            out.append(a)
+            verbs.append(frame.index if frame.index is not None and frame.index >= 0 else None)
+        if frame.ingredients:
+            last_ingredient = frame.ingredients[-1]
+    return tuple(out), tuple(verbs)
+
+
+def candidates(ctx: F.SentenceContext, state: K.KitchenState, frames: Sequence[Frame],
+               last_ingredient: str | None = None) -> list[Candidate]:
+    """Every reading of the sentence (deduplicated), the default reading first, and the empty plan."""
+    out: dict[tuple, Candidate] = {}
+    if not frames:
+        reason = 'no verb: not an instruction' if ctx.text.strip() else 'empty'
+        word = (re.findall(r'[A-Za-z]+', ctx.text) or [''])[0].lower()
+        return [Candidate((), ('empty:no_verb',), reason),
+                Candidate((K.human(ctx.text.strip(), word, f"no verb the robot knows ('{word}')"),),
+                          ('human:no_verb',))]
+    options = [f.readings for f in frames]
+    for combo in itertools.islice(itertools.product(*options), MAX_CANDIDATES):
+        acts, verbs = compile_sentence(frames, combo, state, ctx, last_ingredient)
+        decisions = tuple(f'{f.family}>{r}' for f, r in zip(frames, combo) if len(f.readings) > 1)
+        if not out:
+            decisions += ('default',)
+        key = tuple(a.signature() for a in acts)
+        if key not in out:
+            out[key] = Candidate(acts, decisions, '', verbs)
+    if () not in out:
+        out[()] = Candidate((), ('empty',), 'not an instruction')
+    elif not out[()].reason:
+        c = out[()]
+        out[()] = Candidate((), c.decisions, _empty_reason(ctx, frames))
+    return list(out.values())
+
+
+def _empty_reason(ctx: F.SentenceContext, frames: Sequence[Frame]) -> str:
+    if NOT_AN_ACTION.match(ctx.text):
+        return 'not an instruction (yield or note)'
+    if frames and all(f.family == 'none' for f in frames):
+        return 'no action asked'
+    return 'nothing left to do: what it names is already done or already in the bowl'
+
+
+def frame_features(frames: Sequence[Frame], with_akg: bool, ctx: F.SentenceContext | None = None
+                   ) -> list[str]:
+    """General context features C(d) of a sentence: verbs, families, AKG sense, references."""
+    feats = {'bias'}
+    if ctx is not None:
+        if ctx.mentions:
+            feats.add('mentions')
+        if NOT_AN_ACTION.match(ctx.text):
+            feats.add('yield_or_note')
+        if not frames:
+            word = (re.findall(r'[A-Za-z]+', ctx.text) or [''])[0].lower()
+            feats.add('w0=' + word)
+    for k, f in enumerate(frames):
+        feats.add('v=' + f.lemma)
+        feats.add('fam=' + f.family)
+        if k == 0:
+            feats.add('fam0=' + f.family)
+        if f.dest:
+            feats.add(f'dest={f.family}:{f.dest}')
+        for r in f.refs:
+            feats.add(f'ref={f.family}:{r}')
+        if not f.ingredients and not f.refs:
+            feats.add(f'noobj={f.family}')
+        if with_akg:
+            feats.add(f'match={f.sense.match}')
+            feats.add(f'match={f.family}:{f.sense.match}')
+            if f.sense.group:
+                feats.add('group=' + f.sense.group)
+            if f.sense.core:
+                feats.add('core=' + F.normalize_core(f.sense.core))
+    if not frames:
+        feats.add('no_verb')
+    if any(f.ingredients for f in frames):
+        feats.add('names_ingredients')
+    if len(frames) > 1:
+        feats.add('multi_verb')
+    return sorted(feats)
