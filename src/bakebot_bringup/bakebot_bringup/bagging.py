@@ -15,7 +15,7 @@ from pathlib import Path
 from rosbags.rosbag2 import StoragePlugin, Writer
 from rosbags.typesys import Stores, get_typestore, get_types_from_msg
 
-TERMINAL_STATES = frozenset({'done', 'failed', 'canceled', 'error'})
+TERMINAL_STATES = frozenset({'done', 'done_with_deviations', 'failed', 'canceled', 'error'})
 _SAFE_ID = re.compile(r'[^A-Za-z0-9_.-]+')
 
 

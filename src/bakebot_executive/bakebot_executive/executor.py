@@ -15,6 +15,7 @@ import threading
 import time
 from typing import Any, Callable
 
+from . import checker
 from .clients import PrimitiveStatus
 from .help import HelpDesk
 from .machine import ROBOT, AssembledPlan, AssemblyConfig, Step, apply_effects, assemble, build_machine, \
@@ -26,6 +27,9 @@ from .primitives import Defaults, MotionPrimitive, Param, PlanContext, describe_
 IDLE, PARSING, PLANNING, RUNNING = 'idle', 'parsing', 'planning', 'running'
 WAITING_FOR_HELP, DONE, FAILED, CANCELED, ERROR, PAUSED = \
     'waiting_for_help', 'done', 'failed', 'canceled', 'error', 'paused'
+#: The recipe ran to the end, but not as written: a sentence was not executed or an ingredient
+#: never reached the dish (ExecutionStatus.DONE_WITH_DEVIATIONS; `done` is a full match).
+DONE_WITH_DEVIATIONS = 'done_with_deviations'
 # StepOutcome.outcome values.
 SUCCEEDED, HUMAN_DONE, SKIPPED, STEP_FAILED, ABORTED, STEP_CANCELED = \
     'succeeded', 'human_done', 'skipped', 'failed', 'aborted', 'canceled'
@@ -90,8 +94,8 @@ class RunReport:
 
     @property
     def success(self) -> bool:
-        """True when the recipe ran to the end."""
-        return self.outcome == 'done'
+        """True when the recipe ran to the end (done, or done with deviations from the recipe)."""
+        return self.outcome in ('done', DONE_WITH_DEVIATIONS)
 
     def sentences_without_human(self) -> tuple[int, int]:
         """(sentences whose every step the robot did, sentences with steps)."""
@@ -428,6 +432,7 @@ class RecipeRunner:
         if inf is None:
             return self._end('failed', self._inferencer_error, ERROR, t0)
         plan_obj = inf.infer(parsed, core_of=self._core_lookup(parsed, resolutions))
+        violations = self._check(plan_obj, parsed)
         plan = plan_obj.to_dict() if hasattr(plan_obj, 'to_dict') else dict(plan_obj)
         cfg = replace(self.assembly, unsupported=frozenset(self.assembly.unsupported) | self.executor.unsupported)
         assembled = assemble(plan, parsed, resolutions, cfg, recipe_id=job.recipe_id)
@@ -438,7 +443,53 @@ class RecipeRunner:
                   '\n  '.join(assembled.summary()))
         if job.cancel.is_set():
             return self._end('canceled', 'canceled before execution', CANCELED, t0)
-        return self.executor.run(assembled, job.cancel)
+        report = self.executor.run(assembled, job.cancel)
+        return self._deviations(report, plan, violations)
+
+    def _check(self, plan_obj: Any, parsed: dict) -> list:
+        """Run the plan invariants; repair what a person can do; say what is wrong on the status."""
+        if not hasattr(plan_obj, 'sentences'):
+            return []
+        found = checker.check(plan_obj, listed=bool(parsed.get('ingredients')))
+        violations = checker.repair(plan_obj, found)
+        if violations:
+            self._emit(PLANNING, checker.format_violations(violations))
+            self._log('warn', checker.format_violations(violations))
+        return violations
+
+    def _deviations(self, report: RunReport, plan: dict, violations: list) -> RunReport:
+        """`done` only when every sentence was executed and every ingredient reached the dish."""
+        if report.outcome != 'done':
+            return report
+        done_ok = (SUCCEEDED, HUMAN_DONE)
+        not_executed = sorted({r.sentence_index + 1 for r in report.steps
+                               if r.sentence_index >= 0 and r.outcome not in done_ok})
+        reached = set()
+        for r in report.steps:
+            if r.outcome in done_ok:
+                reached.update(str(p.value) for p in r.parameters
+                               if getattr(p, 'name', '') in ('ingredient', 'object'))
+        by_sentence = {int(s.get('index', i)): s for i, s in enumerate(plan.get('sentences') or [])}
+        for r in report.steps:
+            if r.outcome in done_ok and r.primitive == 'human' and r.sentence_index in by_sentence:
+                reached.update(by_sentence[r.sentence_index].get('ingredients') or [])
+        used_by_plan = {str(a.get('args', {}).get('ingredient') or a.get('args', {}).get('object'))
+                        for s in plan.get('sentences') or [] for a in s.get('actions') or []}
+        missing = [x for x in plan.get('ingredients') or [] if x not in reached and
+                   (x in used_by_plan or any(v.kind == 'unused_ingredient' and f"'{x}'" in v.message
+                                             for v in violations))]
+        flagged = [v for v in violations if not v.repaired and v.kind != 'unused_ingredient']
+        if not (not_executed or missing or flagged):
+            return report
+        parts = []
+        if not_executed:
+            parts.append('sentences not executed: ' + ', '.join(map(str, not_executed)))
+        if missing:
+            parts.append('ingredients that never reached the dish: ' + ', '.join(missing))
+        parts += [v.message for v in flagged]
+        message = f'{report.message}; deviations from the recipe: ' + '; '.join(parts)
+        self._emit(DONE_WITH_DEVIATIONS, message)
+        return replace(report, outcome=DONE_WITH_DEVIATIONS, message=message)
 
     @staticmethod
     def _core_lookup(parsed: dict, resolutions: dict) -> Callable[..., Any]:

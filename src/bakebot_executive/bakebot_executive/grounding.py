@@ -234,9 +234,12 @@ def build_frames(ctx: F.SentenceContext, sense_of: Callable[[dict], Sense] | Non
         frame.duration_s = _value(verb, 'duration')
         frame.temperature_c = _value(verb, 'temperature')
         frames.append(frame)
-    # mentions no verb argument holds go to the closest verb before them that takes ingredients
+    # mentions no verb argument holds go to the closest verb before them that takes ingredients;
+    # a mention inside a condition or manner ("beat to a cream") is nobody's ingredient
+    no_object = [(a, b) for v in verbs for a, b, role, _ in _arg_spans(v, ctx.start)
+                 if role in ('condition', 'manner', 'purpose')]
     for m in mentions:
-        if m.ingredient in claimed:
+        if m.ingredient in claimed or any(a <= m.start < b for a, b in no_object):
             continue
         owner = None
         for frame in frames:
@@ -431,8 +434,7 @@ def compile_frame(frame: Frame, reading: str, state: K.KitchenState, ctx: F.Sent
         if not emit(K.bake(st, frame.duration_s, frame.temperature_c)):
             if frame.temperature_c is not None and st.oven_temp_c != frame.temperature_c:
                 emit(K.preheat(frame.temperature_c))
-            if not out:
-                return person(f"'{frame.lemma}': {K.why_not(st, K.bake(st, frame.duration_s))}")
+            return out + person(f"'{frame.lemma}': {K.why_not(st, K.bake(st, frame.duration_s))}")
         return out
     if reading == 'pour' and frame.dest == 'work_vessel' and not ings and st.bowl:
         return person(f"'{frame.lemma}' into another vessel (a glass, a pot): done by a person")

@@ -67,6 +67,7 @@ class SentencePlan:
     parser_sentence_index: int | None = None   # the parser's sentence this one comes from
     no_action_reason: str = ''                  # why a sentence yields no action ("yield", ...)
     ingredients: list[str] = field(default_factory=list)   # ingredients the sentence names
+    families: list[str] = field(default_factory=list)      # what its verbs ask (grounding families)
 
     @property
     def needs_human(self) -> bool:
@@ -184,7 +185,8 @@ class PlanInferencer:
             sentences.append(SentencePlan(ctx.index, ctx.text, ctx.start, ctx.end, planned,
                                           getattr(ctx, 'source_index', ctx.index),
                                           '' if cand.actions else (cand.reason or 'no action'),
-                                          [m.ingredient for m in ctx.mentions]))
+                                          [m.ingredient for m in ctx.mentions],
+                                          [f.family for f in ctx.frames]))
             st = K.run(st, cand.actions)
             states.append(st)
         model.clear_cache()

@@ -9,7 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 ERROR_STATES = ('error', 'failed')
-END_STATES = ('done', 'failed', 'canceled', 'error')
+END_STATES = ('done', 'done_with_deviations', 'failed', 'canceled', 'error')
 
 
 @dataclass

@@ -153,6 +153,11 @@ def _header_key(s: str) -> str:
     return re.sub(r'[^a-z ]', '', s.lower()).strip()
 
 
+#: Ingredient lines without a leading number ("pinch of salt", "salt to taste", "oil for frying").
+_UNQUANTIFIED_RE = re.compile(r'(?i)\b(to taste|pinch of|dash of|handful of|some|for (frying|greasing|'
+                              r'dusting|garnish|serving)|as needed|optional)\b|^\s*[-*•]\s*\w')
+
+
 def is_ingredient_line(s: str) -> bool:
     """Return True for lines like '200g (7 oz) butter', '2 cups flour', '- 1 egg'."""
     st = s.strip()
@@ -196,10 +201,16 @@ def layout(text: str) -> Layout:
         if re.fullmatch(r'(?i)step\s*\d{1,3}\s*[.:)\-]?', s):
             ln.kind = 'header'
             continue
+        after_blank = i > 0 and lines[i - 1].kind == 'blank'
+        if section == 'ingredients' and after_blank and s.endswith(('.', '!')) and len(words) > 2 \
+                and not is_ingredient_line(s):
+            section = ''   # a sentence after a blank line ends an ingredient section without a header
         if section == 'ingredients' and not re.match(r'^\s*\d{1,3}\s*[.)]\s+[A-Za-z]', s):
             ln.kind = 'ingredient'
             continue
-        if section != 'instructions' and is_ingredient_line(s):
+        prev_ing = i > 0 and lines[i - 1].kind == 'ingredient'
+        if section != 'instructions' and (is_ingredient_line(s) or prev_ing and _UNQUANTIFIED_RE.search(s)
+                                          and len(words) <= 6 and not s.endswith(('.', '!'))):
             ln.kind = 'ingredient'
             saw_content = True
             continue

@@ -5,6 +5,7 @@ string PLANNING=planning
 string RUNNING=running
 string WAITING_FOR_HELP=waiting_for_help
 string DONE=done
+string DONE_WITH_DEVIATIONS=done_with_deviations   # ran to the end, but a sentence was not executed or an ingredient never reached the dish
 string FAILED=failed
 string CANCELED=canceled
 string ERROR=error

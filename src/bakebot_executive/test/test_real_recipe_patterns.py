@@ -1,0 +1,121 @@
+"""The failure patterns of plans on real recipes (issue: plans that follow real recipes), and variants.
+
+Each runs the product's pipeline (recipe_parser + in-process AKG reasoner + grounding + the committed
+weights) and checks what a baker would check: the bake is not dropped, no ingredient is lost or
+invented, what the robot cannot do goes to a person, and the plan invariants hold.
+"""
+import pytest
+
+from bakebot_executive import checker
+from bakebot_executive.cli import plan_text
+
+
+def prims(plan, i=None):
+    sents = plan.sentences if i is None else [plan.sentences[i]]
+    return [a.primitive for s in sents for a in s.actions]
+
+
+def poured(plan, i=None):
+    sents = plan.sentences if i is None else [plan.sentences[i]]
+    return [a.args.get('ingredient') for s in sents for a in s.actions if a.primitive in ('pour', 'sprinkle')]
+
+
+def test_pour_into_pan_and_bake_keeps_the_bake():
+    plan = plan_text('Mix the flour and sugar. Pour the batter into the pan and bake for 30 minutes.',
+                     ingredients=['flour', 'sugar'])
+    assert prims(plan, 1) == ['scrape', 'bake']
+    assert plan.sentences[1].actions[-1].args['duration_s'] == 1800
+
+
+@pytest.mark.parametrize('sentence,temp', [
+    ('Pour into a buttered dish and bake at 200°C for 15-20 minutes.', 200),
+    ('Spoon the mixture into the tin and bake at 180 C for 25 minutes.', 180),
+])
+def test_bake_with_temperature_preheats_and_bakes(sentence, temp):
+    plan = plan_text('Beat the butter and sugar. ' + sentence, ingredients=['butter', 'sugar'])
+    acts = plan.sentences[1].actions
+    assert [a.primitive for a in acts] == ['scrape', 'preheat', 'bake']
+    assert acts[1].args['temperature_c'] == temp and acts[2].args['duration_s'] == 900 or \
+        acts[2].args['duration_s'] == 1500
+
+
+def test_bake_with_nothing_to_bake_goes_to_a_person_with_the_reason():
+    plan = plan_text('Bake for 30 minutes at 180 C.')
+    acts = plan.sentences[0].actions
+    assert acts[-1].primitive == 'human' and 'nothing on the cookie sheet' in acts[-1].args['reason']
+    assert not [v for v in checker.check(plan, listed=False) if v.kind == 'dropped_step']
+
+
+def test_ingredient_lines_without_quantities_are_ingredients():
+    text = 'Ingredients\n2 cups flour\npinch of salt\nsalt to taste\n1 cup sugar\n\nMix all ingredients together.'
+    plan = plan_text(text)
+    assert 'salt' in plan.ingredients
+    assert sorted(poured(plan)) == sorted(plan.ingredients)
+
+
+def test_mix_everything_pours_every_unused_ingredient():
+    plan = plan_text('Mix everything together.', ingredients=['flour', 'sugar', 'eggs', 'milk'])
+    assert poured(plan) == ['flour', 'sugar', 'eggs', 'milk'] and prims(plan)[-1] == 'mix'
+
+
+def test_sift_together_pours_all_three():
+    plan = plan_text('Sift together the flour, the baking powder and the salt.',
+                     ingredients=['flour', 'baking powder', 'salt', 'eggs'])
+    assert poured(plan) == ['flour', 'baking_powder', 'salt']
+
+
+def test_stir_into_bananas_pours_no_eggs():
+    plan = plan_text('Stir the melted butter into the mashed bananas.',
+                     ingredients=['butter', 'bananas', 'eggs'])
+    assert 'eggs' not in poured(plan) and set(poured(plan)) == {'butter', 'bananas'}
+
+
+def test_beat_to_a_cream_pours_no_cream():
+    plan = plan_text('Add sugar and beat to a cream.', ingredients=['butter', 'sugar', 'cream'])
+    assert poured(plan) == ['sugar'] and prims(plan) == ['pour', 'mix']
+
+
+def test_several_quantities_in_one_sentence():
+    plan = plan_text('Add 2 1/2 cups (300 g) of flour, 1/2 tsp salt and 3 large eggs.',
+                     ingredients=['flour', 'salt', 'eggs'])
+    assert poured(plan) == ['flour', 'salt', 'eggs']
+
+
+@pytest.mark.parametrize('sentence', ['Blorp the flour.', 'Roll the dough out.', 'Punch down and divide.',
+                                      'Cut into rounds.', 'Knead the dough for 5 minutes.',
+                                      'Frost the cake.'])
+def test_what_the_robot_cannot_do_goes_to_a_person(sentence):
+    plan = plan_text('Mix the flour and butter. ' + sentence, ingredients=['flour', 'butter'])
+    acts = plan.sentences[1].actions
+    assert [a.primitive for a in acts] == ['human'], acts
+    assert acts[0].args['reason']
+
+
+def test_peel_core_and_slice_keeps_the_core():
+    plan = plan_text('Peel, core and slice the apples.', ingredients=['apples'])
+    assert prims(plan) == ['peel', 'core', 'slice']
+
+
+def test_long_second_person_sentence():
+    plan = plan_text('You mix the butter and the sugar. You pour the batter into the tin, you smooth the '
+                     'top and you bake it for about 50 minutes.', ingredients=['butter', 'sugar'])
+    assert 'scrape' in prims(plan, 1) and 'bake' in prims(plan, 1)
+    assert plan.sentences[1].actions[prims(plan, 1).index('bake')].args['duration_s'] == 3000
+
+
+def test_no_action_sentences_say_why():
+    plan = plan_text('Mix the flour and sugar. Makes 24. Enjoy!', ingredients=['flour', 'sugar'])
+    assert [s.actions for s in plan.sentences[1:]] == [[], []]
+    assert all(s.no_action_reason for s in plan.sentences[1:])
+    assert checker.check(plan, listed=True) == []
+
+
+def test_checker_flags_unused_and_repairs_dropped_steps():
+    plan = plan_text('Mix the flour.', ingredients=['flour', 'sugar'])
+    found = checker.check(plan, listed=True)
+    assert [v.kind for v in found] == ['unused_ingredient'] and "'sugar'" in found[0].message
+    plan.sentences[0].actions.clear()
+    plan.sentences[0].no_action_reason = ''
+    fixed = checker.repair(plan, checker.check(plan, listed=True))
+    assert any(v.kind == 'no_action' and v.repaired for v in fixed)
+    assert plan.sentences[0].actions[-1].primitive == 'human'
