@@ -266,7 +266,11 @@ def eval_main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument('--epochs', type=int, default=TRAIN_DEFAULTS['epochs'], help='epochs for --cv')
     ap.add_argument('--risec', help='RISeC folder (train/, dev/); default $BAKEBOT_RISEC_DIR')
     ap.add_argument('--no-baselines', action='store_true', help='skip the two baselines')
+    ap.add_argument('--invariants', action='store_true',
+                    help='instead: run the product pipeline and the plan checker on every RISeC recipe')
     args = ap.parse_args(argv)
+    if args.invariants:
+        return invariants_report(args.risec, args.json)
     if args.cv:
         return cross_validate(args.cv, args.epochs, args.json, args.risec)
     try:
@@ -378,6 +382,34 @@ def run_baselines(recipes: Sequence[C.Recipe]) -> dict:
     if isinstance(prev, str):
         print(f'baseline previous_model skipped: {prev}', file=sys.stderr)
     return out
+
+
+def invariants_report(risec: str | None, as_json: bool) -> int:
+    """Plan invariant violations over all RISeC recipes, through the product's pipeline
+    (parser, in-process reasoner, grounding, committed weights; the annotated ingredient list)."""
+    recipes = C.load_split('risec-train', risec=risec) + C.load_split('risec-dev', risec=risec)
+    counts: dict[str, int] = {}
+    repaired = left = 0
+    examples = []
+    for r in recipes:
+        plan = plan_text(r.text, [n.replace('_', ' ') for n in r.world_ingredients])
+        found = checker.repair(plan, checker.check(plan, listed=True))
+        for v in found:
+            counts[v.kind] = counts.get(v.kind, 0) + 1
+            repaired += v.repaired
+            left += not v.repaired
+            if not v.repaired and len(examples) < 10:
+                examples.append(f'{r.source}: {v.message}')
+    out = {'recipes': len(recipes), 'violations_found': sum(counts.values()), 'by_kind': counts,
+           'repaired_to_human_steps': repaired, 'left_flagged': left, 'examples': examples}
+    if as_json:
+        print(json.dumps(out, indent=2))
+    else:
+        print(f"{len(recipes)} RISeC recipes: {out['violations_found']} invariant violations found, "
+              f"{repaired} repaired (a person is asked), {left} left flagged {counts}")
+        for e in examples:
+            print('  ' + e)
+    return 0
 
 
 def cross_validate(k: int, epochs: int, as_json: bool, risec: str | None = None) -> int:
