@@ -97,7 +97,7 @@ def test_killed_bridge_is_noticed_respawned_and_the_recipe_goes_on(tmp_path, pro
             time.sleep(0.2)
         result = commander.get_result()
         assert result is not None, 'the recipe hung after the bridge died'
-        assert result.outcome in ('done', 'failed', 'aborted'), result.outcome
+        assert result.outcome in ('done', 'done_with_deviations', 'failed', 'aborted'), result.outcome
         print(f'killed bridge noticed after {notice_s:.2f} s; outcome {result.outcome}: {result.message}')
         assert notice_s <= 10.0
     finally:

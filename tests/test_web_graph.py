@@ -326,7 +326,7 @@ def test_web_on_bakebot_up(ros_domain, processes, tmp_path):
         assert rows and any('bake' in r.text for r in rows), summary
         bag = text_of('#bag-path')
         assert bag.startswith(str(bags)) and '/web-' in bag, bag
-        assert summary.split()[1] in ('done', 'failed', 'aborted'), summary
+        assert summary.split()[1] in ('done', 'done_with_deviations', 'failed', 'aborted'), summary
     finally:
         driver.quit()
         if (tmp_path / 'web_bakebot_up.png').exists():

@@ -27,7 +27,9 @@ def test_text_to_done_with_a_human_step():
     assert [s.outcome for s in rep.steps] == ['succeeded', 'succeeded', 'skipped', 'succeeded', 'skipped']
     assert "AKG has no action core for the verb 'stir'" in rep.steps[4].detail
     states = [e.state for e in events]
-    assert states[:2] == ['parsing', 'planning'] and states[-1] == 'done'
+    # two steps were skipped: the run ends, but not as the recipe says
+    assert states[:2] == ['parsing', 'planning'] and states[-1] == 'done_with_deviations'
+    assert rep.outcome == 'done_with_deviations' and 'sentences not executed: 2, 4' in rep.message
     assert r.last_plan.steps[1].baking.args['ingredient'] == 'butter'
 
 

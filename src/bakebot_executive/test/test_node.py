@@ -45,12 +45,14 @@ def test_recipe_with_help_skip_feedback_and_status(graph):
     t_done = time.monotonic()
     assert res is not None
     result = res.result
-    assert result.success and result.outcome == 'done', result.message
+    # the skipped help step means the dish is not the recipe's: done with deviations, not done
+    assert result.success and result.outcome == 'done_with_deviations', result.message
+    assert 'sentences not executed: 2' in result.message
     assert [s.outcome for s in result.steps] == ['succeeded', 'succeeded', 'skipped', 'succeeded']
     assert result.steps[1].attempts == 2  # the scripted pour failure -> replanned with the next grasp
     assert result.bag_path.endswith(os.path.join('bags', 'node-help'))
     states = c.states('node-help')
-    assert states[0] == 'parsing' and 'waiting_for_help' in states and states[-1] == 'done'
+    assert states[0] == 'parsing' and 'waiting_for_help' in states and 'done' in states and states[-1] == 'done_with_deviations'
     assert len(c.feedback) >= 4 and {f.step_total for f in c.feedback} == {4}
     pours = [ln for ln in g.log('bridge').splitlines() if ln.startswith('GOAL pour')]
     assert 'grasp_orientation=12' in pours[0] and 'grasp_orientation=3' in pours[1]
