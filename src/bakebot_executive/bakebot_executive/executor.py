@@ -444,7 +444,7 @@ class RecipeRunner:
         if job.cancel.is_set():
             return self._end('canceled', 'canceled before execution', CANCELED, t0)
         report = self.executor.run(assembled, job.cancel)
-        return self._deviations(report, plan, violations)
+        return self._deviations(report, plan, violations, assembled)
 
     def _check(self, plan_obj: Any, parsed: dict) -> list:
         """Run the plan invariants; repair what a person can do; say what is wrong on the status."""
@@ -457,7 +457,8 @@ class RecipeRunner:
             self._log('warn', checker.format_violations(violations))
         return violations
 
-    def _deviations(self, report: RunReport, plan: dict, violations: list) -> RunReport:
+    def _deviations(self, report: RunReport, plan: dict, violations: list,
+                    assembled: AssembledPlan) -> RunReport:
         """`done` only when every sentence was executed and every ingredient reached the dish."""
         if report.outcome != 'done':
             return report
@@ -465,10 +466,11 @@ class RecipeRunner:
         not_executed = sorted({r.sentence_index + 1 for r in report.steps
                                if r.sentence_index >= 0 and r.outcome not in done_ok})
         reached = set()
+        args_of = {st.index: st.args for st in assembled.steps}
         for r in report.steps:
-            if r.outcome in done_ok:
-                reached.update(str(p.value) for p in r.parameters
-                               if getattr(p, 'name', '') in ('ingredient', 'object'))
+            if r.outcome in done_ok and r.sentence_index >= 0:   # mise en place reaches no dish
+                args = args_of.get(r.step_index) or {}
+                reached.update(str(args[k]) for k in ('ingredient', 'object') if args.get(k))
         by_sentence = {int(s.get('index', i)): s for i, s in enumerate(plan.get('sentences') or [])}
         for r in report.steps:
             if r.outcome in done_ok and r.primitive == 'human' and r.sentence_index in by_sentence:

@@ -105,3 +105,27 @@ def test_a_text_without_actions_is_refused_at_once():
     r, events = _runner()
     rep = r.run(RecipeJob('r10', parsed={'ok': True, 'text': '<script>', 'sentences': [], 'verbs': []}))
     assert rep.outcome == 'refused' and 'no actions' in rep.message and events[-1].state == 'error'
+
+
+def _real_parse(text, recipe_id=''):
+    """The real recipe_parser (the unit under test is the runner's outcome, not the parser)."""
+    from bakebot_executive import inference as I
+    return dict(I.parse(text)[0], recipe_id=recipe_id)
+
+
+def test_real_plan_with_every_ingredient_used_is_done():
+    from bakebot_executive.inference import PlanInferencer
+    r, events = _runner(parser=FakeParser(_real_parse), inferencer=PlanInferencer.load_default)
+    text = '2 cups flour\n1 cup sugar\n\nAdd the flour and the sugar and beat.'
+    rep = r.run(RecipeJob('r-full', text))
+    assert rep.outcome == 'done', rep.message
+    assert events[-1].state == 'done'
+
+
+def test_real_plan_with_an_unused_listed_ingredient_is_done_with_deviations():
+    from bakebot_executive.inference import PlanInferencer
+    r, events = _runner(parser=FakeParser(_real_parse), inferencer=PlanInferencer.load_default)
+    text = '2 cups flour\n1 cup sugar\n1 cup raisins\n\nAdd the flour and the sugar and beat.'
+    rep = r.run(RecipeJob('r-dev', text))
+    assert rep.outcome == 'done_with_deviations' and 'raisins' in rep.message, rep.message
+    assert events[-1].state == 'done_with_deviations'
