@@ -16,6 +16,7 @@ from dataclasses import dataclass
 from typing import Iterable, Sequence
 
 from . import kitchen as K
+from .inference import PlannedAction
 
 #: Families of verbs that must show up in the plan as their step (or a human step).
 MUST_APPEAR = {'bake': ('bake', 'human'), 'refrigerate': ('refrigerate', 'human'),
@@ -86,7 +87,6 @@ def _reserved(name: str, text: str) -> bool:
 def repair(plan, violations: Sequence[Violation]) -> list[Violation]:
     """Repair in place what a person can do: a sentence with no action, a dropped bake/chill step
     becomes a `human` step with the reason.  Returns the violations, marked repaired or not."""
-    from .inference import PlannedAction  # late: inference imports this module's users
     out = []
     by_index = {s.index: s for s in plan.sentences}
     for v in violations:

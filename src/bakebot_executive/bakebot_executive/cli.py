@@ -139,10 +139,6 @@ def parse_recipe(recipe: C.Recipe) -> dict:
     return _PARSES[key]
 
 
-def verb_lemmas(recipe: C.Recipe) -> set[str]:
-    return {str(v.get('lemma') or '').lower() for v in parse_recipe(recipe).get('verbs') or []} - {''}
-
-
 def recipe_contexts(recipe: C.Recipe, core_of, with_akg: bool | None = None) -> list:
     """Parse the recipe's instruction text and build gold-aligned, grounded sentence contexts."""
     ctxs = C.gold_contexts(recipe, parse_recipe(recipe).get('verbs') or [], None)
@@ -305,8 +301,6 @@ def eval_main(argv: Sequence[str] | None = None) -> int:
     print(f"{'BakeBot':<12} {'49.0%':>7} ({'':>7}) {'26.7%':>7} ({'4/15':>5}) {'76.0%':>8}"
           '   (the paper, its own corpus)')
     best = results.get('with_akg') or results['without_akg']
-    if args.split != 'test':
-        pass
     for rec in best['per_recipe']:
         if 'afghan' in rec['recipe'] or args.verbose and not rec['ok']:
             print(f"\n{rec['title']} ({best['variant']}): {'EXACT' if rec['ok'] else 'wrong'}")

@@ -257,8 +257,7 @@ def gold_contexts(recipe: Recipe, verbs: Sequence[dict], core_of=None,
     for i, (s, (a, b)) in enumerate(zip(recipe.sentences, recipe.spans())):
         sv = [v for v in vs if a <= int(v.get('start', -1)) < b]
         out.append(F.build_context(i, s.text, a, b, sv, names, core_of, known_verbs))
-    F.add_neighbor_features(out)
-    return out
+    return out   # the caller grounds them (inference.prepare) and adds the neighbour features
 
 
 def gold_plans(recipe: Recipe, ctxs: Sequence[F.SentenceContext]) -> list[tuple[K.Action, ...]]:

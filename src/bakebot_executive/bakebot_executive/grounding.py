@@ -229,8 +229,6 @@ def build_frames(ctx: F.SentenceContext, sense_of: Callable[[dict], Sense] | Non
         obj_text = ' '.join(t for _, _, role, t in spans if role == 'object')
         if REF_BOWL.search(obj_text) and not frame.refs:
             frame.refs.append('bowl')
-        for _, _, role, t in spans:
-            pass
         frame.duration_s = _value(verb, 'duration')
         frame.temperature_c = _value(verb, 'temperature')
         frames.append(frame)

@@ -375,8 +375,8 @@ def implied_steps(state: KitchenState, action: Action) -> list[Action]:
 
     bake with food in the working vessel and an empty sheet: scrape first; bake at T with the oven
     not at T: preheat(T) first; AKG `requiresPriorTask` of the cutting groups (dice needs julienne
-    needs slice, quarter needs halve).  Empty when `action` is applicable as it is or when nothing
-    makes it applicable.  A bake at a temperature the oven is not at always gets its preheat.
+    needs slice, quarter needs halve).  Empty when nothing is implied (the action is applicable as
+    it is, and a bake's temperature is the oven's) or when nothing makes it applicable.
     """
     p, a = action.primitive, action.arg
     out: list[Action] = []

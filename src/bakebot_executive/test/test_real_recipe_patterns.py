@@ -27,16 +27,15 @@ def test_pour_into_pan_and_bake_keeps_the_bake():
     assert plan.sentences[1].actions[-1].args['duration_s'] == 1800
 
 
-@pytest.mark.parametrize('sentence,temp', [
-    ('Pour into a buttered dish and bake at 200°C for 15-20 minutes.', 200),
-    ('Spoon the mixture into the tin and bake at 180 C for 25 minutes.', 180),
+@pytest.mark.parametrize('sentence,temp,duration', [
+    ('Pour into a buttered dish and bake at 200°C for 15-20 minutes.', 200, 900),
+    ('Spoon the mixture into the tin and bake at 180 C for 25 minutes.', 180, 1500),
 ])
-def test_bake_with_temperature_preheats_and_bakes(sentence, temp):
+def test_bake_with_temperature_preheats_and_bakes(sentence, temp, duration):
     plan = plan_text('Beat the butter and sugar. ' + sentence, ingredients=['butter', 'sugar'])
     acts = plan.sentences[1].actions
     assert [a.primitive for a in acts] == ['scrape', 'preheat', 'bake']
-    assert acts[1].args['temperature_c'] == temp and acts[2].args['duration_s'] == 900 or \
-        acts[2].args['duration_s'] == 1500
+    assert acts[1].args['temperature_c'] == temp and acts[2].args['duration_s'] == duration
 
 
 def test_bake_with_nothing_to_bake_goes_to_a_person_with_the_reason():
