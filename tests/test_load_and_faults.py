@@ -5,13 +5,21 @@ import os
 import re
 import signal
 import time
+from collections import Counter
 
 import pytest
+from bakebot_bringup.bagging import TERMINAL_STATES
 from graph_testing import ROOT, node_pids, start_graph, wait_until
 
 pytestmark = pytest.mark.integration
 
 QUICK_RECIPE = 'Preheat the oven to 180°C.'
+
+
+def exec_log(tmp_path, name='bakebot_executive', chars=4000):
+    """The tail of one node's log under the graph's log dir (for a failure message)."""
+    logs = sorted((tmp_path / 'logs').glob(f'*{name}*.log'))
+    return ''.join(p.read_text(errors='replace')[-chars:] for p in logs) or f'(no {name} log)'
 
 
 def test_hundred_recipes_back_to_back_are_executed_in_order_or_refused(tmp_path, processes, ros_domain):
@@ -30,7 +38,8 @@ def test_hundred_recipes_back_to_back_are_executed_in_order_or_refused(tmp_path,
         def fate():
             done, refused = {}, {}
             for order, s in enumerate(list(commander.statuses)):
-                if s.state in ('done', 'failed', 'canceled') and s.recipe_id in id_set:
+                # an executed recipe ends in a terminal state under its own id (error included: it says why)
+                if s.state in TERMINAL_STATES and s.recipe_id in id_set:
                     done.setdefault(s.recipe_id, order)
                 # a refused recipe's status names it in the message (its recipe_id field stays empty while
                 # another recipe runs, so the recorder does not cut that one's bag)
@@ -38,8 +47,16 @@ def test_hundred_recipes_back_to_back_are_executed_in_order_or_refused(tmp_path,
                 if match and match.group(1) in id_set:
                     refused[match.group(1)] = s.message
             return done, refused
-        wait_until(lambda: sum(map(len, fate())) >= n, 400, 'every recipe executed or refused', interval_s=0.5)
+        try:
+            wait_until(lambda: sum(map(len, fate())) >= n, 400, 'every recipe executed or refused', interval_s=0.5)
+        except pytest.fail.Exception:
+            done, refused = fate()
+            states = Counter(s.state for s in commander.statuses)
+            tail = '\n'.join(f'{s.state} {s.recipe_id} {s.message}' for s in list(commander.statuses)[-15:])
+            pytest.fail(f'{len(done)} executed, {len(refused)} refused of {n}; states seen {dict(states)}; '
+                        f'last statuses:\n{tail}\n--- executive log\n{exec_log(tmp_path)}')
         done, refused = fate()
+        print('end states:', dict(Counter(s.state for s in commander.statuses if s.recipe_id in done)))
         assert set(done) | set(refused) == set(ids), 'a recipe was silently dropped'
         assert not set(done) & set(refused)
         assert all(re.search(r'queue full|shutting down', m) for m in refused.values()), refused
