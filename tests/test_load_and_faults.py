@@ -56,7 +56,8 @@ def test_hundred_recipes_back_to_back_are_executed_in_order_or_refused(tmp_path,
             pytest.fail(f'{len(done)} executed, {len(refused)} refused of {n}; states seen {dict(states)}; '
                         f'last statuses:\n{tail}\n--- executive log\n{exec_log(tmp_path)}')
         done, refused = fate()
-        print('end states:', dict(Counter(s.state for s in commander.statuses if s.recipe_id in done)))
+        print('end states:', dict(Counter(s.state for s in commander.statuses
+                                          if s.recipe_id in done and s.state in TERMINAL_STATES)))
         assert set(done) | set(refused) == set(ids), 'a recipe was silently dropped'
         assert not set(done) & set(refused)
         assert all(re.search(r'queue full|shutting down', m) for m in refused.values()), refused
