@@ -25,6 +25,18 @@ for _bb_d in "$BAKEBOT_ROOT"/ros2_ws/install/*/lib/*/; do
 done
 unset _bb_d
 export PATH
+# No empty entries in PATH-like variables (an empty entry means "the current directory" to the loaders).
+for _bb_v in PATH LD_LIBRARY_PATH PYTHONPATH AMENT_PREFIX_PATH CMAKE_PREFIX_PATH COLCON_PREFIX_PATH PKG_CONFIG_PATH; do
+  eval "_bb_in=\"\${$_bb_v:-}\""
+  case ":$_bb_in:" in *::*) ;; *) continue ;; esac
+  _bb_in="$_bb_in:"; _bb_out=""
+  while [ -n "$_bb_in" ]; do
+    _bb_e="${_bb_in%%:*}"; _bb_in="${_bb_in#*:}"
+    [ -n "$_bb_e" ] && _bb_out="${_bb_out:+$_bb_out:}$_bb_e"
+  done
+  if [ -n "$_bb_out" ]; then eval "export $_bb_v=\"\$_bb_out\""; else unset "$_bb_v"; fi
+done
+unset _bb_v _bb_in _bb_out _bb_e
 export RMW_IMPLEMENTATION="${RMW_IMPLEMENTATION:-rmw_fastrtps_cpp}"
 export ROS_AUTOMATIC_DISCOVERY_RANGE="${ROS_AUTOMATIC_DISCOVERY_RANGE:-LOCALHOST}"
 export NLTK_DATA="$VIRTUAL_ENV/nltk_data"
