@@ -8,6 +8,8 @@ pr2_sim_bridge:
     publish_point_cloud: true          # /head_camera/points (PointCloud2, world frame)
     point_cloud_stride: 2              # every n-th point of the depth image
     world_frame: odom                  # frame of object poses and of the point cloud
+    publish_tf: true                   # /tf + /tf_static: odom -> base_footprint -> links, kitchen objects
+    tf_robot_links: true               # the links too (false when robot_state_publisher publishes them)
     planner: RRTConnect                # OMPL planner of the arm motions
     # primitive checks and defaults (see pr2_sim_bridge.primitives.Settings)
     min_pour_transfer: 0.9             # fraction of a bowl that must reach the destination

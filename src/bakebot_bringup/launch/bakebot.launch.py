@@ -1,15 +1,32 @@
 """Launch the whole BakeBot-AKG graph on a full ROS 2 Jazzy install: `ros2 launch bakebot_bringup bakebot.launch.py`.
 
 The same nodes, names and params files as `bakebot-up` (config/bringup.yaml), with respawn like it.
+`use_robot_state_publisher:=true` starts ROS 2's robot_state_publisher on the bridge's URDF for the robot's
+links on /tf and /tf_static; the bridge then publishes only odom -> base_footprint and the kitchen objects.
 """
 import os
 
 from ament_index_python.packages import get_package_share_directory
 from launch import LaunchDescription
-from launch.actions import DeclareLaunchArgument
+from launch.actions import DeclareLaunchArgument, OpaqueFunction
 from launch.conditions import IfCondition
 from launch.substitutions import LaunchConfiguration, PathJoinSubstitution
 from launch_ros.actions import Node
+
+
+def _not(value):
+    """'true' <-> 'false' of a launch argument."""
+    from launch.substitutions import PythonExpression
+    return PythonExpression(["'false' if '", value, "'.lower() == 'true' else 'true'"])
+
+
+def _robot_state_publisher(context):
+    """robot_state_publisher on the URDF the bridge simulates (mesh paths made absolute, as it publishes)."""
+    from launch_ros.actions import Node as ExternalNode   # ROS 2's own node, not one of bakebot-up's
+    from pr2_sim_bridge.world import find_pr2_urdf, urdf_with_mesh_paths
+    return [ExternalNode(package='robot_state_publisher', executable='robot_state_publisher',
+                 name='robot_state_publisher', respawn=True, respawn_delay=1.0, output='screen',
+                 parameters=[{'robot_description': urdf_with_mesh_paths(find_pr2_urdf(), 'file://')}])]
 
 
 def generate_launch_description():
@@ -21,6 +38,7 @@ def generate_launch_description():
     bag_dir = LaunchConfiguration('bag_dir')
     record = LaunchConfiguration('record')
     web = LaunchConfiguration('web')
+    use_rsp = LaunchConfiguration('use_robot_state_publisher')
 
     def params(name):
         return PathJoinSubstitution([config_dir, f'{name}.yaml'])
@@ -33,13 +51,16 @@ def generate_launch_description():
                               description='one rosbag2 (MCAP) per execution goes here'),
         DeclareLaunchArgument('record', default_value='true', description='start the recorder'),
         DeclareLaunchArgument('web', default_value='false', description='start the web view on 127.0.0.1'),
+        DeclareLaunchArgument('use_robot_state_publisher', default_value='false',
+                              description="robot links on /tf from robot_state_publisher instead of the bridge"),
         Node(package='recipe_parser', executable='recipe_parser', name='recipe_parser',
              parameters=[params('recipe_parser')], respawn=True, respawn_delay=1.0, output='screen'),
         Node(package='akg_reasoner', executable='akg_reasoner', name='akg_reasoner',
              parameters=[params('akg_reasoner')], respawn=True, respawn_delay=1.0, output='screen'),
         Node(package='pr2_sim_bridge', executable='pr2_sim_bridge', name='pr2_sim_bridge',
-             parameters=[params('pr2_sim_bridge'), {'gui': gui}], respawn=True, respawn_delay=1.0,
-             output='screen'),
+             parameters=[params('pr2_sim_bridge'), {'gui': gui}, {'tf_robot_links': _not(use_rsp)}],
+             respawn=True, respawn_delay=1.0, output='screen'),
+        OpaqueFunction(function=_robot_state_publisher, condition=IfCondition(use_rsp)),
         Node(package='bakebot_executive', executable='bakebot_executive', name='bakebot_executive',
              parameters=[params('bakebot_executive'), {'bag_dir': bag_dir}], respawn=True, respawn_delay=1.0,
              output='screen'),

@@ -6,6 +6,7 @@ Usage::
     pr2-bench plan [--n 50]  [--seed 0] [--timeout 1.0] [--planner RRTConnect] [--json]
                    [--no-baseline] [--baseline-n N]
     pr2-bench sim  [...]     # delegated to pr2_sim_bridge.sim_bench (world half)
+    pr2-bench tf   [--seconds 20] [--json]   # bridge CPU per second with and without /tf (node_bench)
 
 Each prints a progress bar (stderr), a table, and with ``--json`` the last line on stdout is one
 JSON object:
@@ -380,7 +381,10 @@ def build_parser() -> argparse.ArgumentParser:
     pl.add_argument('--baseline-n', type=int, default=None,
                     help='queries for the baseline (default: all)')
     sm = sub.add_parser('sim', help='world simulation benchmark (pr2_sim_bridge.sim_bench)')
-    for s in (ik, pl, sm):
+    tf = sub.add_parser('tf', help='bridge CPU per second with and without /tf (real node)')
+    from .node_bench import add_tf_arguments
+    add_tf_arguments(tf)
+    for s in (ik, pl, sm, tf):
         s.add_argument('--seed', type=int, default=0)
         s.add_argument('--json', action='store_true', help='last stdout line is one JSON object')
     for s in (ik, pl):
@@ -405,6 +409,9 @@ def main(argv=None) -> int:
             out = run_ik(args)
         elif args.cmd == 'plan':
             out = run_plan(args)
+        elif args.cmd == 'tf':
+            from .node_bench import run_tf
+            out = run_tf(args)
         else:
             res = run_sim(args, rest)
             # sim_bench prints its own table/JSON; run() may return an exit code

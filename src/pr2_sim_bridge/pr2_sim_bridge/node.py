@@ -5,6 +5,9 @@ Wires the world core (``world``, ``motion``, ``perception``, ``primitives``) to:
 * action ``/pr2/run_primitive`` (bakebot_interfaces/RunPrimitive): feedback per motion step, cancel;
 * topic ``/joint_states`` (sensor_msgs/JointState) from a timer (``joint_state_rate_hz``, every PR2 joint);
 * topic ``/robot_description`` (std_msgs/String, transient local: late subscribers get it);
+* topics ``/tf`` and ``/tf_static`` (tf2_msgs/TFMessage): ``world_frame`` -> ``base_footprint`` -> every link
+  (Pinocchio FK of the same URDF, with each /joint_states message; ``tf_robot_links: false`` leaves the links
+  to robot_state_publisher) and the kitchen objects (``tf_frames``);
 * service ``/pr2/world_state`` (bakebot_interfaces/WorldState) and ``/pr2/reset`` (std_srvs/Trigger);
 * head camera topics ``/head_camera/rgb/image_raw``, ``/head_camera/depth/image_raw`` (32FC1, m),
   ``/head_camera/rgb/camera_info`` and ``/head_camera/points`` (PointCloud2 in ``world_frame``) at
@@ -34,10 +37,15 @@ from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import CameraInfo, Image, JointState, PointCloud2, PointField
 from std_msgs.msg import String
 from std_srvs.srv import Trigger
+from tf2_msgs.msg import TFMessage
+from geometry_msgs.msg import TransformStamped
 
 from .motion import Motion
 from .perception import HeadCamera
 from .primitives import Primitives, Settings
+from .tf_frames import FrameTree, object_transforms, optical_frame
+
+CAMERA_FRAME = 'head_camera_optical_frame'
 from .world import World, load_kitchen_config
 
 
@@ -49,6 +57,21 @@ def _pose(position, orientation) -> Pose:
         (msg.orientation.x, msg.orientation.y, msg.orientation.z,
          msg.orientation.w) = (float(v) for v in orientation)
     return msg
+
+
+def _stamped(transforms, stamp) -> list:
+    """tf_frames.Transform -> geometry_msgs/TransformStamped with one stamp."""
+    out = []
+    for t in transforms:
+        m = TransformStamped()
+        m.header.stamp = stamp
+        m.header.frame_id = t.parent
+        m.child_frame_id = t.child
+        tr, rot = m.transform.translation, m.transform.rotation
+        tr.x, tr.y, tr.z = t.xyz
+        rot.x, rot.y, rot.z, rot.w = t.quat_xyzw
+        out.append(m)
+    return out
 
 
 def params_to_dict(parameters) -> dict:
@@ -77,6 +100,9 @@ class Pr2SimBridge(Node):
         self.cloud_stride = d('point_cloud_stride', 2, 'use every n-th pixel in the point cloud')
         self.world_frame = d('world_frame', 'odom', 'frame of poses and of the point cloud')
         self.planner = d('planner', 'RRTConnect', 'OMPL planner of the arm motions')
+        self.publish_tf = d('publish_tf', True, 'publish /tf and /tf_static (base, objects; links see below)')
+        self.tf_robot_links = d('tf_robot_links', True,
+                                'robot links on /tf(_static); false when robot_state_publisher publishes them')
         defaults = Settings()
         settings = {}
         for name, val in vars(defaults).items():
@@ -93,6 +119,11 @@ class Pr2SimBridge(Node):
         self.desc_pub = self.create_publisher(String, '/robot_description', latched)
         self.desc_pub.publish(String(data=self.world.robot_description))
         self.js_pub = self.create_publisher(JointState, '/joint_states', 10)
+        self.frames = FrameTree(self.world.urdf_path, self.world_frame)
+        if self.publish_tf:   # QoS of tf2_ros' TransformBroadcaster / StaticTransformBroadcaster
+            self.tf_pub = self.create_publisher(TFMessage, '/tf', 100)
+            self.tf_static_pub = self.create_publisher(TFMessage, '/tf_static', latched)
+            self._publish_tf_static()
         self.rgb_pub = self.create_publisher(Image, '/head_camera/rgb/image_raw', 2)
         self.depth_pub = self.create_publisher(Image, '/head_camera/depth/image_raw', 2)
         self.info_pub = self.create_publisher(CameraInfo, '/head_camera/rgb/camera_info', 2)
@@ -150,6 +181,22 @@ class Pr2SimBridge(Node):
         msg.position = [float(v) for v in pos]
         msg.velocity = [float(v) for v in vel]
         self.js_pub.publish(msg)
+        if self.publish_tf:
+            base, poses = self.world.scene_snapshot()
+            door = {k: v for k, v in poses.items() if k == 'oven_door'}
+            tfs = [self.frames.base_transform(*base)] + object_transforms(
+                self.world_frame, {k: v for k, v in poses.items() if k != 'oven_door'})
+            tfs += object_transforms('oven', door)
+            if self.tf_robot_links:
+                tfs += self.frames.moving_transforms(names, pos)
+            self.tf_pub.publish(TFMessage(transforms=_stamped(tfs, msg.header.stamp)))
+
+    def _publish_tf_static(self) -> None:
+        tfs = object_transforms(self.world_frame, self.world.fixed_object_poses())
+        tfs.append(optical_frame('head_tilt_link', CAMERA_FRAME, self.camera.mount))
+        if self.tf_robot_links:
+            tfs += self.frames.static_transforms()
+        self.tf_static_pub.publish(TFMessage(transforms=_stamped(tfs, self.get_clock().now().to_msg())))
 
     def _publish_camera(self) -> None:
         subs = (self.rgb_pub.get_subscription_count() + self.depth_pub.get_subscription_count() +
@@ -161,7 +208,7 @@ class Pr2SimBridge(Node):
         h, w = cap['depth'].shape
         rgb = Image()
         rgb.header.stamp = stamp
-        rgb.header.frame_id = 'head_camera_optical_frame'
+        rgb.header.frame_id = CAMERA_FRAME
         rgb.height, rgb.width, rgb.encoding, rgb.step = h, w, 'rgb8', 3 * w
         rgb.data = np.ascontiguousarray(cap['rgb']).tobytes()
         self.rgb_pub.publish(rgb)

@@ -151,6 +151,7 @@ class WorldObject:
 
 
 CONTAINER_KINDS = ('ingredient_bowl', 'mixing_bowl', 'cookie_sheet')
+FIXED_KINDS = ('table', 'counter', 'stand', 'bin', 'oven', 'cutting_board')   # static bodies (mass 0)
 
 
 @dataclass
@@ -238,6 +239,7 @@ class World:
         self.step_hooks: list = []                     # callables(world) run after each physics step
         self._snapshot_lock = threading.Lock()
         self._snapshot: tuple[list[str], list[float], list[float], float] = ([], [], [], 0.0)
+        self._scene_snapshot: tuple = ((0.0, 0.0, 0.0), {})
         self._last_snapshot_wall = 0.0
         self._build()
 
@@ -263,6 +265,7 @@ class World:
             self._build_furniture()
             self._build_oven()
             self._build_fixed_objects()
+            self._take_snapshot()
 
     def _build_robot(self) -> None:
         flags = p.URDF_USE_INERTIA_FROM_FILE | p.URDF_MERGE_FIXED_LINKS
@@ -774,13 +777,37 @@ class World:
         states = p.getJointStates(self.robot, [self.joint_index[n] for n in self.joint_names],
                                   physicsClientId=self.client)
         snap = (list(self.joint_names), [s[0] for s in states], [s[1] for s in states], self.sim_time)
+        poses = {}
+        for name, obj in self.objects.items():
+            if obj.kind not in FIXED_KINDS:
+                pos, orn = p.getBasePositionAndOrientation(obj.body, physicsClientId=self.client)
+                poses[name] = (pos, orn)
+        if 'oven' in self.objects:
+            door = p.getJointState(self.oven_body, 0, physicsClientId=self.client)[0]
+            poses['oven_door'] = ((0.0, 0.0, 0.0), (0.0, -math.sin(door / 2), 0.0, math.cos(door / 2)))
+        scene = (self.base_xy[0], self.base_xy[1], self.base_yaw), poses
         with self._snapshot_lock:
             self._snapshot = snap
+            self._scene_snapshot = scene
 
     def joint_snapshot(self) -> tuple[list[str], list[float], list[float], float]:
         """(names, positions, velocities, sim_time) of every PR2 joint; safe from any thread."""
         with self._snapshot_lock:
             return self._snapshot
+
+    def scene_snapshot(self) -> tuple[tuple[float, float, float], dict]:
+        """((x, y, yaw) of the base, {object: (xyz, quat_xyzw)}) taken with the joint snapshot.
+
+        Movable objects are in the world frame; ``oven_door`` is in the oven's frame (hinge). The fixed
+        furniture is in :meth:`fixed_object_poses`."""
+        with self._snapshot_lock:
+            return self._scene_snapshot
+
+    def fixed_object_poses(self) -> dict:
+        """{object: (xyz, quat_xyzw)} of what never moves (table, counter, stands, bin, oven, board)."""
+        with self.lock:
+            return {name: p.getBasePositionAndOrientation(obj.body, physicsClientId=self.client)
+                    for name, obj in self.objects.items() if obj.kind in FIXED_KINDS}
 
     # ---------------------------------------------------------------- robot state
     def reset_joints(self, values: dict[str, float]) -> None:
