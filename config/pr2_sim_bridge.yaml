@@ -10,6 +10,7 @@ pr2_sim_bridge:
     world_frame: odom                  # frame of object poses and of the point cloud
     publish_tf: true                   # /tf + /tf_static: odom -> base_footprint -> links, kitchen objects
     tf_robot_links: true               # the links too (false when robot_state_publisher publishes them)
+    checkpoint_path: ""                # world checkpoint after every primitive ("" = <ROS log dir>/pr2_sim_bridge/world_domain<ROS_DOMAIN_ID>.json)
     planner: RRTConnect                # OMPL planner of the arm motions
     # primitive checks and defaults (see pr2_sim_bridge.primitives.Settings)
     min_pour_transfer: 0.9             # fraction of a bowl that must reach the destination

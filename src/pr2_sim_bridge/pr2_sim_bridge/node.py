@@ -9,6 +9,9 @@ Wires the world core (``world``, ``motion``, ``perception``, ``primitives``) to:
   (Pinocchio FK of the same URDF, with each /joint_states message; ``tf_robot_links: false`` leaves the links
   to robot_state_publisher) and the kitchen objects (``tf_frames``);
 * service ``/pr2/world_state`` (bakebot_interfaces/WorldState) and ``/pr2/reset`` (std_srvs/Trigger);
+* world continuity: after every completed primitive the world is checkpointed atomically to
+  ``checkpoint_path`` (default ``<ROS log dir>/pr2_sim_bridge/world_domain<ROS_DOMAIN_ID>.json``); a respawned
+  bridge restores it, ``/pr2/reset`` clears it (``checkpoint``);
 * head camera topics ``/head_camera/rgb/image_raw``, ``/head_camera/depth/image_raw`` (32FC1, m),
   ``/head_camera/rgb/camera_info`` and ``/head_camera/points`` (PointCloud2 in ``world_frame``) at
   ``camera_rate_hz`` (low by default: rendering costs CPU).
@@ -18,9 +21,12 @@ The simulation runs as fast as the CPU allows while a primitive executes; betwee
 from __future__ import annotations
 
 import json
+import os
+import signal
 import sys
 import threading
 import time
+from pathlib import Path
 
 import numpy as np
 import rclpy
@@ -34,12 +40,14 @@ from rclpy.callback_groups import MutuallyExclusiveCallbackGroup, ReentrantCallb
 from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.signals import SignalHandlerOptions
 from sensor_msgs.msg import CameraInfo, Image, JointState, PointCloud2, PointField
 from std_msgs.msg import String
 from std_srvs.srv import Trigger
 from tf2_msgs.msg import TFMessage
 from geometry_msgs.msg import TransformStamped
 
+from . import checkpoint
 from .motion import Motion
 from .perception import HeadCamera
 from .primitives import Primitives, Settings
@@ -103,6 +111,8 @@ class Pr2SimBridge(Node):
         self.publish_tf = d('publish_tf', True, 'publish /tf and /tf_static (base, objects; links see below)')
         self.tf_robot_links = d('tf_robot_links', True,
                                 'robot links on /tf(_static); false when robot_state_publisher publishes them')
+        self.checkpoint_path = Path(d('checkpoint_path', '', 'world checkpoint file ("" = under the ROS log dir)')
+                                    or default_checkpoint_path())
         defaults = Settings()
         settings = {}
         for name, val in vars(defaults).items():
@@ -113,6 +123,7 @@ class Pr2SimBridge(Node):
         self.camera = HeadCamera(self.world)
         self.prims = Primitives(self.world, self.motion, self.camera, Settings(**settings))
         self._busy = threading.Lock()
+        self._restore_checkpoint()
 
         latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL,
                              reliability=ReliabilityPolicy.RELIABLE)
@@ -283,6 +294,7 @@ class Pr2SimBridge(Node):
             self.world.reset()
             self.motion.reset_planner()
             self.prims.perception_errors.clear()
+            checkpoint.clear(self.checkpoint_path)
             response.success = True
             response.message = 'kitchen reset (no ingredients: run mise_en_place)'
             self.get_logger().info('world reset')
@@ -321,7 +333,9 @@ class Pr2SimBridge(Node):
 
             res = self.prims.run(goal.primitive, goal.target, goal.destination,
                                  params_to_dict(goal.parameters), feedback=feedback,
-                                 canceled=lambda: goal_handle.is_cancel_requested)
+                                 canceled=lambda: goal_handle.is_cancel_requested or self._stop.is_set())
+            if not self._stop.is_set():
+                self._save_checkpoint()
         finally:
             self._busy.release()
         result.outcome = res.outcome
@@ -341,6 +355,28 @@ class Pr2SimBridge(Node):
             self.get_logger().error(f'{goal.primitive} failed: {res.failure_reason}')
         return result
 
+    def _save_checkpoint(self) -> None:
+        """The world after this primitive, on disk before its result goes out."""
+        try:
+            checkpoint.save(self.checkpoint_path, checkpoint.capture(self.world, self.prims))
+        except OSError as exc:
+            self.get_logger().error(f'world checkpoint not written to {self.checkpoint_path}: {exc}')
+
+    def _restore_checkpoint(self) -> None:
+        """A respawned bridge continues with the world the previous one left."""
+        try:
+            data = checkpoint.load(self.checkpoint_path)
+            if data is None:
+                return
+            checkpoint.restore(self.world, data, self.prims, self.motion)
+            self.get_logger().info(
+                f'world restored from {self.checkpoint_path}: sim time {self.world.sim_time:.1f} s, '
+                f'{len(self.world.particles)} particles, oven {self.world.oven.temperature_c:.0f} degC')
+        except checkpoint.CheckpointError as exc:
+            bad = self.checkpoint_path.with_suffix('.bad')
+            self.checkpoint_path.replace(bad)
+            self.get_logger().error(f'world checkpoint not restored ({exc}); kept as {bad}, fresh kitchen')
+
     def destroy_node(self):
         """Stop the simulation too."""
         self._stop.set()
@@ -351,24 +387,47 @@ class Pr2SimBridge(Node):
             super().destroy_node()
 
 
-def main(args=None) -> None:
-    """Entry point ``pr2_sim_bridge``."""
-    rclpy.init(args=args)
+def default_checkpoint_path() -> Path:
+    """One checkpoint per ROS domain under the ROS log directory (graphs on other domains do not share it)."""
+    from rclpy.logging import get_logging_directory
+    domain = os.environ.get('ROS_DOMAIN_ID', '0') or '0'
+    return Path(get_logging_directory()) / 'pr2_sim_bridge' / f'world_domain{domain}.json'
+
+
+def _stop_on_signals() -> threading.Event:
+    """SIGINT/SIGTERM only set an event, however often they come (launch sends Ctrl-C twice)."""
+    stop = threading.Event()
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, lambda _s, _f: stop.set())
+    return stop
+
+
+def main(args=None) -> int:
+    """Entry point ``pr2_sim_bridge``: runs until SIGINT/SIGTERM; any number of them still exits 0."""
+    stop = _stop_on_signals()
+    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
     # the simulation thread holds the GIL in long C calls: switch threads often so /joint_states keeps time
     sys.setswitchinterval(0.001)
     node = None
+    executor = MultiThreadedExecutor(num_threads=4)
     try:
         node = Pr2SimBridge()
-        executor = MultiThreadedExecutor(num_threads=4)
         executor.add_node(node)
-        executor.spin()
-    except (KeyboardInterrupt, ExternalShutdownException):
+        spin = threading.Thread(target=executor.spin, name='pr2_sim_bridge_spin', daemon=True)
+        spin.start()
+        while not stop.wait(0.2) and spin.is_alive():
+            pass
+    except ExternalShutdownException:
         pass
     finally:
         if node is not None:
+            node._stop.set()            # a running primitive sees it as a cancel and returns
+        executor.shutdown(timeout_sec=5.0)
+        if node is not None:
             node.destroy_node()
         rclpy.try_shutdown()
+    return 0
 
 
 if __name__ == '__main__':
-    main()
+    raise SystemExit(main())

@@ -37,11 +37,13 @@ def _wait(fn, timeout, what):
 
 
 @pytest.fixture(scope='module')
-def bridge():
+def bridge(tmp_path_factory):
     env = dict(os.environ, ROS_DOMAIN_ID=DOMAIN, ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST',
                PYTHONUNBUFFERED='1')
+    ckpt = tmp_path_factory.mktemp('bridge') / 'world.json'     # a fresh kitchen, whatever ran before
     proc = subprocess.Popen([sys.executable, '-m', 'pr2_sim_bridge.node', '--ros-args', '--params-file',
-                             str(PARAMS)], env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+                             str(PARAMS), '-p', f'checkpoint_path:={ckpt}'], env=env, stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT)
     os.environ['ROS_DOMAIN_ID'] = DOMAIN
     os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
     rclpy.init()

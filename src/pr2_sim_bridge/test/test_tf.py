@@ -82,10 +82,11 @@ def test_frame_tree_covers_every_link_once():
     assert np.allclose(R, [[0, 0, 1], [-1, 0, 0], [0, -1, 0]])
 
 
-def test_tf_composed_from_odom_matches_pinocchio_fk():
+def test_tf_composed_from_odom_matches_pinocchio_fk(tmp_path):
     env = dict(os.environ, ROS_DOMAIN_ID=DOMAIN, ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST', PYTHONUNBUFFERED='1')
     proc = subprocess.Popen([sys.executable, '-m', 'pr2_sim_bridge.node', '--ros-args', '--params-file',
-                             str(PARAMS)], env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+                             str(PARAMS), '-p', f'checkpoint_path:={tmp_path / "world.json"}'],
+                            env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
     os.environ['ROS_DOMAIN_ID'] = DOMAIN
     os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
     rclpy.init()
