@@ -11,9 +11,12 @@ akg_reasoner:
     wordnet_hypernym_depth: 2         # hypernym levels walked
     wordnet_wup_threshold: 0.9        # 1: Wu-Palmer similarity needed for a WordNet match
     wordnet_max_hyponyms: 150         # hypernym matches skip hub senses with more troponyms (move, change...); 0 = off
+    wordnet_relations: [synonym]      # of synonym, hypernym, wup: only relations >= 90% precise (akg-eval-precision)
+    wordnet_lexnames: [verb.contact, verb.change, verb.consumption]   # physical-action senses only
     embedding_enabled: true
     embedding_backend: table          # table (committed MiniLM vectors, numpy only) | minilm (live, needs torch) | auto
-    similarity_threshold: 0.77        # cosine; best cascade F1 on labelled_verbs.tsv (akg-eval)
+    similarity_threshold: 0.8         # cosine; >= 90% precise with the margin on labelled_verbs.tsv (akg-eval)
+    similarity_margin: 0.1            # cosine lead over the best verb of any other core
     llm_enabled: false                # optional OpenAI-compatible classifier for verbs still unplaced
     llm_base_url: ""                  # e.g. http://127.0.0.1:8000/v1
     llm_model: ""

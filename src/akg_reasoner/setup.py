@@ -28,6 +28,7 @@ setup(
             'akg-resolve = akg_reasoner.cli:main',
             'akg-coverage = akg_reasoner.coverage:main',
             'akg-eval = akg_reasoner.evaluate:main',
+            'akg-eval-precision = akg_reasoner.precision:main',
             'akg-bench = akg_reasoner.bench:main',
             'akg-paper-tables = akg_reasoner.paper_tables:main',
         ],

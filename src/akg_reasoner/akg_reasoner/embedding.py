@@ -101,17 +101,18 @@ def make_embedder(backend: str = 'table', table_path: Path = TABLE_PATH):
 
 @dataclass(frozen=True)
 class SimilarityMatch:
-    """The lexicon verb most similar to a query verb."""
+    """The lexicon verb most similar to a query verb, and how far ahead of the other cores it is."""
 
     group_iri: str
     score: float
     via: str
+    margin: float = 1.0       # cosine of the best verb minus that of the best verb of another core
 
 
 class SimilarityMatcher:
     """Nearest lexicon verb by cosine similarity."""
 
-    def __init__(self, embedder, lexicon: Mapping[str, str]):
+    def __init__(self, embedder, lexicon: Mapping[str, str], core_of: Optional[Mapping[str, str]] = None):
         self.embedder = embedder
         verbs, rows = [], []
         for verb in sorted(lexicon):
@@ -121,6 +122,8 @@ class SimilarityMatcher:
                 rows.append(v)
         self.verbs = verbs
         self.groups = [lexicon[v] for v in verbs]
+        core_of = core_of or {}
+        self.cores = np.array([core_of.get(g, g) for g in self.groups])
         self.matrix = np.vstack(rows).astype(np.float32) if rows else np.zeros((0, 1), np.float32)
 
     def nearest(self, word: str) -> Optional[SimilarityMatch]:
@@ -132,4 +135,6 @@ class SimilarityMatcher:
             return None
         sims = self.matrix @ v
         i = int(np.argmax(sims))
-        return SimilarityMatch(self.groups[i], float(sims[i]), self.verbs[i])
+        others = sims[self.cores != self.cores[i]]
+        margin = float(sims[i] - others.max()) if others.size else 1.0
+        return SimilarityMatch(self.groups[i], float(sims[i]), self.verbs[i], margin)

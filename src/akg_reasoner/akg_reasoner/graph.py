@@ -96,6 +96,9 @@ class GraphIndex:
     foods: Dict[str, FoodInfo] = field(default_factory=dict)          # label/alt label -> food
     cores: Dict[str, str] = field(default_factory=dict)               # IRI -> label
     core_names: Dict[str, str] = field(default_factory=dict)          # Table-1 name -> core label
+    context_senses: Dict[str, List[Tuple[frozenset, str]]] = field(default_factory=dict)  # verb -> (cues, group)
+    light_verbs: frozenset = frozenset()
+    noun_cues: frozenset = frozenset()                                 # words that make the next word a noun
 
 
 def _num(lit: Literal) -> Optional[float]:
@@ -230,6 +233,18 @@ class AkgGraph:
             reason = str(g.value(nav, AKG.reason) or 'not an action verb')
             for v in g.objects(nav, AKG.verb):
                 idx.non_actions[str(v).lower()] = reason
+        for sense in g.subjects(RDF.type, AKG.ContextSense):
+            grp = g.value(sense, AKG.senseGroup)
+            cues = frozenset(str(c).lower() for c in g.objects(sense, AKG.cueWord))
+            if grp is None or str(grp) not in idx.groups or not cues:
+                continue
+            for v in g.objects(sense, AKG.verb):
+                idx.context_senses.setdefault(str(v).lower(), []).append((cues, str(grp)))
+        idx.light_verbs = frozenset(str(v).lower() for lv in g.subjects(RDF.type, AKG.LightVerb)
+                                    for v in g.objects(lv, AKG.verb))
+        things = [self.label(t) for cls in (AKG.Tool, AKG.Device, AKG.Container) for t in g.subjects(RDF.type, cls)]
+        idx.noun_cues = frozenset([str(w).lower() for w in g.objects(None, AKG.nounCueWord)]
+                                  + [t.lower().split(' ')[-1] for t in things])
         idx.no_prefix_trim = frozenset(str(o).lower() for o in g.objects(None, AKG.noPrefixTrim))
         food_props = (AKG.cutWith, AKG.peelWith, AKG.coreWith)
         for food in g.subjects(RDF.type, AKG.Food):

@@ -51,17 +51,37 @@ class NormalizedVerb:
         return ' '.join((self.head,) + self.rest)
 
 
-def clean_text(value: object, what: str, max_chars: int) -> str:
-    """Check type, length and characters; return NFKD-folded lowercase ASCII text."""
+# Recipe punctuation and symbols spelled in ASCII (fractions are folded by NFKD to 1\u20442 first).
+_ASCII_OF = {'\u2044': '/', '\u00b0': ' degrees ', '\u2013': '-', '\u2014': ' - ', '\u2012': '-', '\u2212': '-',
+             '\u2018': "'", '\u2019': "'", '\u201a': "'", '\u201b': "'", '\u2032': "'", '\u201c': '"',
+             '\u201d': '"', '\u201e': '"', '\u2033': '"', '\u00d7': 'x', '\u2026': '...', '\u00a0': ' ',
+             '\u2022': ' ', '\u00b7': ' ', '\u00ab': '"', '\u00bb': '"', '\u00ae': ' ', '\u2122': ' '}
+_GARBAGE_CATEGORIES = ('Cc', 'Cs', 'Co', 'Cn')   # control, surrogate, private use, unassigned: binary, not text
+
+
+def clean_text(value: object, what: str, max_chars: int, unicode_ok: bool = False) -> str:
+    """Check type, length and characters; return folded lowercase ASCII text.
+
+    unicode_ok (objects and context sentences): recipe punctuation (1/2, degrees, dashes, curly quotes) is
+    spelled in ASCII and any other printable non-ASCII character becomes a space, so ordinary recipe text
+    is accepted; control characters and binary (surrogates, private-use, unassigned, U+FFFD) are refused.
+    Verbs keep the strict rule: accented Latin letters only.
+    """
     if not isinstance(value, str):
         raise InputError(f'{what} must be a string, got {type(value).__name__}')
     if len(value) > max_chars:
         raise InputError(f'{what} is too long ({len(value)} characters > {max_chars})')
     if _CONTROL_RE.search(value):
         raise InputError(f'{what} contains control characters')
-    folded = unicodedata.normalize('NFKD', value)
-    folded = ''.join(c for c in folded if not unicodedata.combining(c))
-    if any(ord(c) > 127 for c in folded):
+    if unicode_ok and ('\ufffd' in value or any(unicodedata.category(c) in _GARBAGE_CATEGORIES for c in value)):
+        raise InputError(f'{what} contains binary data (unassigned, private-use or replacement characters)')
+    # a vulgar fraction after a digit is a mixed number: '1\u00bd' -> '1 1/2', not '11/2'
+    spaced = ''.join(' ' + c if unicodedata.name(c, '').startswith('VULGAR FRACTION') else c for c in value)
+    folded = unicodedata.normalize('NFKD', spaced)
+    folded = ''.join(_ASCII_OF.get(c, c) for c in folded if not unicodedata.combining(c))
+    if unicode_ok:
+        folded = ''.join(c if ord(c) < 128 else ' ' for c in folded)
+    elif any(ord(c) > 127 for c in folded):
         raise InputError(f'{what} contains non-ASCII characters that are not accented Latin letters')
     return ' '.join(folded.lower().split())
 

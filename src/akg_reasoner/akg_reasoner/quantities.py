@@ -4,7 +4,8 @@ from __future__ import annotations
 import re
 from typing import Optional
 
-_NUM = r'(\d+(?:\.\d+)?)(?:\s*(?:-|to)\s*(\d+(?:\.\d+)?))?'
+_Q = r'(?:\d+ \d+/\d+|\d+/\d+|\d+(?:\.\d+)?)'      # 1 1/2, 1/2, 1.5 (the reasoner spells 1\u00bd as 1 1/2)
+_NUM = r'(?<![\d/])(' + _Q + r')(?:\s*(?:-|to)\s*(' + _Q + r'))?'
 _DURATION_RE = re.compile(_NUM + r'\s*(seconds?|secs?|minutes?|mins?|hours?|hrs?|h)\b', re.I)
 _TEMP_RES = (
     re.compile(_NUM + r'\s*(?:°|degrees?|deg\.?)\s*(c|f|celsius|fahrenheit)?\b', re.I),
@@ -15,9 +16,17 @@ _AN_RE = re.compile(r'\b(?:an?|one)\s+(hour|minute)\b', re.I)
 _UNIT_S = {'s': 1.0, 'm': 60.0, 'h': 3600.0}
 
 
+def _number(text: str) -> float:
+    whole, _, frac = text.rpartition(' ') if ' ' in text else ('', '', text)
+    if '/' in frac:
+        num, den = frac.split('/')
+        return (float(whole) if whole else 0.0) + float(num) / float(den or 1)
+    return float(text)
+
+
 def _value(lo: str, hi: Optional[str]) -> float:
-    a = float(lo)
-    return (a + float(hi)) / 2.0 if hi else a
+    a = _number(lo)
+    return (a + _number(hi)) / 2.0 if hi else a
 
 
 def duration_s(text: str) -> Optional[float]:

@@ -19,6 +19,7 @@ from typing import Dict, List, Optional, Sequence, Tuple
 from rdflib import Literal, URIRef
 from rdflib.namespace import RDF, XSD
 
+from . import context as ctxev
 from . import quantities
 from .graph import AKG, PROV, AkgGraph, FoodInfo, GroupInfo, Parameter, format_number
 from .llm import LlmClassifier, LlmError
@@ -45,9 +46,12 @@ class ReasonerConfig:
     wordnet_hypernym_depth: int = 2
     wordnet_wup_threshold: float = 0.9
     wordnet_max_hyponyms: int = 150            # hypernym matches skip senses with more troponyms (0 = off)
+    wordnet_relations: Tuple[str, ...] = ('synonym',)   # of synonym, hypernym, wup (akg-eval-precision: >= 90% only)
+    wordnet_lexnames: Tuple[str, ...] = ('verb.contact', 'verb.change', 'verb.consumption')  # physical senses
     embedding_enabled: bool = True
     embedding_backend: str = 'table'          # table | minilm | auto
-    similarity_threshold: float = 0.77        # cosine; calibrated by akg-eval on labelled_verbs.tsv
+    similarity_threshold: float = 0.8         # cosine; >= 90% precise with the margin (akg-eval)
+    similarity_margin: float = 0.1            # cosine lead over the best verb of any other core
     llm_enabled: bool = False
     llm_base_url: str = ''
     llm_model: str = ''
@@ -68,8 +72,9 @@ class ReasonerConfig:
         unknown = sorted(set(kwargs) - names)
         if unknown:
             raise TypeError(f'unknown reasoner config keys: {unknown}')
-        if 'prefixes' in kwargs:
-            kwargs['prefixes'] = tuple(kwargs['prefixes'])
+        for name in ('prefixes', 'wordnet_relations', 'wordnet_lexnames'):
+            if name in kwargs:
+                kwargs[name] = tuple(kwargs[name])
         return cls(**kwargs)
 
 
@@ -134,9 +139,17 @@ class Reasoner:
         self.similarity = None
         if embedder is not None:
             from .embedding import SimilarityMatcher
-            self.similarity = SimilarityMatcher(embedder, self.index.lexicon)
+            self.similarity = SimilarityMatcher(embedder, self.index.lexicon,
+                                                {g: i.core_label for g, i in self.index.groups.items()})
         self.llm = llm
         self._wn_lemmas = wordnet.lemmas if wordnet is not None else (lambda w: [w])
+        # particles the lexicon and the context senses know per verb ('turn' -> off, on, out, over...)
+        self._particles: Dict[str, Tuple[str, ...]] = {}
+        for phrase in list(self.index.lexicon) + list(self.index.context_senses):
+            head, _, rest = phrase.partition(' ')
+            if rest and not phrase.startswith(('reduce ', 'lower ', 'increase ', 'raise ', 'adjust ')):
+                self._particles.setdefault(head, ())
+                self._particles[head] = tuple(sorted(set(self._particles[head]) | {rest}, key=lambda p: (-len(p), p)))
 
     # ------------------------------------------------------------------ construction
     @classmethod
@@ -153,7 +166,8 @@ class Reasoner:
                                      query_senses=cfg.wordnet_query_senses,
                                      hypernym_depth=cfg.wordnet_hypernym_depth,
                                      wup_threshold=cfg.wordnet_wup_threshold,
-                                     max_hyponyms=cfg.wordnet_max_hyponyms)
+                                     max_hyponyms=cfg.wordnet_max_hyponyms,
+                                     relations=cfg.wordnet_relations, lexnames=cfg.wordnet_lexnames)
         embedder = None
         if cfg.embedding_enabled:
             from .embedding import make_embedder
@@ -214,12 +228,17 @@ class Reasoner:
         m = self.similarity.nearest(nv.head)
         if m is None:
             return None, f"no embedding for '{nv.head}' ({self._embedder.name} backend)"
-        thr = self.config.similarity_threshold
+        thr, margin = self.config.similarity_threshold, self.config.similarity_margin
         if m.score < thr:
             return None, f"nearest lexicon verb '{m.via}' has cosine {m.score:.3f} < threshold {thr:g}"
+        if m.margin < margin:
+            return None, (f"nearest lexicon verb '{m.via}' (cosine {m.score:.3f}) leads the other cores by only "
+                          f"{m.margin:.3f} < margin {margin:g}")
+        if self.wordnet is not None and self.wordnet.noun_dominant(nv.head):
+            return None, f"'{nv.head}' is mostly a noun (WordNet counts): no similarity placement"
         return _Match(m.group_iri, 'similarity', m.score, m.via,
                       f"embedding ({self._embedder.name}): nearest lexicon verb '{m.via}', "
-                      f"cosine {m.score:.3f} >= threshold {thr:g}"), ''
+                      f"cosine {m.score:.3f} >= threshold {thr:g}, lead {m.margin:.3f} over other cores"), ''
 
     def _stage_llm(self, nv: NormalizedVerb) -> Tuple[Optional[_Match], str]:
         cached = self._learned.get(nv.head)
@@ -388,17 +407,50 @@ class Reasoner:
         out.extend(params[k] for k in sorted(params))
         return out
 
+    # ------------------------------------------------------------------ sentence evidence
+    def place_in_context(self, nv: NormalizedVerb, obj: str = '', ctx: str = '') -> Tuple[Optional[_Match], str, NormalizedVerb]:
+        """Place a verb with its object and sentence as evidence; return (match or None, why not, verb used).
+
+        Order: a noun reading of the token is no action; a particle in the sentence joins the verb; a light
+        verb lends its action to its object's verb noun; an object-decided sense (reduce + heat) wins over the
+        verb's lexicon group; otherwise the cascade on the verb alone.
+        """
+        idx = self.index
+        if ctx and not nv.rest:
+            cue = ctxev.noun_reading(nv.head, ctx, idx.noun_cues)
+            if cue:
+                return None, (f"'{nv.head}' reads as a noun in its sentence (after '{cue}'), "
+                              f"not as an action"), nv
+            particle = ctxev.find_particle(nv.head, ctx, self._particles.get(nv.head, ()))
+            if particle:
+                nv = NormalizedVerb(nv.raw, f'{nv.head} {particle}', nv.head, tuple(particle.split(' ')))
+        lead = ''
+        if nv.head in idx.light_verbs:
+            target = ctxev.light_verb_target(obj or ' '.join(ctxev.words_after(nv.head, ctx, 5)), self._known)
+            if target:
+                lead = f"light verb '{nv.head}' with '{target}': "
+                nv = NormalizedVerb(nv.raw, target, target, ())
+        sense = ctxev.context_sense(list(dict.fromkeys((nv.text, nv.phrase, nv.head))), nv.head, obj, ctx,
+                                    idx.context_senses)
+        if sense is not None:
+            group, key, cue = sense
+            return _Match(group, 'direct', 1.0, key, f"{lead}'{key}' with '{cue}' is a sense in the AKG"), '', nv
+        m, why = self._match_cached(nv)
+        if m is not None and lead:
+            m = _Match(m.group_iri, m.kind, m.score, m.via, lead + m.why)
+        return m, why, nv
+
     # ------------------------------------------------------------------ public API
     def resolve(self, verb: object, object: object = '', context: object = '') -> Resolution:  # noqa: A002
         """Resolve a verb (+ optional object and context sentence); never raises on bad input."""
         try:
             nv = self.normalize(verb)
-            obj = clean_text(object if object is not None else '', 'object', self.config.max_object_chars)
-            ctx = clean_text(context if context is not None else '', 'context', self.config.max_context_chars)
+            obj = clean_text(object if object is not None else '', 'object', self.config.max_object_chars, True)
+            ctx = clean_text(context if context is not None else '', 'context', self.config.max_context_chars, True)
         except InputError as exc:
             return Resolution(verb='', ok=False, error=str(exc), input_verb=_preview(verb),
                               explanation=f'bad input: {exc}')
-        m, why = self._match_cached(nv)
+        m, why, nv = self.place_in_context(nv, obj, ctx)
         if m is None:
             return Resolution(verb=nv.phrase, input_verb=nv.raw, object=obj,
                               explanation=f"'{nv.phrase}' could not be placed: {why}. Ask a human.")

@@ -32,8 +32,11 @@ class WordNetMatcher:
 
     def __init__(self, lexicon: Mapping[str, str], wn=None, index_senses: int = 2,
                  query_senses: int = 2, hypernym_depth: int = 2, wup_threshold: float = 0.9,
-                 max_hyponyms: int = 0):
+                 max_hyponyms: int = 0, relations: Tuple[str, ...] = ('synonym', 'hypernym', 'wup'),
+                 lexnames: Tuple[str, ...] = ()):
         self.wn = wn if wn is not None else load_wordnet()
+        self.relations = tuple(relations)
+        self.lexnames = frozenset(lexnames)       # empty: any lexicographer file
         self.lexicon = dict(lexicon)
         self.query_senses = query_senses
         self.hypernym_depth = hypernym_depth
@@ -79,14 +82,28 @@ class WordNetMatcher:
         """Return True if WordNet knows the word as a verb."""
         return bool(self.wn.synsets(word, pos='v'))
 
+    def noun_dominant(self, word: str) -> bool:
+        """True when the word is far more often a noun than a verb in WordNet's tagged counts ('egg', 'room')."""
+        def count(pos: str) -> int:
+            return sum(lem.count() for s in self.wn.synsets(word, pos=pos) for lem in s.lemmas()
+                       if lem.name() == word)
+        verb = count('v')
+        return count('n') > 2 * verb + 1
+
     def match(self, word: str) -> Optional[WordNetMatch]:
-        """Return the best WordNet placement of word, or None."""
+        """Return the best WordNet placement of word, or None.
+
+        Only senses in the allowed lexicographer files (verb.contact, verb.change...: physical actions) and
+        the allowed relations count, and a word mostly used as a noun gets no placement.
+        """
         senses = []
         for w in dict.fromkeys((word.replace(' ', '_'), word.replace(' ', '_').replace('-', '_'))):
             senses = [s for s in self.wn.synsets(w, pos='v') if w in s.lemma_names()][:self.query_senses]
             if senses:
                 break
-        if not senses:
+        if self.lexnames:
+            senses = [s for s in senses if s.lexname() in self.lexnames]
+        if not senses or self.noun_dominant(word):
             return None
         best: Optional[WordNetMatch] = None
 
@@ -97,12 +114,12 @@ class WordNetMatcher:
 
         for rank, syn in enumerate(senses):
             hit = self.sense_index.get(syn.name())
-            if hit is not None:
+            if hit is not None and 'synonym' in self.relations:
                 offer(WordNetMatch(hit[2], round(0.95 - 0.1 * rank - 0.05 * hit[0], 3), 'synonym',
                                    hit[1], syn.name()))
                 continue
             frontier = [syn]
-            for depth in range(1, self.hypernym_depth + 1):
+            for depth in range(1, self.hypernym_depth + 1 if 'hypernym' in self.relations else 1):
                 nxt = []
                 for s in frontier:
                     nxt.extend(s.hypernyms())
@@ -114,7 +131,7 @@ class WordNetMatcher:
                 frontier = nxt
                 if best is not None and best.how == 'hypernym':
                     break
-        if best is not None:
+        if best is not None or 'wup' not in self.relations:
             return best
         # Wu-Palmer similarity to the indexed senses of the lexicon verbs.
         top = None

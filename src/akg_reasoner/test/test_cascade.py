@@ -14,8 +14,8 @@ from akg_reasoner.evaluate import evaluate, load_labelled
     ('reheat', 'prefix_trimmed', 'Cook and cool', 'Heating'),
     ('unroll', 'prefix_trimmed', 'Preparing', 'Rolling'),
     ('precook', 'prefix_trimmed', 'Cook and cool', 'Heating'),
-    ('slit', 'synonym', 'Cutting', 'Slicing'),
-    ('stir-fry', 'synonym', 'Cook and cool', 'Frying'),
+    ('lop', 'synonym', 'Cutting', 'Slicing'),
+    ('scorch', 'synonym', 'Cook and cool', 'Frying'),
     ('collect', 'similarity', 'Pick and place', None),
 ])
 def test_match_kinds(reasoner, verb, kind, core, group):
@@ -72,10 +72,11 @@ def test_repeatable(reasoner):
     assert a == b
 
 
-def test_threshold_is_calibrated(reasoner):
+def test_similarity_stages_are_precise(reasoner):
+    """The configured WordNet and embedding stages place only where they are >= 90% precise (labelled verbs)."""
     res = evaluate(reasoner, load_labelled(), folds=5)
-    cal = res['calibration']
-    assert cal['threshold_best_f1'] == pytest.approx(reasoner.config.similarity_threshold)
-    # the cascade must beat each similarity stage alone on F1
-    assert res['cascade']['similarity']['f1'] >= res['cascade']['synonym']['f1']
+    for stage in ('synonym', 'similarity'):
+        alone = res['stage_alone'][stage]
+        assert alone['placed'] >= 3, stage
+        assert alone['precision'] >= 0.9, (stage, alone)
     assert res['stage_alone']['prefix_trimmed']['precision'] >= 0.9
