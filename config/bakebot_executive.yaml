@@ -6,6 +6,9 @@ bakebot_executive:
                                     # go first and may displace the newest queued /recipe/parsed recipe)
     inferencer: "bakebot_executive.inference:PlanInferencer.load_default"
     plan_weights: ""                # "" = the packaged data/plan_weights.json
+    journal_path: auto              # accepted recipes + finished steps, fsynced; a restarted executive resumes
+                                    # from it (auto = <bag_dir>/../log/bakebot_executive/journal.jsonl, "" = off)
+    diagnostics_period_s: 1.0       # s between /diagnostics messages (received/done/refused/dropped, queue)
     # execution / replanning
     max_attempts: 3                 # bridge tries per baking primitive before asking a person
     precondition_policy: help       # unmet STRIPS precondition: help | run | fail

@@ -1,118 +1,41 @@
-"""Facades over the executive's ROS clients (nav2-commander style) and their result types.
+"""The executive's ROS clients: the ports of ``ports.py`` over DDS (nav2-commander style).
 
-The executor only sees plain calls that return values and never hang:
+- ``RosParserClient`` (ParserPort) over /recipe/parse
+- ``RosReasonerClient`` (ReasonerPort) over /akg/resolve_action
+- ``RosBridgeClient`` (BridgePort) over /pr2/world_state and /pr2/run_primitive, watching liveness
 
-- ``ParserClient.parse(text, recipe_id) -> ParseOutcome``
-- ``ReasonerClient.resolve(verb, obj, context) -> Resolution``
-- ``BridgeClient.world_state() -> WorldView`` and ``BridgeClient.run_primitive(goal, cancel, on_feedback)
-  -> PrimitiveResult``
-
-The dataclasses and enums import no rclpy; the ``Ros*`` classes import it lazily, take an
-existing node (spun by a MultiThreadedExecutor elsewhere) and wait on futures with deadlines.
-Message conversions are in ``convert``; the test fakes of these facades are in the package's test
-folder (``test/fakes.py``).
+rclpy is imported lazily; each client takes an existing node (spun by a MultiThreadedExecutor
+elsewhere) and waits on futures with deadlines. The result types live in ``ports``, the message
+conversions in ``convert``, the test fakes in the package's test folder.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-import enum
+from dataclasses import dataclass
 import threading
 import time
-from typing import Any, Callable, Mapping, Sequence
+from typing import Any, Callable, Sequence
 
 from .convert import param_from_msg, param_to_msg, parsed_from_msg, world_from_msg
-from .primitives import MotionPrimitive, Param, WorldView
-
-
-class CallStatus(enum.Enum):
-    """How a call to another node ended."""
-
-    OK = 'ok'
-    ERROR = 'error'              # the other node answered with an error
-    UNAVAILABLE = 'unavailable'  # no server, or no answer within the deadline
-
-
-@dataclass(frozen=True)
-class Resolution:
-    """What /akg/resolve_action said about one verb."""
-
-    status: CallStatus
-    verb: str = ''
-    action_core: str = ''
-    action_group: str = ''
-    match_kind: str = 'none'
-    score: float = 0.0
-    parameters: tuple[Param, ...] = ()
-    prior_tasks: tuple[str, ...] = ()
-    explanation: str = ''
-    error: str = ''
-
-    @property
-    def matched(self) -> bool:
-        """True when the AKG knows an action core for the verb."""
-        return self.status is CallStatus.OK and self.match_kind != 'none' and bool(self.action_core)
-
-
-@dataclass(frozen=True)
-class ParseOutcome:
-    """The parser's answer: a ParsedRecipe as a dict (same field names as the message)."""
-
-    status: CallStatus
-    recipe: Mapping[str, Any] = field(default_factory=dict)
-    error: str = ''
-
-
-class PrimitiveStatus(enum.Enum):
-    """How one /pr2/run_primitive goal ended.
-
-    The first five are the bridge's RunPrimitive.Result outcomes (same strings); REJECTED and TIMEOUT
-    are the client's own.
-    """
-
-    SUCCEEDED = 'succeeded'
-    FAILED = 'failed'            # the bridge tried and failed (replan)
-    UNSUPPORTED = 'unsupported'  # the bridge has no such primitive (ask a human)
-    REJECTED = 'rejected'        # the bridge refused the goal
-    UNAVAILABLE = 'unavailable'  # no bridge, or it vanished mid-primitive (pause, resume when back)
-    TIMEOUT = 'timeout'          # no result within primitive_timeout_s
-    CANCELED = 'canceled'
-
-
-@dataclass(frozen=True)
-class PrimitiveResult:
-    """Result of one bridge goal."""
-
-    status: PrimitiveStatus
-    reason: str = ''
-    detail: str = ''
-    sim_duration_s: float = 0.0
-    motion_steps_done: int = 0
-    elapsed_s: float = 0.0
-
-    @property
-    def ok(self) -> bool:
-        """True on success."""
-        return self.status is PrimitiveStatus.SUCCEEDED
-
-
-_BRIDGE_OUTCOMES = ('succeeded', 'failed', 'unsupported', 'canceled', 'unavailable')  # RunPrimitive.Result
-
-
-def outcome_status(outcome: str) -> PrimitiveStatus:
-    """RunPrimitive.Result.outcome -> PrimitiveStatus (an empty or unknown outcome counts as FAILED)."""
-    return PrimitiveStatus(outcome) if outcome in _BRIDGE_OUTCOMES else PrimitiveStatus.FAILED
+from .ports import (CallStatus, ParseOutcome, PrimitiveResult, PrimitiveStatus, Resolution,  # noqa: F401
+                    outcome_status)
+from .primitives import MotionPrimitive, WorldView
+from .settings import param
 
 
 @dataclass(frozen=True)
 class ClientTimeouts:
-    """Deadlines of the facades (s)."""
+    """Deadlines of the clients (s)."""
 
-    server_wait_s: float = 2.0
-    service_call_s: float = 5.0
-    parse_call_s: float = 30.0
-    primitive_timeout_s: float = 600.0
-    liveness_timeout_s: float = 3.0
-    cancel_wait_s: float = 5.0
+    server_wait_s: float = param(2.0, 's to wait for a service/action server before calling it unavailable',
+                                 (0.0, 60.0))
+    service_call_s: float = param(5.0, 's for a service answer (resolve, world state)', (0.1, 600.0),
+                                  name='service_timeout_s')
+    parse_call_s: float = param(30.0, 's for a /recipe/parse answer', (0.1, 600.0), name='parse_timeout_s')
+    primitive_timeout_s: float = param(600.0, 's for one /pr2/run_primitive result', (1.0, 86400.0))
+    liveness_timeout_s: float = param(3.0, 's of heartbeat silence after which the bridge counts as lost',
+                                      (0.1, 60.0), name='bridge_liveness_timeout_s')
+    cancel_wait_s: float = param(5.0, 's to wait for the bridge to confirm a canceled goal', (0.1, 60.0),
+                                 name='cancel_timeout_s')
     poll_period_s: float = 0.1
 
 
@@ -294,14 +217,12 @@ class RosBridgeClient:
     def world_state(self) -> WorldView:
         """Read /pr2/world_state; ok=False with the reason instead of hanging."""
         if not _wait_server(self._world.service_is_ready, self._t.server_wait_s):
-            return WorldView(ok=False, error=f'unavailable: service {self.world_name} not available')
+            return WorldView(status=CallStatus.UNAVAILABLE, error=f'service {self.world_name} not available')
         future = self._world.call_async(self._srv_type.Request())
         why = _wait_future(future, self._t.service_call_s, poll_s=self._t.poll_period_s, alive=self.why_unavailable)
         if why:
-            return WorldView(ok=False, error=f'unavailable: {self.world_name}: no answer ({why})')
-        resp = future.result()
-        view = world_from_msg(resp)
-        return view
+            return WorldView(status=CallStatus.UNAVAILABLE, error=f'{self.world_name}: no answer ({why})')
+        return world_from_msg(future.result())
 
     def run_primitive(self, goal: MotionPrimitive, cancel: threading.Event | None = None,
                       on_feedback: Callable[[int, int, str, str], None] | None = None) -> PrimitiveResult:

@@ -9,6 +9,9 @@ the message's fields:
 - ``world_from_msg(WorldState.Response) -> WorldView`` (from the ObjectState list and the oven fields;
   the response's ``debug_json`` is for people and tools, never read here)
 - ``param_from_msg(ActionParameter) -> Param`` and ``param_to_msg(Param) -> ActionParameter``
+- what the executive publishes: ``status_msg`` (ExecutionStatus), ``feedback_msg`` / ``result_msg``
+  (ExecuteRecipe), ``help_msg`` (HelpRequest), ``plan_to_msgs`` (PlannedSentence), ``diagnostics_msg``
+  (diagnostic_msgs/DiagnosticArray)
 
 A new message field is one line here.
 """
@@ -16,6 +19,7 @@ from __future__ import annotations
 
 from typing import Any
 
+from .ports import CallStatus
 from .primitives import ObjectView, Param, WorldView
 
 
@@ -73,7 +77,7 @@ def object_from_msg(o: Any) -> ObjectView:
 
 def world_from_msg(resp: Any) -> WorldView:
     """WorldState.Response -> WorldView."""
-    return WorldView(ok=bool(resp.ok), error=resp.error, sim_time_s=float(resp.sim_time_s),
+    return WorldView(status=CallStatus.OK if resp.ok else CallStatus.ERROR, error=resp.error, sim_time_s=float(resp.sim_time_s),
                      base_location=resp.base_location,
                      objects={o.name: object_from_msg(o) for o in resp.objects},
                      oven_temperature_c=float(resp.oven_temperature_c), oven_setpoint_c=float(resp.oven_setpoint_c),
@@ -99,5 +103,91 @@ def param_to_msg(p: Param) -> Any:
     return m
 
 
+# ------------------------------------------------------------------------------------------
+# What the executive publishes
+# ------------------------------------------------------------------------------------------
+
+_ARG_UNITS = (('_c', 'degC'), ('_s', 's'), ('_rad', 'rad'), ('_m', 'm'))
+
+
+def status_msg(ev: Any, recipe_id: str, bag_path: str, stamp: Any) -> Any:
+    """executor.StatusEvent -> ExecutionStatus."""
+    from bakebot_interfaces.msg import ExecutionStatus
+    m = ExecutionStatus(recipe_id=recipe_id, state=ev.state, step_index=int(ev.step_index),
+                        step_total=int(ev.step_total), sentence=ev.sentence, primitive=ev.primitive,
+                        parameters=[param_to_msg(x) for x in ev.parameters], message=ev.message, bag_path=bag_path)
+    m.header.stamp = stamp
+    return m
+
+
+def feedback_msg(ev: Any) -> Any:
+    """executor.StatusEvent -> ExecuteRecipe.Feedback."""
+    from bakebot_interfaces.action import ExecuteRecipe
+    return ExecuteRecipe.Feedback(step_index=int(ev.step_index), step_total=int(ev.step_total),
+                                  sentence=ev.sentence, primitive=ev.primitive, state=ev.state, detail=ev.message,
+                                  parameters=[param_to_msg(x) for x in ev.parameters])
+
+
+def result_msg(report: Any, bag_path: str) -> Any:
+    """executor.RunReport -> ExecuteRecipe.Result (one StepOutcome per step)."""
+    from bakebot_interfaces.action import ExecuteRecipe
+    from bakebot_interfaces.msg import StepOutcome
+    steps = [StepOutcome(step_index=int(s.step_index), sentence=s.sentence, primitive=s.primitive,
+                         parameters=[param_to_msg(x) for x in s.parameters], outcome=s.outcome, detail=s.detail,
+                         attempts=int(s.attempts)) for s in report.steps]
+    return ExecuteRecipe.Result(success=report.success, outcome=report.outcome, message=report.message,
+                                bag_path=bag_path, steps=steps)
+
+
+def help_msg(q: Any, stamp: Any) -> Any:
+    """help.HelpQuestion -> HelpRequest."""
+    from bakebot_interfaces.msg import HelpRequest
+    m = HelpRequest(request_id=q.request_id, recipe_id=q.recipe_id, step_index=int(q.step_index),
+                    sentence=q.sentence, verb=q.verb, question=q.question, reason=q.reason,
+                    timeout_s=float(q.timeout_s))
+    m.header.stamp = stamp
+    return m
+
+
+def _plan_arg(name: str, value: Any) -> Any:
+    from bakebot_interfaces.msg import ActionParameter
+    numeric = isinstance(value, (int, float)) and not isinstance(value, bool)
+    unit = next((u for suffix, u in _ARG_UNITS if name.endswith(suffix)), '1' if numeric else '')
+    return ActionParameter(name=str(name), value=str(value), has_numeric=numeric,
+                           numeric_value=float(value) if numeric else 0.0, unit=unit, source='plan')
+
+
+def plan_to_msgs(plan: dict) -> list:
+    """A `bakebot-plan --json` plan -> PlannedSentence messages (args as ActionParameters, unit by suffix)."""
+    from bakebot_interfaces.msg import PlannedAction, PlannedSentence
+    out = []
+    for i, sentence in enumerate(plan.get('sentences', []) or []):
+        actions = []
+        for action in sentence.get('actions', []) or []:
+            verb_index = action.get('verb_index')
+            actions.append(PlannedAction(primitive=str(action.get('primitive', '')),
+                                         args=[_plan_arg(k, v) for k, v in (action.get('args') or {}).items()],
+                                         akg_core=str(action.get('akg_core') or ''),
+                                         verb_index=int(verb_index) if isinstance(verb_index, int) else -1))
+        start, end = sentence.get('start'), sentence.get('end')
+        out.append(PlannedSentence(index=int(sentence.get('index', i)), text=str(sentence.get('text', '')),
+                                   start=int(start) if start is not None else -1,
+                                   end=int(end) if end is not None else -1, actions=actions))
+    return out
+
+
+def diagnostics_msg(name: str, values: dict, stamp: Any) -> Any:
+    """service.Executive.diagnostics() -> DiagnosticArray (WARN while the last recipe ended in an error)."""
+    from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+    err = str(values.get('last_error') or '')
+    status = DiagnosticStatus(level=DiagnosticStatus.WARN if err else DiagnosticStatus.OK, name=name,
+                              hardware_id='bakebot', message=f'last error: {err}' if err else 'ok',
+                              values=[KeyValue(key=str(k), value=str(v)) for k, v in values.items()])
+    m = DiagnosticArray(status=[status])
+    m.header.stamp = stamp
+    return m
+
+
 __all__ = ['arg_from_msg', 'verb_from_msg', 'sentence_from_msg', 'parsed_from_msg', 'data_from_msg',
-           'object_from_msg', 'world_from_msg', 'param_from_msg', 'param_to_msg']
+           'object_from_msg', 'world_from_msg', 'param_from_msg', 'param_to_msg', 'status_msg', 'feedback_msg',
+           'result_msg', 'help_msg', 'plan_to_msgs', 'diagnostics_msg']

@@ -1,11 +1,13 @@
 """Execution (BakeBot 4.4): run an assembled plan through its state machine against the bridge.
 
-For each robot step: read /pr2/world_state, plan the motion primitives from it, send them to
-/pr2/run_primitive; on failure read the state again and replan (next grasp orientation, a tighter
-mixing circle, a restock after a simulator restart) up to ``max_attempts``, then ask a person.
+For each robot step: check its kitchen precondition (kitchen.py), read /pr2/world_state, plan the
+motion primitives from it, send them to /pr2/run_primitive; on failure read the state again and
+replan (next grasp orientation, a tighter mixing circle) up to ``max_attempts``, then ask a person.
 A missing bridge pauses the recipe (status ``paused`` with the reason) for up to
-``unavailable_wait_s`` and resumes when the bridge is back. No rclpy here: the bridge and the help
-desk are injected facades, ``report`` receives every state change.
+``unavailable_wait_s``. After any resume (the bridge back, or a restarted executive going on with a
+journaled recipe) the world is compared with the kitchen the plan expects (continuity.py); a
+difference is repaired by re-doing the done steps from fresh stock, else a person is asked.
+No rclpy here: the bridge and the help desk are ports, ``report`` receives every state change.
 """
 from __future__ import annotations
 
@@ -15,13 +17,12 @@ import threading
 import time
 from typing import Any, Callable
 
-from . import checker
-from .clients import PrimitiveStatus
-from .help import HelpDesk
-from .machine import ROBOT, AssembledPlan, AssemblyConfig, Step, apply_effects, assemble, build_machine, \
-    symbolic_check
-from .primitives import Defaults, MotionPrimitive, Param, PlanContext, describe_facts, plan_motions, \
-    retry_context
+from . import kitchen as K
+from .continuity import describe, world_difference
+from .machine import MISE_EN_PLACE, ROBOT, AssembledPlan, Step, build_machine, effects, precondition
+from .ports import BridgePort, CallStatus, HelpPort, PrimitiveStatus
+from .primitives import HUMAN, Defaults, MotionPrimitive, Param, PlanContext, plan_motions, retry_context
+from .settings import param
 
 # ExecutionStatus.state values (msg constants), plus 'paused' (appended to ExecutionStatus.msg).
 IDLE, PARSING, PLANNING, RUNNING = 'idle', 'parsing', 'planning', 'running'
@@ -39,10 +40,12 @@ SUCCEEDED, HUMAN_DONE, SKIPPED, STEP_FAILED, ABORTED, STEP_CANCELED = \
 class ExecConfig:
     """Execution policy (all from the node's parameters)."""
 
-    max_attempts: int = 3                 # bridge tries per baking primitive before asking a person
-    precondition_policy: str = 'help'     # unmet STRIPS precondition: help | run | fail
-    unavailable_wait_s: float = 60.0      # pause this long for a missing bridge, then fail the recipe
-    availability_poll_s: float = 0.5
+    max_attempts: int = param(3, 'bridge tries per baking primitive (replanning in between) before asking a '
+                                 'person', (1, 20))
+    precondition_policy: str = param('help', 'unmet kitchen precondition of a baking primitive: help | run | fail')
+    unavailable_wait_s: float = param(60.0, 's a recipe pauses for a missing bridge/reasoner/parser before failing',
+                                      (0.0, 3600.0))
+    availability_poll_s: float = param(0.5, 's between availability checks while paused', (0.01, 10.0))
     defaults: Defaults = field(default_factory=Defaults)
 
     def __post_init__(self) -> None:
@@ -86,11 +89,12 @@ class StepResult:
 class RunReport:
     """How a recipe run ended."""
 
-    outcome: str                   # done | failed | aborted | canceled
+    outcome: str                   # done | done_with_deviations | failed | aborted | canceled | refused
     message: str
     steps: list[StepResult]
     machine_state: str = ''
     elapsed_s: float = 0.0
+    deviations: tuple[str, ...] = ()   # world differences a person chose to leave (skip) after a resume
 
     @property
     def success(self) -> bool:
@@ -112,19 +116,25 @@ class _Listener:
     """Forwards machine transitions to the report callback (debug trail)."""
 
     def __init__(self) -> None:
+        """An empty trail."""
         self.trail: list[str] = []
 
     def on_enter_state(self, state: Any, event: Any) -> None:
         self.trail.append(f'{event}->{state.id}')
 
 
+#: _robot's outcome when the bridge came back mid-step: compare the world, then run the step again.
+_RESUMED = 'resumed'
+_DONE_OK = (SUCCEEDED, HUMAN_DONE)
+
+
 class PlanExecutor:
     """Runs AssembledPlans one at a time."""
 
-    def __init__(self, bridge: Any, help_desk: HelpDesk, config: ExecConfig | None = None,
+    def __init__(self, bridge: BridgePort, help_desk: HelpPort, config: ExecConfig | None = None,
                  report: Callable[[StatusEvent], None] | None = None,
                  log: Callable[[str, str], None] | None = None) -> None:
-        """bridge: BridgeClient-like facade; report: status sink; log(level, text)."""
+        """bridge, help_desk: ports; report: status sink; log(level, text)."""
         self.bridge = bridge
         self.help = help_desk
         self.cfg = config or ExecConfig()
@@ -147,24 +157,47 @@ class PlanExecutor:
             self._log('warn', f'status not published: {exc}')
 
     # -- public ---------------------------------------------------------------------------
-    def run(self, plan: AssembledPlan, cancel: threading.Event | None = None) -> RunReport:
-        """Execute plan step by step; returns the per-step outcomes."""
+    def run(self, plan: AssembledPlan, cancel: threading.Event | None = None,
+            done: Mapping[int, StepResult] | None = None,
+            on_step: Callable[[StepResult], None] | None = None) -> RunReport:
+        """Execute plan step by step; returns the per-step outcomes.
+
+        done: steps finished before a restart (from the journal): not run again, and the world is
+        compared with the kitchen they lead to before the next step. on_step: called per finished step.
+        """
         cancel = cancel or threading.Event()
+        done = dict(done or {})
+        on_step = on_step or (lambda _r: None)
         t0 = time.monotonic()
         listener = _Listener()
         machine = build_machine(plan, [listener])
-        facts = plan.initial_facts
+        state = plan.initial_state
         results: list[StepResult] = []
+        deviations: list[str] = []
         outcome, message = 'done', f'{len(plan.steps)} steps done'
+        check_world = bool(done)
         machine.send('start')
         for step in plan.steps:
-            if cancel.is_set():
+            if step.index in done:
+                res = done[step.index]
+            elif cancel.is_set():
                 outcome, message = 'canceled', f'canceled before step {step.index}'
                 break
-            res = self._run_step(plan, step, machine, facts, cancel)
+            else:
+                res = None
+                while res is None:
+                    if check_world and step.primitive != MISE_EN_PLACE:
+                        check_world = False
+                        stop = self._reconcile(plan, step, results, deviations, cancel)
+                        if stop is not None:
+                            res = stop
+                            break
+                    res = self._run_step(plan, step, machine, state, cancel)
+                    check_world = res is None
+                on_step(res)
             results.append(res)
-            if res.outcome in (SUCCEEDED, HUMAN_DONE):
-                facts = apply_effects(step, facts)
+            if res.outcome in _DONE_OK:
+                state = effects(step, state)
             if res.outcome == STEP_CANCELED:
                 outcome, message = 'canceled', f'canceled during step {step.index}: {res.detail}'
                 break
@@ -192,16 +225,18 @@ class PlanExecutor:
         self.last_trail = listener.trail
         final_state = {'done': DONE, 'canceled': CANCELED, 'aborted': FAILED, 'failed': FAILED}[outcome]
         self._emit(plan, None, final_state, message, primitive='', parameters=(), level='recipe')
-        return RunReport(outcome, message, results, str(machine.current_state_value), time.monotonic() - t0)
+        return RunReport(outcome, message, results, str(machine.current_state_value), time.monotonic() - t0,
+                         tuple(deviations))
 
     # -- one step -------------------------------------------------------------------------
-    def _run_step(self, plan: AssembledPlan, step: Step, machine: Any, facts: frozenset,
-                  cancel: threading.Event) -> StepResult:
+    def _run_step(self, plan: AssembledPlan, step: Step, machine: Any, state: K.KitchenState,
+                  cancel: threading.Event) -> StepResult | None:
+        """The step's result; None when the bridge came back mid-step (compare the world, run it again)."""
         if step.kind != ROBOT:
             return self._ask(plan, step, step.reason, cancel, attempts=0)
-        missing = symbolic_check(step, facts)
-        if missing:
-            why = f'precondition not met: {describe_facts(missing)}'
+        why_not = precondition(step, state)
+        if why_not:
+            why = f'precondition not met: {why_not}'
             self._log('warn', f'step {step.index} {step.baking.describe()}: {why}')
             if self.cfg.precondition_policy == 'fail':
                 return self._result(step, STEP_FAILED, why, 0, False)
@@ -212,29 +247,30 @@ class PlanExecutor:
             machine.send('ask_human')
             return self._ask(plan, step, f"the bridge does not support '{step.primitive}'", cancel, 0)
         self._emit(plan, step, RUNNING, f'{step.baking.describe()}')
-        outcome, detail, attempts = self._robot(plan, step, facts, cancel)
+        outcome, detail, attempts = self._robot(plan, step, state, cancel)
+        if outcome == _RESUMED:
+            return None
         if outcome in (SUCCEEDED, STEP_CANCELED, STEP_FAILED):
             return self._result(step, outcome, detail, attempts, outcome == SUCCEEDED)
         machine.send('ask_human')  # outcome == 'human': tries exhausted or unsupported
         return self._ask(plan, step, detail, cancel, attempts)
 
-    def _robot(self, plan: AssembledPlan, step: Step, facts: frozenset,
+    def _robot(self, plan: AssembledPlan, step: Step, state: K.KitchenState,
                cancel: threading.Event) -> tuple[str, str, int]:
-        """Plan and run the motion primitives; ('succeeded'|'human'|'failed'|'canceled', detail, tries)."""
-        unused = tuple(f[1] for f in sorted(facts) if f[0] == 'unused')
-        ctx = PlanContext(0, (), unused, dict(plan.consistencies), self.cfg.defaults)
+        """Plan and run the motion primitives; (succeeded|human|failed|canceled|resumed, detail, tries)."""
+        ctx = PlanContext(0, (), tuple(state.unused), dict(plan.consistencies), self.cfg.defaults)
         attempts = 0
         history: list[str] = []
         while attempts < self.cfg.max_attempts:
             if cancel.is_set():
                 return STEP_CANCELED, 'canceled', attempts
             world = self.bridge.world_state()
+            if world.status is CallStatus.UNAVAILABLE:
+                history.append(f'unavailable: {world.error}')
+                if not self._wait_for_bridge(plan, step, history[-1], cancel):
+                    return self._gave_up(cancel, history, attempts)
+                return _RESUMED, history[-1], attempts
             if not world.ok:
-                if world.error.startswith('unavailable'):
-                    history.append(world.error)
-                    if not self._wait_for_bridge(plan, step, world.error, cancel):
-                        return self._gave_up(cancel, history, attempts)
-                    continue
                 attempts += 1
                 history.append(f'world state error: {world.error}')
                 ctx = retry_context(ctx, None)
@@ -249,16 +285,8 @@ class PlanExecutor:
                 return SUCCEEDED, mplan.note, attempts
             self._log('info', f'step {step.index} attempt {attempts + 1}: {mplan.note}')
             failed: MotionPrimitive | None = None
-            lost = False
             for motion in mplan.motions:
-                self._emit(plan, step, RUNNING, f'attempt {attempts + 1}: {motion.describe()}',
-                           primitive=motion.primitive, parameters=motion.parameters, level='motion')
-                def on_feedback(i: int, n: int, name: str, detail: str, _m: MotionPrimitive = motion,
-                                _a: int = attempts) -> None:
-                    self._emit(plan, step, RUNNING, f'attempt {_a + 1}: {_m.describe()} motion {i + 1}/{n}: {name}'
-                               + (f' ({detail})' if detail else ''), primitive=_m.primitive,
-                               parameters=_m.parameters, level='motion')
-                res = self.bridge.run_primitive(motion, cancel, on_feedback)
+                res = self._send(plan, step, motion, attempts, cancel)
                 if res.ok:
                     continue
                 if res.status is PrimitiveStatus.CANCELED and cancel.is_set():
@@ -275,17 +303,27 @@ class PlanExecutor:
                     # not state 'error': listeners (the recorder) take 'error' as the end of a recipe
                     if not self._wait_for_bridge(plan, step, f'step failure: {res.reason}', cancel):
                         return self._gave_up(cancel, history, attempts + 1)
-                    lost = True
-                else:
-                    failed = motion
+                    return _RESUMED, history[-1], attempts   # the loss costs no try
+                failed = motion
                 break
             else:
                 return SUCCEEDED, mplan.note + (f' (after: {"; ".join(history)})' if history else ''), attempts + 1
-            if lost:
-                continue  # the bridge is back: re-read the state and replan, no try used up
             attempts += 1
             ctx = retry_context(ctx, failed)
         return 'human', f'{attempts} tries failed: ' + '; '.join(dict.fromkeys(history[-3:])), attempts
+
+    def _send(self, plan: AssembledPlan, step: Step, motion: MotionPrimitive, attempts: int,
+              cancel: threading.Event) -> Any:
+        """One bridge goal, its motion feedback on the status (counts never past their total)."""
+        self._emit(plan, step, RUNNING, f'attempt {attempts + 1}: {motion.describe()}',
+                   primitive=motion.primitive, parameters=motion.parameters, level='motion')
+
+        def on_feedback(i: int, n: int, name: str, detail: str) -> None:
+            n = max(int(n), 1)
+            self._emit(plan, step, RUNNING, f'attempt {attempts + 1}: {motion.describe()} motion '
+                       f'{min(max(int(i), 0) + 1, n)}/{n}: {name}' + (f' ({detail})' if detail else ''),
+                       primitive=motion.primitive, parameters=motion.parameters, level='motion')
+        return self.bridge.run_primitive(motion, cancel, on_feedback)
 
     def _gave_up(self, cancel: threading.Event, history: list[str], attempts: int) -> tuple[str, str, int]:
         if cancel.is_set():
@@ -302,267 +340,81 @@ class PlanExecutor:
             if cancel.wait(self.cfg.availability_poll_s):
                 return False
             if self.bridge.available():
-                self._emit(plan, step, RUNNING, 'resumed: the bridge is back; re-reading the world state')
+                self._emit(plan, step, RUNNING, 'resumed: the bridge is back; comparing the world with the plan')
                 self._log('info', f'bridge back: resuming step {step.index}')
                 return True
         return False
 
+    # -- after a resume -------------------------------------------------------------------
+    def _reconcile(self, plan: AssembledPlan, step: Step, results: list[StepResult], deviations: list[str],
+                   cancel: threading.Event) -> StepResult | None:
+        """Make the world the kitchen the done steps lead to, before step runs.
+
+        None when it is (or a person said to go on); else the StepResult that ends the recipe.
+        """
+        redo = [plan.steps[r.step_index] for r in results if r.outcome in _DONE_OK]
+        for _round in range(3):     # the bridge may die again while steps are re-done
+            expected = plan.initial_state
+            for s in redo:
+                expected = effects(s, expected)
+            world = self.bridge.world_state()
+            if world.status is CallStatus.UNAVAILABLE:
+                if not self._wait_for_bridge(plan, step, f'unavailable: {world.error}', cancel):
+                    return self._result(step, *self._gave_up(cancel, [world.error], 0), False)
+                continue
+            diff = world_difference(expected, world) if world.ok else [f'world state error: {world.error}']
+            if not diff:
+                return None
+            text = describe(diff)
+            self._log('warn', f'after the resume the world differs from the plan: {text}')
+            if not any(s.primitive == MISE_EN_PLACE for s in redo):
+                return self._ask_difference(plan, step, text, deviations, cancel)
+            self._emit(plan, step, RUNNING, f'resumed: the world differs from the plan ({text}); re-doing steps '
+                       + ', '.join(str(s.index) for s in redo) + ' from fresh stock')
+            state, again = plan.initial_state, False
+            for s in redo:
+                if s.kind == ROBOT:
+                    outcome, detail, _n = self._robot(plan, s, state, cancel)
+                else:
+                    ans = self._ask(plan, s, f're-do after the restart: {s.reason}', cancel, 0)
+                    outcome, detail = ans.outcome, ans.detail
+                if outcome == _RESUMED:
+                    again = True
+                    break
+                if outcome == STEP_CANCELED:
+                    return self._result(step, STEP_CANCELED, detail, 0, False)
+                if outcome not in _DONE_OK:
+                    return self._ask_difference(plan, step, f'{text} (re-doing step {s.index} failed: {detail})',
+                                                deviations, cancel)
+                state = effects(s, state)
+            if not again:
+                return None
+        return self._ask_difference(plan, step, 'the bridge kept restarting while steps were re-done',
+                                    deviations, cancel)
+
+    def _ask_difference(self, plan: AssembledPlan, step: Step, text: str, deviations: list[str],
+                        cancel: threading.Event) -> StepResult | None:
+        """A person makes the world match (done), leaves it (skip: a deviation) or aborts."""
+        res = self._ask(plan, step, f'after the restart the kitchen differs from the plan: {text}; please make it '
+                        f'so', cancel, 0)
+        if res.outcome == HUMAN_DONE:
+            return None
+        if res.outcome == SKIPPED:
+            deviations.append(f'the kitchen differed from the plan after a restart: {text}')
+            return None
+        return res
+
     def _ask(self, plan: AssembledPlan, step: Step, reason: str, cancel: threading.Event,
              attempts: int) -> StepResult:
-        self._emit(plan, step, WAITING_FOR_HELP, f'asking a person: {reason}', primitive='human')
+        self._emit(plan, step, WAITING_FOR_HELP, f'asking a person: {reason}', primitive=HUMAN)
         self._log('warn', f'step {step.index}: asking a person ({reason})')
         ans = self.help.ask(plan.recipe_id, step.index, step.sentence, step.verb, step.instruction or step.sentence,
                             reason, cancel)
         detail = f'{reason}; person answered {ans.answer}' + (f' ({ans.note})' if ans.note else '')
         outcome = {'done': HUMAN_DONE, 'skip': SKIPPED, 'abort': ABORTED, 'canceled': STEP_CANCELED}[ans.answer]
-        return self._result(step, outcome, detail, attempts, False)
+        return replace(self._result(step, outcome, detail, attempts, False), primitive=HUMAN)
 
     @staticmethod
     def _result(step: Step, outcome: str, detail: str, attempts: int, by_robot: bool) -> StepResult:
         return StepResult(step.index, step.sentence_index, step.sentence, step.primitive, step.parameters,
                           outcome, detail, attempts, by_robot)
-
-
-# --------------------------------------------------------------------------------------------
-# The whole pipeline for one recipe: parse -> resolve verbs -> infer plan -> assemble -> execute.
-# --------------------------------------------------------------------------------------------
-
-@dataclass
-class RecipeJob:
-    """One recipe to cook: text (action goals) or an already parsed recipe (/recipe/parsed)."""
-
-    recipe_id: str
-    text: str = ''
-    parsed: dict | None = None
-    source: str = 'action'
-    cancel: threading.Event = field(default_factory=threading.Event)
-
-
-class RecipeRunner:
-    """Runs RecipeJobs through parser, reasoner, plan inference, assembly and the PlanExecutor."""
-
-    def __init__(self, parser: Any, reasoner: Any, inferencer: Callable[[], Any], executor: PlanExecutor,
-                 assembly: Any = None, report: Callable[[StatusEvent], None] | None = None,
-                 log: Callable[[str, str], None] | None = None) -> None:
-        """inferencer: a zero-argument callable returning an object with infer(parsed, core_of=...)."""
-        self.parser = parser
-        self.reasoner = reasoner
-        self._inferencer_factory = inferencer
-        self._inferencer: Any = None
-        self._inferencer_error = ''
-        self.executor = executor
-        self.assembly = assembly or AssemblyConfig()
-        self._report = report or (lambda _e: None)
-        self._log = log or (lambda _lvl, _msg: None)
-        self.last_plan: Any = None
-
-    def inferencer(self) -> Any:
-        """The plan inferencer, loaded on first use (None with inferencer_error set if it cannot load)."""
-        if self._inferencer is None:  # retried per recipe: the weights may be trained later
-            try:
-                self._inferencer = self._inferencer_factory()
-                self._inferencer_error = ''
-            except Exception as exc:  # noqa: BLE001 - reported per recipe
-                self._inferencer_error = f'plan inference unavailable: {type(exc).__name__}: {exc}'
-        return self._inferencer
-
-    @property
-    def inferencer_error(self) -> str:
-        """Why the inferencer did not load ('' when it did or was not tried)."""
-        return self._inferencer_error
-
-    def _emit(self, state: str, message: str) -> None:
-        try:
-            self._report(StatusEvent(state, message=message, level='recipe'))
-        except Exception as exc:  # noqa: BLE001
-            self._log('warn', f'status not published: {exc}')
-
-    def _wait_for(self, what: str, available: Callable[[], bool], reason: str, cancel: threading.Event) -> bool:
-        cfg = self.executor.cfg
-        self._emit(PAUSED, f'paused: {reason}; waiting up to {cfg.unavailable_wait_s:g} s for {what}')
-        self._log('error', f'{what} unavailable: {reason}')
-        deadline = time.monotonic() + cfg.unavailable_wait_s
-        while time.monotonic() < deadline:
-            if cancel.wait(cfg.availability_poll_s):
-                return False
-            if available():
-                self._emit(PLANNING, f'resumed: {what} is back')
-                return True
-        return False
-
-    def _end(self, outcome: str, message: str, state: str, t0: float) -> RunReport:
-        self._emit(state, message)
-        return RunReport(outcome, message, [], 'idle', time.monotonic() - t0)
-
-    def run(self, job: RecipeJob) -> RunReport:
-        """Cook one recipe; never raises."""
-        t0 = time.monotonic()
-        try:
-            return self._run(job, t0)
-        except Exception as exc:  # noqa: BLE001 - bad input must never crash the node
-            self._log('error', f'recipe {job.recipe_id} crashed: {type(exc).__name__}: {exc}')
-            return self._end('failed', f'internal error: {type(exc).__name__}: {exc}', ERROR, t0)
-
-    def _run(self, job: RecipeJob, t0: float) -> RunReport:
-        parsed = job.parsed
-        if parsed is None:
-            if not job.text.strip():
-                return self._end('refused', 'empty recipe text', ERROR, t0)
-            self._emit(PARSING, f'parsing {len(job.text)} characters')
-            while True:
-                out = self.parser.parse(job.text, job.recipe_id)
-                if out.status.value == 'ok':
-                    parsed = dict(out.recipe)
-                    break
-                if out.status.value == 'error':
-                    return self._end('refused', f'parse error: {out.error}', ERROR, t0)
-                if not self._wait_for('the parser', self.parser.available, out.error, job.cancel):
-                    if job.cancel.is_set():
-                        return self._end('canceled', 'canceled while waiting for the parser', CANCELED, t0)
-                    return self._end('failed', f'parser unavailable: {out.error}', FAILED, t0)
-        if not parsed.get('ok', True):
-            return self._end('refused', f"parse error: {parsed.get('error') or 'parser refused the text'}", ERROR, t0)
-        if job.cancel.is_set():
-            return self._end('canceled', 'canceled before planning', CANCELED, t0)
-        self._emit(PLANNING, f"resolving {len(parsed.get('verbs', []) or [])} verbs")
-        resolutions = self._resolve_all(parsed, job)
-        if isinstance(resolutions, RunReport):
-            return resolutions
-        inf = self.inferencer()
-        if inf is None:
-            return self._end('failed', self._inferencer_error, ERROR, t0)
-        plan_obj = inf.infer(parsed, core_of=self._core_lookup(parsed, resolutions))
-        violations = self._check(plan_obj, parsed)
-        plan = plan_obj.to_dict() if hasattr(plan_obj, 'to_dict') else dict(plan_obj)
-        cfg = replace(self.assembly, unsupported=frozenset(self.assembly.unsupported) | self.executor.unsupported)
-        assembled = assemble(plan, parsed, resolutions, cfg, recipe_id=job.recipe_id)
-        self.last_plan = assembled
-        if not any(st.sentence_index >= 0 for st in assembled.steps):
-            return self._end('refused', 'no instructions to execute: the plan has no actions', ERROR, t0)
-        self._log('info', f'recipe {job.recipe_id}: {len(assembled.steps)} steps:\n  ' +
-                  '\n  '.join(assembled.summary()))
-        if job.cancel.is_set():
-            return self._end('canceled', 'canceled before execution', CANCELED, t0)
-        report = self.executor.run(assembled, job.cancel)
-        return self._deviations(report, plan, violations, assembled)
-
-    def _check(self, plan_obj: Any, parsed: dict) -> list:
-        """Run the plan invariants; repair what a person can do; say what is wrong on the status."""
-        if not hasattr(plan_obj, 'sentences'):
-            return []
-        found = checker.check(plan_obj, listed=bool(parsed.get('ingredients')))
-        violations = checker.repair(plan_obj, found)
-        if violations:
-            self._emit(PLANNING, checker.format_violations(violations))
-            self._log('warn', checker.format_violations(violations))
-        return violations
-
-    def _deviations(self, report: RunReport, plan: dict, violations: list,
-                    assembled: AssembledPlan) -> RunReport:
-        """`done` only when every sentence was executed and every ingredient reached the dish."""
-        if report.outcome != 'done':
-            return report
-        done_ok = (SUCCEEDED, HUMAN_DONE)
-        not_executed = sorted({r.sentence_index + 1 for r in report.steps
-                               if r.sentence_index >= 0 and r.outcome not in done_ok})
-        reached = set()
-        args_of = {st.index: st.args for st in assembled.steps}
-        for r in report.steps:
-            if r.outcome in done_ok and r.sentence_index >= 0:   # mise en place reaches no dish
-                args = args_of.get(r.step_index) or {}
-                reached.update(str(args[k]) for k in ('ingredient', 'object') if args.get(k))
-        by_sentence = {int(s.get('index', i)): s for i, s in enumerate(plan.get('sentences') or [])}
-        for r in report.steps:
-            if r.outcome in done_ok and r.primitive == 'human' and r.sentence_index in by_sentence:
-                reached.update(by_sentence[r.sentence_index].get('ingredients') or [])
-        used_by_plan = {str(a.get('args', {}).get('ingredient') or a.get('args', {}).get('object'))
-                        for s in plan.get('sentences') or [] for a in s.get('actions') or []}
-        missing = [x for x in plan.get('ingredients') or [] if x not in reached and
-                   (x in used_by_plan or any(v.kind == 'unused_ingredient' and f"'{x}'" in v.message
-                                             for v in violations))]
-        flagged = [v for v in violations if not v.repaired and v.kind != 'unused_ingredient']
-        if not (not_executed or missing or flagged):
-            return report
-        parts = []
-        if not_executed:
-            parts.append('sentences not executed: ' + ', '.join(map(str, not_executed)))
-        if missing:
-            parts.append('ingredients that never reached the dish: ' + ', '.join(missing))
-        parts += [v.message for v in flagged]
-        message = f'{report.message}; deviations from the recipe: ' + '; '.join(parts)
-        self._emit(DONE_WITH_DEVIATIONS, message)
-        return replace(report, outcome=DONE_WITH_DEVIATIONS, message=message)
-
-    @staticmethod
-    def _core_lookup(parsed: dict, resolutions: dict) -> Callable[..., Any]:
-        """Sense lookup for the inferencer: the reasoner's resolution of a verb, resolved before
-        inference starts (verb dict, verb index or lemma; None when unknown).  It never calls a server."""
-        by_lemma = {str(v.get('lemma', '')): resolutions.get(int(v.get('index', i)))
-                    for i, v in enumerate(parsed.get('verbs', []) or [])}
-
-        def sense_of(verb: Any, *_a: Any, **_k: Any) -> Any:
-            """The AKG resolution of a verb, None when unknown."""
-            if isinstance(verb, Mapping):
-                r = resolutions.get(int(verb.get('index', -1))) or by_lemma.get(str(verb.get('lemma', '')))
-            elif isinstance(verb, int):
-                r = resolutions.get(verb)
-            else:
-                r = by_lemma.get(str(verb))
-            return r if r is not None and getattr(r, 'matched', True) else None
-        return sense_of
-
-    def preview(self, text: str) -> tuple[dict | None, dict | None, str]:
-        """The inferred plan of a recipe text without executing it: (plan, parsed, error).
-
-        No status is published and nothing waits for a missing server: an unavailable parser or reasoner is
-        an error in the answer (this serves /bakebot/plan_recipe).
-        """
-        try:
-            if not text.strip():
-                return None, None, 'empty recipe text'
-            out = self.parser.parse(text, 'plan-preview')
-            if out.status.value != 'ok':
-                return None, None, f'parse error: {out.error}'
-            parsed = dict(out.recipe)
-            if not parsed.get('ok', True):
-                return None, parsed, f"parse error: {parsed.get('error') or 'parser refused the text'}"
-            resolutions: dict = {}
-            sentences = {int(s.get('index', i)): s.get('text', '')
-                         for i, s in enumerate(parsed.get('sentences', []) or [])}
-            for i, v in enumerate(parsed.get('verbs', []) or []):
-                lemma = str(v.get('lemma') or v.get('surface') or '')
-                obj = next((a.get('text', '') for a in v.get('arguments', []) or [] if a.get('role') == 'object'),
-                           '')
-                r = self.reasoner.resolve(lemma, obj, sentences.get(int(v.get('sentence_index', -1)), ''))
-                if r.status.value == 'unavailable':
-                    return None, parsed, f'reasoner unavailable: {r.error}'
-                resolutions[int(v.get('index', i))] = r
-            inf = self.inferencer()
-            if inf is None:
-                return None, parsed, self._inferencer_error
-            plan_obj = inf.infer(parsed, core_of=self._core_lookup(parsed, resolutions))
-            return (plan_obj.to_dict() if hasattr(plan_obj, 'to_dict') else dict(plan_obj)), parsed, ''
-        except Exception as exc:  # noqa: BLE001 - bad input must never crash the node
-            return None, None, f'internal error: {type(exc).__name__}: {exc}'
-
-    def _resolve_all(self, parsed: dict, job: RecipeJob) -> dict | RunReport:
-        t0 = time.monotonic()
-        out: dict = {}
-        cache: dict = {}
-        sentences = {int(s.get('index', i)): s.get('text', '') for i, s in enumerate(parsed.get('sentences', []) or [])}
-        for i, v in enumerate(parsed.get('verbs', []) or []):
-            lemma = str(v.get('lemma') or v.get('surface') or '')
-            obj = next((a.get('text', '') for a in v.get('arguments', []) or [] if a.get('role') == 'object'), '')
-            key = (lemma, obj)
-            while key not in cache:
-                r = self.reasoner.resolve(lemma, obj, sentences.get(int(v.get('sentence_index', -1)), ''))
-                if r.status.value != 'unavailable':
-                    cache[key] = r
-                    break
-                if not self._wait_for('the reasoner', self.reasoner.available, r.error, job.cancel):
-                    if job.cancel.is_set():
-                        return self._end('canceled', 'canceled while waiting for the reasoner', CANCELED, t0)
-                    return self._end('failed', f'reasoner unavailable: {r.error}', FAILED, t0)
-            out[int(v.get('index', i))] = cache[key]
-        return out
-

@@ -17,9 +17,11 @@ from typing import Any, Iterable, Mapping, Sequence
 
 from statemachine import State, StateMachine
 
-from .clients import CallStatus, Resolution
+from . import kitchen as K
+from .ports import CallStatus, Resolution
+from .settings import param
 from .primitives import (BakingPrimitive, CUT_FAMILY, FIXED_OBJECTS, HUMAN, Param, ROBOT_PRIMITIVES,
-                         initial_facts, make_baking_primitive, norm_name, recipe_parameters)
+                         make_baking_primitive, norm_name, recipe_parameters)
 
 ROBOT = 'robot'
 MISE_EN_PLACE = 'mise_en_place'
@@ -30,10 +32,11 @@ INGREDIENT_PRIMITIVES = ('pour', 'sprinkle', 'drain', 'peel', 'core') + CUT_FAMI
 class AssemblyConfig:
     """What the robot can do, as configured."""
 
-    robot_primitives: tuple[str, ...] = ROBOT_PRIMITIVES
-    human_on_akg_none: bool = True
+    robot_primitives: tuple[str, ...] = param(ROBOT_PRIMITIVES, 'plan primitives the robot has motion primitives for')
+    human_on_akg_none: bool = param(True, 'ask a person for actions whose verb the AKG does not know (match_kind none)')
     unsupported: frozenset = frozenset()   # primitives the bridge reported unsupported at run time
-    consistency: bool = True               # send the AKG consistency of each ingredient with mise_en_place
+    consistency: bool = param(True, 'send consistency_<ingredient> (AKG) with mise_en_place',
+                              name='mise_en_place_consistency')
 
 
 @dataclass(frozen=True)
@@ -76,9 +79,9 @@ class AssembledPlan:
     sentence_total: int = 0
 
     @property
-    def initial_facts(self) -> frozenset:
-        """Symbolic kitchen at the start."""
-        return initial_facts(self.ingredients)
+    def initial_state(self) -> K.KitchenState:
+        """The kitchen after the mise en place (kitchen.py's model, as in plan inference)."""
+        return K.KitchenState.initial(self.ingredients)
 
     def summary(self) -> list[str]:
         """One line per step."""
@@ -283,14 +286,55 @@ def build_machine(plan: AssembledPlan, listeners: Sequence[Any] = ()) -> StateMa
     return cls(listeners=list(listeners))
 
 
-def symbolic_check(step: Step, facts: frozenset) -> frozenset:
-    """Preconditions of step that do not hold in facts (empty = applicable)."""
-    return step.baking.strips.missing(facts)
+def kitchen_action(step: Step, state: K.KitchenState) -> K.Action | None:
+    """The kitchen.py action a step performs in state; None when the kitchen has no rule for it
+    (mise en place, a primitive it does not model, a preheat or wait without its number)."""
+    a, p = step.args, step.primitive
+    ing = norm_name(a.get('ingredient') or '')
+    num = lambda k: a.get(k) if isinstance(a.get(k), (int, float)) and not isinstance(a.get(k), bool) else None  # noqa: E731
+    if p == 'pour':
+        return K.pour(ing)
+    if p == 'mix':
+        return K.mix()
+    if p == 'scrape':
+        return K.scrape()
+    if p == 'preheat':
+        return K.preheat(num('temperature_c')) if num('temperature_c') is not None else None
+    if p == 'bake':
+        return K.bake(state, num('duration_s'), num('temperature_c'))
+    if p == 'grease':
+        return K.grease()
+    if p in CUT_FAMILY or p in K.PREP_OPS:
+        return K.ingredient_op('cut' if p in ('chop', 'mince') else p, ing)
+    if p == 'sprinkle':
+        dst = norm_name(a.get('destination') or '')
+        return K.sprinkle(state, ing) if dst not in (K.MIXING_BOWL, K.COOKIE_SHEET) else \
+            K.Action.make('sprinkle', ingredient=ing, destination=dst)
+    if p == 'place':
+        return K.place(norm_name(a.get('object') or ''), norm_name(a.get('destination') or ''))
+    if p in ('cool', 'refrigerate'):
+        return K.cool(state, p, num('duration_s'))
+    if p == 'wait':
+        return K.wait(num('duration_s')) if num('duration_s') is not None else None
+    if p == HUMAN:
+        return K.human()
+    return None
 
 
-def apply_effects(step: Step, facts: frozenset) -> frozenset:
-    """Facts after step's effects."""
-    return step.baking.strips.apply(facts)
+def precondition(step: Step, state: K.KitchenState) -> str:
+    """Why step cannot run in state, by the kitchen's rules ('' = it can)."""
+    action = kitchen_action(step, state)
+    if action is None or (action.primitive == 'preheat' and state.oven_temp_c == action.arg['temperature_c']):
+        return ''   # a preheat to the oven's temperature is a no-op for the motion planner
+    return K.why_not(state, action)
+
+
+def effects(step: Step, state: K.KitchenState) -> K.KitchenState:
+    """The kitchen after step (unchanged when the kitchen has no rule, or its precondition did not hold)."""
+    action = kitchen_action(step, state)
+    if action is None or not K.applicable(state, action):
+        return state
+    return K.apply(state, action)
 
 
 def iter_robot_primitives(plan: AssembledPlan) -> Iterable[str]:

@@ -1,11 +1,10 @@
 """Baking primitives: STRIPS-style preconditions, effects and goals over motion primitives (BakeBot 4.3/4.4).
 
-A *baking primitive* is one cooking action of the plan (pour, mix, bake, ...). It carries
-
-- symbolic STRIPS preconditions / add / delete effects over the plan-level kitchen facts
-  (checked by the state machine between baking primitives), and
-- a generator of *motion operators*: bridge goals (``RunPrimitive`` primitives) each with STRIPS
-  preconditions and effects over facts read from ``/pr2/world_state``, plus a goal in world terms.
+A *baking primitive* is one cooking action of the plan (pour, mix, bake, ...). Its plan-level rules
+(preconditions and effects over the kitchen) are ``kitchen.py``'s, the one kitchen model that plan
+inference uses too (see ``machine.precondition`` / ``machine.effects``). Here it gets a generator
+of *motion operators*: bridge goals (``RunPrimitive`` primitives) each with STRIPS preconditions and
+effects over facts read from ``/pr2/world_state``, plus a goal in world terms.
 
 Executing a baking primitive = read the world state, turn it into Boolean predicates
 (:func:`world_facts`), search a motion-primitive sequence reaching the goal (:func:`plan_motions`),
@@ -20,15 +19,16 @@ import math
 import re
 from typing import Any, Iterable, Mapping, Sequence
 
+from .kitchen import COOKIE_SHEET, CUT_PRIOR, CUTTING_BOARD, MIXING_BOWL, OVEN
+from .ports import CallStatus
+from .settings import param
+
 Fact = tuple[str, ...]
 
-MIXING_BOWL = 'mixing_bowl'
-COOKIE_SHEET = 'cookie_sheet'
-OVEN = 'oven'
-CUTTING_BOARD = 'cutting_board'
 FIXED_OBJECTS = frozenset({MIXING_BOWL, COOKIE_SHEET, OVEN, CUTTING_BOARD, 'knife', 'spatula'})
 
-CUT_FAMILY = ('cut', 'slice', 'dice', 'halve', 'quarter', 'julienne', 'chop', 'mince')
+#: The kitchen's cutting primitives, plus chop/mince (sent to the bridge as cut).
+CUT_FAMILY = tuple(CUT_PRIOR) + ('chop', 'mince')
 #: Baking primitives the robot has motion primitives for (the bridge primitive names of the team contract).
 ROBOT_PRIMITIVES = (
     'pour', 'mix', 'scrape', 'preheat', 'bake', 'cut', 'slice', 'dice', 'halve', 'quarter', 'julienne',
@@ -132,11 +132,10 @@ class MotionOp:
 
 @dataclass(frozen=True)
 class BakingPrimitive:
-    """One cooking action of the plan and its symbolic model."""
+    """One cooking action of the plan: its name, arguments and motion parameters."""
 
     name: str
     args: Mapping[str, Any]
-    strips: Strips
     parameters: tuple[Param, ...] = ()
 
     def describe(self) -> str:
@@ -163,9 +162,9 @@ class ObjectView:
 
 @dataclass(frozen=True)
 class WorldView:
-    """Snapshot of /pr2/world_state, as plain data."""
+    """Snapshot of /pr2/world_state, as plain data (``status`` says whether it could be read)."""
 
-    ok: bool = True
+    status: CallStatus = CallStatus.OK
     error: str = ''
     sim_time_s: float = 0.0
     base_location: str = ''
@@ -175,25 +174,35 @@ class WorldView:
     oven_door_angle_rad: float = 0.0
     oven_contents: tuple[str, ...] = ()
 
+    @property
+    def ok(self) -> bool:
+        """True when the bridge answered with a world state."""
+        return self.status is CallStatus.OK
+
 
 @dataclass(frozen=True)
 class Defaults:
-    """Parameter defaults used when neither the recipe nor the AKG give one (all configurable)."""
+    """Parameter defaults used when neither the recipe nor the AKG give one (node parameters default_*)."""
 
-    pouring_angle_max_rad: float = 1.5         # inside the bridge's (0, pi/2]
-    pouring_duration_s: float = 3.0
-    mix_motion: str = 'circular'
-    mix_radius_fraction_max: float = 0.7
-    mix_repetitions: int = 10
-    cut_repetitions: int = 4
-    cut_position: str = 'slicing_position'
-    cut_tool: str = 'knife'
-    bake_temperature_c: float = 180.0
-    bake_duration_s: float = 900.0
-    cool_duration_s: float = 60.0
-    wait_duration_s: float = 60.0
-    grasp_orientations: tuple[str, ...] = ('12', '3', '6', '9')
-    retry_radius_scale: float = 0.8
+    pouring_angle_max_rad: float = param(1.5, 'rad, pour tilt when the AKG gives none (bridge: (0, pi/2])',
+                                         (0.01, 1.5707))
+    pouring_duration_s: float = param(3.0, 's, pour duration when the AKG gives none', (0.0, 600.0))
+    mix_motion: str = param('circular', 'mix motion when the AKG gives none')
+    mix_radius_fraction_max: float = param(0.7, '1, mixing radius / bowl radius when the AKG gives none',
+                                           (0.0, 1.0))
+    mix_repetitions: int = param(10, 'mixing repetitions when the AKG gives none', (1, 1000))
+    cut_repetitions: int = param(4, 'cuts when the AKG gives none', (1, 1000))
+    cut_position: str = param('slicing_position', 'cut position when the AKG gives none')
+    cut_tool: str = param('knife', 'cutting tool when the AKG gives none')
+    bake_temperature_c: float = param(180.0, 'degC when neither recipe nor oven give one', (0.0, 300.0))
+    bake_duration_s: float = param(900.0, 's when the recipe gives none', (0.0, 86400.0))
+    cool_duration_s: float = param(60.0, 's for cool/refrigerate without a duration', (0.0, 86400.0))
+    wait_duration_s: float = param(60.0, 's for wait without a duration', (0.0, 86400.0))
+    grasp_orientations: tuple[str, ...] = param(('12', '3', '6', '9'),
+                                                'bowl grasp orientations, tried in order on failure',
+                                                name='grasp_orientations')
+    retry_radius_scale: float = param(0.8, '1, mixing radius factor per retry (another approach)', (0.1, 1.0),
+                                      name='retry_radius_scale')
     temperature_tolerance_c: float = 1.0
 
 
@@ -221,17 +230,6 @@ class MotionPlan:
         return self.motions is not None
 
 
-# --------------------------------------------------------------------------------------------
-# Plan-level (symbolic) model: BakeBot 4.1's kitchen rules, extended with the AKG cores.
-# --------------------------------------------------------------------------------------------
-
-def initial_facts(ingredients: Iterable[str]) -> frozenset:
-    """Symbolic kitchen after mise en place: every ingredient unused, oven and bowl empty."""
-    facts = {('unused', norm_name(i)) for i in ingredients if norm_name(i)}
-    facts |= {('empty', OVEN), ('empty', MIXING_BOWL), ('empty', COOKIE_SHEET)}
-    return frozenset(facts)
-
-
 def _arg(args: Mapping[str, Any], name: str, default: Any = '') -> Any:
     value = args.get(name, default)
     return default if value in (None, '') else value
@@ -243,61 +241,6 @@ def _num(value: Any) -> float | None:
     except (TypeError, ValueError):
         return None
     return f if math.isfinite(f) else None
-
-
-def symbolic_model(name: str, args: Mapping[str, Any]) -> Strips:
-    """STRIPS preconditions/effects/goal of a plan primitive over the symbolic kitchen facts."""
-    a = args
-    if name == 'pour':
-        ing = norm_name(_arg(a, 'ingredient'))
-        dst = norm_name(_arg(a, 'destination', MIXING_BOWL))
-        return Strips(pre=frozenset({('unused', ing)}),
-                      add=frozenset({('in', ing, dst), ('nonempty', dst)}),
-                      delete=frozenset({('unused', ing), ('empty', dst), ('mixed', dst)}),
-                      goal=frozenset({('in', ing, dst)}))
-    if name == 'mix':
-        c = norm_name(_arg(a, 'container', MIXING_BOWL))
-        return Strips(pre=frozenset({('nonempty', c)}), add=frozenset({('mixed', c)}),
-                      goal=frozenset({('mixed', c)}))
-    if name == 'scrape':
-        src = norm_name(_arg(a, 'source', MIXING_BOWL))
-        dst = norm_name(_arg(a, 'destination', COOKIE_SHEET))
-        return Strips(pre=frozenset({('nonempty', src)}),
-                      add=frozenset({('nonempty', dst), ('empty', src)}),
-                      delete=frozenset({('nonempty', src), ('mixed', src), ('empty', dst)}),
-                      goal=frozenset({('nonempty', dst)}))
-    if name == 'preheat':
-        return Strips(pre=frozenset({('empty', OVEN)}), add=frozenset({('hot', OVEN)}),
-                      goal=frozenset({('hot', OVEN)}))
-    if name == 'bake':
-        c = norm_name(_arg(a, 'container', COOKIE_SHEET))
-        return Strips(pre=frozenset({('nonempty', c)}), add=frozenset({('baked', c), ('hot', OVEN)}),
-                      goal=frozenset({('baked', c)}))
-    if name in CUT_FAMILY or name in ('peel', 'core'):
-        ing = norm_name(_arg(a, 'ingredient'))
-        return Strips(pre=frozenset({('unused', ing)}), add=frozenset({(name + '_done', ing)}),
-                      goal=frozenset({(name + '_done', ing)}))
-    if name == 'sprinkle':
-        ing = norm_name(_arg(a, 'ingredient'))
-        dst = norm_name(_arg(a, 'destination', COOKIE_SHEET))
-        return Strips(pre=frozenset({('unused', ing)}),
-                      add=frozenset({('in', ing, dst), ('nonempty', dst)}),
-                      delete=frozenset({('unused', ing), ('empty', dst)}),
-                      goal=frozenset({('in', ing, dst)}))
-    if name == 'grease':
-        c = norm_name(_arg(a, 'container', COOKIE_SHEET))
-        return Strips(add=frozenset({('greased', c)}), goal=frozenset({('greased', c)}))
-    if name == 'place':
-        obj = norm_name(_arg(a, 'object'))
-        dst = norm_name(_arg(a, 'destination'))
-        return Strips(add=frozenset({('at', obj, dst)}), goal=frozenset({('at', obj, dst)}))
-    if name == 'drain':
-        ing = norm_name(_arg(a, 'ingredient'))
-        return Strips(add=frozenset({('drained', ing)}), goal=frozenset({('drained', ing)}))
-    if name in ('cool', 'refrigerate'):
-        obj = norm_name(_arg(a, 'object', COOKIE_SHEET))
-        return Strips(add=frozenset({('cooled', obj)}), goal=frozenset({('cooled', obj)}))
-    return Strips()  # wait, human and anything else: no symbolic conditions
 
 
 def describe_facts(facts: Iterable[Fact]) -> str:
@@ -547,8 +490,8 @@ def plan_motions(bp: BakingPrimitive, world: WorldView, ctx: PlanContext | None 
 
 
 def make_baking_primitive(name: str, args: Mapping[str, Any], parameters: Iterable[Param] = ()) -> BakingPrimitive:
-    """A baking primitive with its symbolic model."""
-    return BakingPrimitive(name, dict(args), symbolic_model(name, args), tuple(parameters))
+    """A baking primitive of the plan."""
+    return BakingPrimitive(name, dict(args), tuple(parameters))
 
 
 def recipe_parameters(name: str, args: Mapping[str, Any]) -> tuple[Param, ...]:

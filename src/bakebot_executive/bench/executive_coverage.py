@@ -16,7 +16,7 @@ import time
 
 from bakebot_executive import corpus as C
 from bakebot_executive import inference as I
-from bakebot_executive.clients import CallStatus, Resolution
+from bakebot_executive.ports import CallStatus, Resolution
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / 'test'))  # the executive's test fakes
 from fakes import FakeBridge  # noqa: E402

@@ -1,4 +1,4 @@
-"""Fakes of the executive's client facades (clients.py) for tests: deterministic, no ROS.
+"""Fakes of the executive's ports (ports.py) for tests: deterministic, no ROS.
 
 ``FakeReasoner`` (a table of resolutions), ``FakeBridge`` (a tiny world, scripted failures; also the
 world model of the fake bridge nodes) and ``FakeParser`` (a callable or a fixed dict). The test folder
@@ -9,7 +9,7 @@ from __future__ import annotations
 import threading
 from typing import Any, Callable, Mapping, Sequence
 
-from bakebot_executive.clients import CallStatus, ParseOutcome, PrimitiveResult, PrimitiveStatus, Resolution
+from bakebot_executive.ports import CallStatus, ParseOutcome, PrimitiveResult, PrimitiveStatus, Resolution
 from bakebot_executive.primitives import MotionPrimitive, ObjectView, WorldView
 
 
@@ -65,7 +65,7 @@ class FakeBridge:
         """The fake world."""
         self.world_reads += 1
         if not self.up:
-            return WorldView(ok=False, error='unavailable: fake bridge down')
+            return WorldView(status=CallStatus.UNAVAILABLE, error='fake bridge down')
         return WorldView(objects=dict(self.objects), oven_setpoint_c=self.oven_setpoint_c,
                          oven_temperature_c=self.oven_setpoint_c)
 

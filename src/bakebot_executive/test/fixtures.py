@@ -1,5 +1,5 @@
 """Shared test fixtures: the Afghan Biscuits plan (BakeBot Fig. 4) and AKG resolutions."""
-from bakebot_executive.clients import CallStatus, Resolution
+from bakebot_executive.ports import CallStatus, Resolution
 from bakebot_executive.primitives import Param
 
 AFGHAN_TEXT = ('Soften butter. Add sugar and beat to a cream. Add flour and cocoa. '

@@ -56,7 +56,7 @@ def test_params_both_ways():
 
 def test_bridge_outcomes_are_the_client_statuses():
     from bakebot_interfaces.action import RunPrimitive
-    from bakebot_executive.clients import PrimitiveStatus, outcome_status
+    from bakebot_executive.ports import PrimitiveStatus, outcome_status
     R = RunPrimitive.Result
     for const, status in ((R.SUCCEEDED, PrimitiveStatus.SUCCEEDED), (R.FAILED, PrimitiveStatus.FAILED),
                           (R.UNSUPPORTED, PrimitiveStatus.UNSUPPORTED), (R.CANCELED, PrimitiveStatus.CANCELED),

@@ -4,7 +4,7 @@ import time
 
 from fixtures import afghan_parsed, afghan_plan, afghan_resolutions
 
-from bakebot_executive.clients import PrimitiveResult, PrimitiveStatus
+from bakebot_executive.ports import CallStatus, PrimitiveResult, PrimitiveStatus
 from fakes import FakeBridge
 from bakebot_executive.executor import ExecConfig, PlanExecutor
 from bakebot_executive.help import HelpDesk
@@ -95,7 +95,7 @@ def test_unsupported_primitive_goes_to_a_person_without_retries():
 def test_unmet_precondition_asks_a_person():
     plan = assemble({'sentences': [{'index': 0, 'text': 'Stir.', 'actions': [{'primitive': 'mix', 'args': {}}]}]})
     rep, _, person, _ = _run(FakeBridge(), 'skip', plan=plan)
-    assert rep.steps[0].outcome == 'skipped' and 'precondition not met: nonempty(mixing_bowl)' in rep.steps[0].detail
+    assert rep.steps[0].outcome == 'skipped' and 'precondition not met: the mixing bowl is empty' in rep.steps[0].detail
     rep, _, _, _ = _run(FakeBridge(), 'skip', plan=plan, cfg=ExecConfig(precondition_policy='fail'))
     assert rep.outcome == 'failed'
     b = FakeBridge()
@@ -151,7 +151,7 @@ def test_world_state_errors_count_as_tries():
     class Broken(FakeBridge):
         def world_state(self):
             from bakebot_executive.primitives import WorldView
-            return WorldView(ok=False, error='simulator exploded')
+            return WorldView(status=CallStatus.ERROR, error='simulator exploded')
     rep, _, person, _ = _run(Broken(), 'skip')
     assert rep.steps[0].outcome == 'skipped' and 'world state error' in rep.steps[0].detail
 

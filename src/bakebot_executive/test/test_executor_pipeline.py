@@ -5,7 +5,8 @@ from fake_inference import FakeInferencer, simple_parse
 from fakes import FakeBridge, FakeParser, FakeReasoner
 from fixtures import AFGHAN_TEXT, AKG_TABLE, afghan_parsed
 
-from bakebot_executive.executor import ExecConfig, PlanExecutor, RecipeJob, RecipeRunner
+from bakebot_executive.executor import ExecConfig, PlanExecutor
+from bakebot_executive.pipeline import RecipeJob, RecipeRunner
 from bakebot_executive.help import HelpDesk
 
 

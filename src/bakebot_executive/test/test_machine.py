@@ -3,7 +3,7 @@ from fixtures import afghan_parsed, afghan_plan, afghan_resolutions
 import pytest
 from statemachine.exceptions import TransitionNotAllowed
 
-from bakebot_executive.clients import CallStatus, Resolution
+from bakebot_executive.ports import CallStatus, Resolution
 from bakebot_executive.machine import AssemblyConfig, assemble, build_machine, relevant_parameters
 from bakebot_executive.primitives import Param
 

@@ -1,10 +1,10 @@
-"""Baking primitives: STRIPS models, world predicates, motion planning and replanning."""
+"""Baking primitives: plan-level rules (kitchen.py's), world predicates, motion planning and replanning."""
 import pytest
 
+from bakebot_executive.machine import assemble, effects, precondition
 from bakebot_executive.primitives import (Defaults, MotionPrimitive, ObjectView, Param, PlanContext, Strips,
-                                          WorldView, initial_facts, make_baking_primitive, mise_en_place,
-                                          next_orientation, norm_name, plan_motions, retry_context, search,
-                                          symbolic_model, world_facts)
+                                          WorldView, make_baking_primitive, mise_en_place, next_orientation,
+                                          norm_name, plan_motions, retry_context, search, world_facts)
 
 
 def world(**objs):
@@ -18,23 +18,37 @@ def test_norm_name():
     assert norm_name('  cocoa-powder ') == 'cocoa_powder'
 
 
-def test_pour_symbolic_model_follows_bakebot_rules():
-    s = symbolic_model('pour', {'ingredient': 'Butter'})
-    facts = initial_facts(['butter'])
-    assert s.applicable(facts)
-    after = s.apply(facts)
-    assert ('in', 'butter', 'mixing_bowl') in after and ('unused', 'butter') not in after
-    assert not s.applicable(after)  # an ingredient is poured once
+def _steps(*actions):
+    """The assembled steps of one sentence's actions [(primitive, args)], mise en place first."""
+    plan = assemble({'sentences': [{'index': 0, 'text': 'x', 'actions': [
+        {'primitive': p, 'args': a} for p, a in actions]}]})
+    return plan, {s.primitive if s.primitive != 'pour' else f"pour {s.args['ingredient']}": s for s in plan.steps}
+
+
+def test_pour_follows_the_kitchen_rules():
+    plan, st = _steps(('pour', {'ingredient': 'Butter'}))
+    state = plan.initial_state
+    assert precondition(st['pour Butter'], state) == ''
+    after = effects(st['pour Butter'], state)
+    assert after.bowl == ('butter',) and 'butter' not in after.unused
+    assert 'already used' in precondition(st['pour Butter'], after)  # an ingredient is poured once
 
 
 def test_mix_needs_a_nonempty_bowl_and_bake_a_full_sheet():
-    facts = initial_facts(['butter'])
-    assert symbolic_model('mix', {}).missing(facts) == {('nonempty', 'mixing_bowl')}
-    assert not symbolic_model('bake', {}).applicable(facts)
-    facts = symbolic_model('pour', {'ingredient': 'butter'}).apply(facts)
-    facts = symbolic_model('scrape', {}).apply(facts)
-    assert symbolic_model('bake', {}).applicable(facts)
-    assert not symbolic_model('mix', {}).applicable(facts)  # scraped out
+    plan, st = _steps(('pour', {'ingredient': 'butter'}), ('mix', {}), ('scrape', {}), ('bake', {}))
+    state = plan.initial_state
+    assert precondition(st['mix'], state) == 'the mixing bowl is empty'
+    assert precondition(st['bake'], state).startswith('nothing on the cookie sheet')
+    state = effects(st['scrape'], effects(st['pour butter'], state))
+    assert precondition(st['bake'], state) == ''
+    assert precondition(st['mix'], state) == 'the mixing bowl is empty'   # scraped out
+    assert effects(st['mix'], state) == state                              # not applicable: no change
+
+
+def test_steps_the_kitchen_does_not_model_have_no_rule():
+    plan, st = _steps(('preheat', {}), ('wait', {}), ('frobnicate', {}))
+    state = plan.initial_state
+    assert all(precondition(s, state) == '' and effects(s, state) == state for s in plan.steps)
 
 
 def test_world_facts_from_world_state():
