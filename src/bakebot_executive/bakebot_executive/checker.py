@@ -33,10 +33,11 @@ class Violation:
     sentence_index: int
     message: str
     repaired: bool = False
+    ingredient: str = ''
 
     def to_dict(self) -> dict:
         return {'kind': self.kind, 'sentence_index': self.sentence_index, 'message': self.message,
-                'repaired': self.repaired}
+                'repaired': self.repaired, 'ingredient': self.ingredient}
 
 
 def ingredients_of(action: K.Action) -> list[str]:
@@ -71,8 +72,9 @@ def check(plan, listed: bool = True, texts: Iterable[str] = ()) -> list[Violatio
         all_text = ' '.join(s.text for s in plan.sentences) + ' ' + ' '.join(texts)
         for x in plan.ingredients:
             if x not in used and not _reserved(x, all_text):
-                out.append(Violation('unused_ingredient', -1,
-                                     f"listed ingredient '{x}' is never used by the plan"))
+                where = next((s.index for s in plan.sentences if x in s.ingredients), -1)
+                out.append(Violation('unused_ingredient', where,
+                                     f"listed ingredient '{x}' is never used by the plan", ingredient=x))
     return out
 
 
@@ -85,17 +87,22 @@ def _reserved(name: str, text: str) -> bool:
 
 
 def repair(plan, violations: Sequence[Violation]) -> list[Violation]:
-    """Repair in place what a person can do: a sentence with no action, a dropped bake/chill step
-    becomes a `human` step with the reason.  Returns the violations, marked repaired or not."""
+    """Repair in place what a person can do: a sentence with no action, a dropped bake/chill step, or
+    an ingredient that a sentence names but no robot step uses, becomes a `human` step with the reason
+    (the person adds the ingredient as the sentence says).  An ingredient no sentence names stays
+    flagged.  Returns the violations, marked repaired or not."""
     out = []
     by_index = {s.index: s for s in plan.sentences}
     for v in violations:
         s = by_index.get(v.sentence_index)
-        if v.kind in ('no_action', 'dropped_step') and s is not None:
+        if v.kind in ('no_action', 'dropped_step', 'unused_ingredient') and s is not None:
             verb = next((f for f in getattr(s, 'families', ()) if f in MUST_APPEAR), '') \
                 if v.kind == 'dropped_step' else ''
-            s.actions.append(PlannedAction('human', dict(K.human(s.text, verb, v.message).arg)))
-            out.append(Violation(v.kind, v.sentence_index, v.message, True))
+            why = v.message if v.kind != 'unused_ingredient' else \
+                f"the sentence names '{v.ingredient}' but no robot step uses it: a person adds it as it says"
+            s.actions.append(PlannedAction('human', dict(K.human(s.text, verb, why).arg)))
+            s.no_action_reason = ''
+            out.append(Violation(v.kind, v.sentence_index, v.message, True, v.ingredient))
         else:
             out.append(v)
     return out

@@ -159,6 +159,16 @@ def find_mentions(text: str, ingredients: Sequence[str]) -> list[Mention]:
                     claimed[j] = n      # how long the name that claimed the word is
                 found[ing] = Mention(ing, 'full', toks[i][1], toks[i + n - 1][2])
                 break
+    # a shared head: "orange and lemon juice" names orange juice too
+    for n, ing, parts in phrases:
+        if ing in found or n != 2:
+            continue
+        for i in range(len(stems) - 3):
+            if stems[i] == parts[0] and stems[i + 1] in ('and', 'or') and stems[i + 3] == parts[1] \
+                    and not claimed[i]:
+                claimed[i] = 2
+                found[ing] = Mention(ing, 'full', toks[i][1], toks[i + 3][2])
+                break
     # a plural head ("both sugars") refers to every ingredient with that head
     surface = [m.group() for m in _WORD.finditer(text.lower())]
     for i, s in enumerate(stems):
@@ -301,7 +311,8 @@ def build_context(index: int, text: str, start: int, end: int, verbs: list[dict]
     mentions = find_mentions(text, ingredients)
     # a word the parser reads as the verb ("butter a loaf pan", "flour the tin") is no mention
     vspans = [(int(v.get('start', -1)) - start, int(v.get('end', -1)) - start) for v in verbs]
-    mentions = [m for m in mentions if not any(a <= m.start < b for a, b in vspans)]
+    # ... unless the name runs on past it inside the sentence ("then sour cream", "ground black pepper")
+    mentions = [m for m in mentions if not any(a <= m.start < b and (m.end <= b or a == 0) for a, b in vspans)]
     roles: dict[str, str] = {}
     for m in mentions:
         for v in verbs:

@@ -74,6 +74,31 @@ WORK_VESSEL = re.compile(r'\b(bowls?|pots?|saucepans?|skillets?|blender|processo
                          r'pitchers?|glass(?:es)?|shaker|container|dutch oven|wok|stockpot|kettle)\b',
                          re.I)
 OVEN = re.compile(r'\boven\b', re.I)
+#: Places that are neither of the robot's vessels nor its oven: serving ware, the grill, other appliances,
+#: bags, food itself ("the center of each crepe"): putting something there is done by a person.
+ELSEWHERE = re.compile(r'\b(serving (?:plates?|platters?|dish(?:es)?|bowls?)|platters?|(?:dinner |individual )?'
+                       r'plates|grill|grates?|slow cooker|crock ?pot|(?:deep )?fryer|(?:fryer |drain )?basket|'
+                       r'hot oil|(?:plastic |resealable |freezer |oven |zip\w* )?bags?|measuring cup|food mill|'
+                       r'sieve|strainer|colander|glasses|mugs|each (?:\w+ ){0,2}(?:crepe|tortilla|roll|ball|'
+                       r'breast|slice|piece|square|cookie|cake|tart|shell|cup)s?)\b', re.I)
+#: Verbs that grease the oven vessel when it is their object ("Butter a round cake tin").
+GREASES = frozenset(['butter', 'oil', 'brush', 'spray', 'cover', 'line', 'coat', 'grease', 'rub'])
+NOT_GREASE = re.compile(r'\bwith (?:the |a |some )?(?:pastry|dough|crust|pie crust|batter|mixture)\b', re.I)
+#: Verbs that change the oven's temperature when their object is the heat or the oven.
+OVEN_SET = frozenset(['reduce', 'lower', 'increase', 'raise', 'turn', 'turn down', 'turn up', 'adjust', 'set',
+                      'drop'])
+#: What a helper verb ("let", "leave", "allow") does when the parser found no verb after it.
+AUX_RESULT = [(re.compile(r'\b(cool|cooled|cooling)\b', re.I), 'cool'),
+              (re.compile(r'\b(chill|chilled|set in the (?:fridge|refrigerator)|freeze|frozen)\b', re.I),
+               'refrigerate'),
+              (re.compile(r'\b(rise|stand|rest|sit|soak|proof|prove|marinate)\b', re.I), 'wait')]
+#: Verbs of keeping food (in the fridge too): a person's job, not a chill step of the recipe.
+KEEPS = frozenset(['store', 'keep', 'serve', 'refrigerate leftovers'])
+#: Words the tagger sometimes reads as verbs inside a noun phrase ("a loaf pan", "sour cream").
+NOT_VERBS = frozenset(['pan', 'tin', 'sheet', 'dish', 'once', 'tray'])
+#: Operations on an ingredient the tagger misses inside a coordination ("Peel, core and quarter the pears").
+COORDINATED_OP = re.compile(r'\b(peel|core|pit|seed|slice|dice|halve|quarter|chop|mince|drain|rinse)\b'
+                            r'(?=\s*(?:,|\band\b))', re.I)
 FRIDGE = re.compile(r'\b(refrigerator|fridge|freezer|icebox)\b', re.I)
 CUT_RESULT = [(re.compile(r'\b(in|into) (half|halves)\b', re.I), 'halve'),
               (re.compile(r'\b(in|into) quarters\b', re.I), 'quarter'),
@@ -91,7 +116,7 @@ PRODUCT_AFTER = re.compile(r'^\s*[-\s]*(mixture|batter|dough|mix|paste|sauce|fil
                            r'layer|topping|glaze|syrup|dressing|marinade|liquid)\b', re.I)
 #: Verbs that, with "oven" as their object, switch it on ("Heat oven to 325 degrees").
 OVEN_ON = frozenset(['heat', 'warm', 'set', 'turn on', 'turn', 'switch on', 'light'])
-NOT_AN_ACTION = re.compile(r'^\s*(makes?|yields?|serves?|servings?|enjoy|note|tip|variation)\b',
+NOT_AN_ACTION = re.compile(r'^\s*(?:(makes?|yields?|serves?|servings?|enjoy)\b|(notes?|tips?|variations?)\s*:)',
                            re.I)
 
 
@@ -106,7 +131,9 @@ class Frame:
     sense: Sense
     ingredients: list[str] = field(default_factory=list)   # named, in text order
     refs: list[str] = field(default_factory=list)          # 'all' | 'dry' | 'wet' | 'bowl'
-    dest: str = ''                     # 'oven_vessel' | 'work_vessel' | 'oven' | 'aside' | ''
+    dest: str = ''                     # 'oven_vessel' | 'work_vessel' | 'oven' | 'fridge' | 'aside' | 'elsewhere' | ''
+    over: bool = False                 # "over/onto/on top of" something: what moves lands on food
+    excluded: list[str] = field(default_factory=list)      # "all ingredients except the raspberries"
     duration_s: float | None = None
     temperature_c: float | None = None
 
@@ -165,6 +192,8 @@ def _dest_kind(text: str) -> str:
         return 'aside'
     if FRIDGE.search(text):
         return 'fridge'
+    if ELSEWHERE.search(text) and not re.search(r'\b(?:baking|cookie|oven|casserole|pie|muffin) ', text, re.I):
+        return 'elsewhere'
     if OVEN_VESSEL.search(text):
         return 'oven_vessel'
     if OVEN.search(text) and not WORK_VESSEL.search(text):
@@ -178,9 +207,11 @@ def build_frames(ctx: F.SentenceContext, sense_of: Callable[[dict], Sense] | Non
                  families: tuple[dict, dict] | None = None) -> list[Frame]:
     """Ground the sentence's verbs (negated ones are dropped: "do not overmix")."""
     text = ctx.text
-    verbs = [v for v in ctx.verbs if not v.get('negated')]
-    if not ctx.verbs:
-        verbs = _leading_verb(ctx)
+    kept = [v for v in ctx.verbs if not _not_a_verb(v, ctx)]
+    if not kept:
+        kept = _leading_verb(ctx, families)
+    verbs = sorted([v for v in kept if not v.get('negated')] + _coordinated_ops(ctx, kept) +
+                   _missed_greasing(ctx, kept), key=lambda v: int(v.get('start', 0)))
     # ingredient mentions that name an intermediate product ("the flour mixture") are the bowl
     mentions = [m for m in ctx.mentions if not PRODUCT_AFTER.match(text[m.end:])]
     frames: list[Frame] = []
@@ -191,7 +222,12 @@ def build_frames(ctx: F.SentenceContext, sense_of: Callable[[dict], Sense] | Non
         m = re.search(r'\b(together|aside)\b', after, re.I)
         if not verb.get('particle') and m:
             verb = dict(verb, particle=m.group(1).lower())
-        if re.search(r'\boven\b', after, re.I) and verb_lemma(verb) in OVEN_ON:
+        elif not verb.get('particle') and re.match(r'\s*in\b', after, re.I) and \
+                f'{verb_lemma(verb)} in' in (families or load_families())[1]:
+            verb = dict(verb, particle='in')            # "Rub in the butter", "Work in the flour"
+        if re.search(r'\boven\b', after, re.I) and verb_lemma(verb) in OVEN_ON or \
+                verb_lemma(verb) in OVEN_SET and re.search(r'\b(heat|oven|temperature)\b', after, re.I) and \
+                (_value(verb, 'temperature') is not None or F.temperatures_c(after)):
             verb = dict(verb, lemma_untrimmed='preheat', particle='')
         fam, readings = family_of(verb, sense, families)
         if fam == 'pour' and readings == ('pour',):
@@ -216,9 +252,11 @@ def build_frames(ctx: F.SentenceContext, sense_of: Callable[[dict], Sense] | Non
             frame.readings = ('mix', 'cut')       # "cut the butter into the flour"
         arg_text = ' '.join(t for _, _, role, t in spans if role not in ('condition',))
         dest_text = ' '.join(t for _, _, role, t in spans if role in ('destination', 'location', 'source'))
+        where = re.search(r'\b(?:into|onto|in|on|to|among|between|over)\b(.*)', after, re.I)
         frame.dest = _dest_kind(dest_text) or _dest_kind(after if FRIDGE.search(after) else '') or \
-            ('aside' if fam == 'reserve' else '')
-        if frame.dest == 'fridge' and fam in ('place', 'wait', 'human', 'remove'):
+            ('aside' if fam == 'reserve' else '') or (_dest_kind(where.group(1)) if where else '')
+        if frame.dest == 'fridge' and fam in ('place', 'wait', 'human', 'remove') and \
+                frame.lemma.split(' ')[0] not in KEEPS:
             frame.family, frame.readings = 'refrigerate', ('refrigerate',)
         if REF_DRY.search(arg_text):
             frame.refs.append('dry')
@@ -226,9 +264,16 @@ def build_frames(ctx: F.SentenceContext, sense_of: Callable[[dict], Sense] | Non
             frame.refs.append('wet')
         if REF_ALL.search(arg_text):
             frame.refs.append('all')
+            but = re.search(r'\b(?:except|but|other than|apart from)\b', text[int(verb.get('end', 0)) - ctx.start:])
+            if but:                            # "Combine all ingredients except the raspberries."
+                cut_at = int(verb.get('end', 0)) - ctx.start + but.start()
+                frame.excluded = [m.ingredient for m in mentions if m.start >= cut_at]
+                frame.ingredients = [x for x in frame.ingredients if x not in frame.excluded]
         obj_text = ' '.join(t for _, _, role, t in spans if role == 'object')
         if REF_BOWL.search(obj_text) and not frame.refs:
             frame.refs.append('bowl')
+        frame.over = bool(re.search(r'\b(over|onto|on top)\b', after, re.I))
+        _refine_reading(frame, _dest_kind(obj_text) or _dest_kind(dest_text), after)
         frame.duration_s = _value(verb, 'duration')
         frame.temperature_c = _value(verb, 'temperature')
         frames.append(frame)
@@ -236,8 +281,9 @@ def build_frames(ctx: F.SentenceContext, sense_of: Callable[[dict], Sense] | Non
     # a mention inside a condition or manner ("beat to a cream") is nobody's ingredient
     no_object = [(a, b) for v in verbs for a, b, role, _ in _arg_spans(v, ctx.start)
                  if role in ('condition', 'manner', 'purpose')]
+    excluded = {x for f in frames for x in f.excluded}
     for m in mentions:
-        if m.ingredient in claimed or any(a <= m.start < b for a, b in no_object):
+        if m.ingredient in claimed or m.ingredient in excluded or any(a <= m.start < b for a, b in no_object):
             continue
         owner = None
         for frame in frames:
@@ -258,41 +304,125 @@ def build_frames(ctx: F.SentenceContext, sense_of: Callable[[dict], Sense] | Non
     # "let cool", "allow to stand": the helper verb gives nothing when another verb follows
     for i, frame in enumerate(frames):
         if frame.family == 'aux':
-            frame.family, frame.readings = ('none', ('none',)) if i + 1 < len(frames) else \
-                ('wait', ('wait',))
+            if i + 1 < len(frames):
+                frame.family, frame.readings = 'none', ('none',)
+            else:
+                rest = text[int(frame.verb.get('end', 0)) - ctx.start:]
+                fam = next((f for rx, f in AUX_RESULT if rx.search(rest)), 'wait')
+                frame.family, frame.readings = fam, (fam,)
+    # "remove to a rack to cool", "set aside to cool": the purpose is a step of its own
+    purpose = re.search(r'\bto (cool|chill)\b', text, re.I)
+    if purpose and not any(f.family in ('cool', 'refrigerate') for f in frames):
+        fam = 'cool' if purpose.group(1).lower() == 'cool' else 'refrigerate'
+        at = ctx.start + purpose.start(1)
+        verb = {'index': -1, 'lemma': purpose.group(1).lower(), 'start': at, 'end': at + len(purpose.group(1)),
+                'synthesized': True}
+        frames.append(Frame(verb, verb['lemma'], fam, (fam,), Sense()))
+        frames.sort(key=lambda f: int(f.verb.get('start', 0)))
     # the sentence's numbers go to the verb that uses them when the parser left them unattached
     for frame in frames:
         if frame.family in ('bake', 'wait', 'cool', 'refrigerate'):
-            if frame.duration_s is None and sum(f.family in ('bake', 'wait', 'cool', 'refrigerate')
-                                                for f in frames) == 1:
+            if frame.duration_s is None and not VAGUE.search(text) and \
+                    sum(f.family in ('bake', 'wait', 'cool', 'refrigerate') for f in frames) == 1:
                 frame.duration_s = ctx.duration_s
         if frame.family in ('bake', 'preheat') and frame.temperature_c is None:
             frame.temperature_c = ctx.temperature_c
     return frames
 
 
-def _leading_verb(ctx: F.SentenceContext) -> list[dict]:
+def _not_a_verb(verb: dict, ctx: F.SentenceContext) -> bool:
+    """A tagger slip: a noun inside a phrase ("a loaf pan") or a word of an ingredient ("sour cream")."""
+    at = int(verb.get('start', 0)) - ctx.start
+    if at > 0 and verb_lemma(verb) in NOT_VERBS:
+        return True
+    return at > 0 and any(m.start <= at < m.end for m in ctx.mentions)
+
+
+def _synthesized(ctx: F.SentenceContext, word: str, start: int, with_rest: bool) -> dict:
+    a, b = ctx.start + start, ctx.start + start + len(word)
+    rest = ctx.text[start + len(word):].strip() if with_rest else ''
+    return {'index': -1, 'lemma': word.lower(), 'lemma_untrimmed': word.lower(), 'surface': word, 'start': a,
+            'end': b, 'sentence_index': ctx.source_index, 'synthesized': True,
+            'arguments': [{'role': 'object', 'text': rest, 'start': b + 1, 'end': ctx.start + len(ctx.text)}]
+            if rest else []}
+
+
+def _leading_verb(ctx: F.SentenceContext, families: tuple[dict, dict] | None = None) -> list[dict]:
     """The parser found no verb: read the first word as the imperative verb ("Blorp the flour.").
 
     Only when the sentence starts with a word that is not an ingredient, a number or a yield/note
-    word; its arguments are the rest of the sentence.
+    word; its arguments are the rest of the sentence.  After a leading phrase ("In a large bowl,
+    cream the butter") the first word after the comma is taken when it is a verb the kitchen knows.
     """
     m = re.match(r'\s*([A-Za-z]+)', ctx.text)
     if not m or NOT_AN_ACTION.match(ctx.text) or any(x.start == m.start(1) for x in ctx.mentions):
         return []
     word = m.group(1).lower()
     if word in F.STOP or len(word) < 3:
+        lead = re.match(r'[^,;.]{0,60},\s*([A-Za-z]+)', ctx.text)
+        lemmas = (families or load_families())[1]
+        if lead and lead.group(1).lower() in lemmas and not any(x.start == lead.start(1) for x in ctx.mentions):
+            return [_synthesized(ctx, lead.group(1), lead.start(1), True)]
         return []
-    a, b = ctx.start + m.start(1), ctx.start + m.end(1)
-    rest = ctx.text[m.end(1):].strip()
-    return [{'index': -1, 'lemma': word, 'lemma_untrimmed': word, 'surface': m.group(1), 'start': a,
-             'end': b, 'sentence_index': ctx.source_index, 'synthesized': True,
-             'arguments': [{'role': 'object', 'text': rest, 'start': b + 1, 'end': ctx.start + len(ctx.text)}]
-             if rest else []}]
+    return [_synthesized(ctx, m.group(1), m.start(1), True)]
+
+
+def _coordinated_ops(ctx: F.SentenceContext, verbs: Sequence[dict]) -> list[dict]:
+    """Operations named in a coordination that the tagger read as nouns ("Peel, core and quarter")."""
+    if not verbs:
+        return []
+    starts = {int(v.get('start', -1)) - ctx.start for v in verbs}
+    out = []
+    for m in COORDINATED_OP.finditer(ctx.text):
+        before = ctx.text[:m.start()].rstrip().lower()
+        if m.start() in starts or re.search(r'\b(the|a|an|its|their|of)$', before) or \
+                any(x.start <= m.start() < x.end for x in ctx.mentions):
+            continue
+        if m.start() > 0 and not re.search(r'(^|[,;]|\band)$', before):
+            continue
+        out.append(_synthesized(ctx, m.group(1), m.start(), False))
+    return out
+
+
+def _missed_greasing(ctx: F.SentenceContext, verbs: Sequence[dict]) -> list[dict]:
+    """A greasing verb the tagger read as a noun after "and" ("Preheat the oven and butter a loaf pan")."""
+    starts = {int(v.get('start', -1)) - ctx.start for v in verbs}
+    out = []
+    for m in re.finditer(r'(?:\band\s+|[.;]\s+)(butter|grease|line|oil|spray)\s+(?=(?:a|an|the|two|one|\d)\b)',
+                         ctx.text, re.I):
+        rest = re.split(r'[;.]', ctx.text[m.end():])[0]
+        if m.start(1) not in starts and _dest_kind(rest) == 'oven_vessel':
+            out.append(_synthesized(ctx, m.group(1), m.start(1), False))
+            out[-1]['arguments'] = [{'role': 'object', 'text': rest, 'start': ctx.start + m.end(),
+                                     'end': ctx.start + m.end() + len(rest)}]
+    return out
+
+
+def _refine_reading(frame: Frame, obj_kind: str, after: str) -> None:
+    """Readings that depend on where the verb acts (`obj_kind`: the kind of vessel its object or
+    destination is): greasing the oven vessel, moving something elsewhere."""
+    base = frame.lemma.split(' ')[0]
+    if base in GREASES and ' ' not in frame.lemma and obj_kind == 'oven_vessel' and not NOT_GREASE.search(after):
+        frame.family, frame.readings = 'grease', ('grease',)     # "Butter a round cake tin."
+    elif frame.family == 'grease' and (NOT_GREASE.search(after) or obj_kind in ('work_vessel', 'elsewhere')):
+        frame.family, frame.readings = 'human', ('human',)       # "oil the grill grate", "line with pastry"
+    if frame.dest == 'elsewhere' and frame.family in ('place', 'scrape', 'spread'):
+        frame.readings = ('human', frame.family)                 # "transfer to plates", "place on the grill"
+    elif frame.dest == 'elsewhere' and frame.family == 'pour':
+        frame.readings = ('pour', 'human')
+    elif frame.family == 'human' and frame.dest == 'oven_vessel':
+        frame.readings = ('human', 'scrape')                      # "divide the batter among the cups"
+    elif frame.family == 'human' and frame.dest == 'work_vessel' and frame.ingredients:
+        frame.readings = ('human', 'pour')                        # "measure the flour into the bowl"
+
+
+VAGUE = re.compile(r'\b(several|a few|few|some|many|couple of)\s+(?:more\s+)?(hours?|minutes?|days?|mins?)\b', re.I)
 
 
 def _value(verb: dict, role: str) -> float | None:
     for arg in verb.get('arguments') or []:
+        if role == 'duration' == arg.get('role') and VAGUE.search(str(arg.get('text') or '')):
+            return None                            # "for several hours": no duration the text measures
         if arg.get('role') == role and arg.get('value') not in (None, ''):
             try:
                 v = float(arg['value'])
@@ -334,7 +464,7 @@ def referred(frame: Frame, state: K.KitchenState) -> list[str]:
             extra = [x for x in state.unused if not F.is_dry(x)]
         else:
             extra = []
-        out += [x for x in extra if x not in out]
+        out += [x for x in extra if x not in out and x not in frame.excluded]
     return out
 
 
@@ -366,8 +496,9 @@ def compile_frame(frame: Frame, reading: str, state: K.KitchenState, ctx: F.Sent
     if reading == 'pour' and not (frame.dest == 'work_vessel' and not ings and st.bowl):
         for x in ings:
             emit(K.pour(x))
-        if frame.dest == 'oven_vessel' and st.bowl and (not ings or 'bowl' in frame.refs):
-            emit(K.scrape())            # "pour the batter into the pan", "pour onto a sheet"
+        onto = frame.dest == 'oven_vessel' or (not frame.dest and frame.over)
+        if onto and st.bowl and (not ings or 'bowl' in frame.refs):
+            emit(K.scrape())            # "pour the batter into the pan", "pour it over the apples"
         return out
     if reading == 'mix':
         for x in ings:
@@ -405,7 +536,7 @@ def compile_frame(frame: Frame, reading: str, state: K.KitchenState, ctx: F.Sent
             return out
         return person(f"'{frame.lemma}': no robot primitive for placing this")
     if reading == 'spread':
-        if st.bowl and not st.sheet and not ings:
+        if st.bowl and not st.sheet_baked and not ings and frame.dest != 'elsewhere':
             emit(K.scrape())
             return out
         return person(f"'{frame.lemma}': spreading on food is done by a person")
@@ -420,6 +551,8 @@ def compile_frame(frame: Frame, reading: str, state: K.KitchenState, ctx: F.Sent
     if reading == 'sprinkle':
         for x in ings:
             emit(K.sprinkle(st, x))
+        if not out and not frame.ingredients and st.bowl and frame.over:
+            emit(K.scrape())                   # "Sprinkle (the topping) over the apples."
         if not out and not frame.ingredients:
             return person(f"'{frame.lemma}': nothing to sprinkle")
         return out
@@ -445,7 +578,10 @@ def compile_frame(frame: Frame, reading: str, state: K.KitchenState, ctx: F.Sent
         emit(K.wait(frame.duration_s))
         return out
     if reading == 'grease':
-        emit(K.grease())
+        if frame.lemma != 'grease' and st.sheet:
+            return person(f"'{frame.lemma}': covering the food in the dish is done by a person")
+        if not emit(K.grease()):
+            return person(f"'{frame.lemma}': {K.why_not(st, K.grease())}")
         return out
     if reading in ('drain', 'peel', 'core') or reading in K.CUT_PRIOR:
         if frame.ingredients and all(st.done(x, reading) for x in frame.ingredients):

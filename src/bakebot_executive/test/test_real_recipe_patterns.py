@@ -118,3 +118,92 @@ def test_checker_flags_unused_and_repairs_dropped_steps():
     fixed = checker.repair(plan, checker.check(plan, listed=True))
     assert any(v.kind == 'no_action' and v.repaired for v in fixed)
     assert plan.sentences[0].actions[-1].primitive == 'human'
+
+
+def test_checker_repairs_an_ingredient_a_sentence_names_but_no_step_uses():
+    plan = plan_text('Mix the flour. Fold in the sugar gently.', ingredients=['flour', 'sugar'])
+    for a in list(plan.sentences[1].actions):       # as if inference had dropped the sugar
+        plan.sentences[1].actions.remove(a)
+    plan.sentences[1].no_action_reason = 'nothing left to do'
+    fixed = checker.repair(plan, checker.check(plan, listed=True))
+    assert [(v.kind, v.ingredient, v.repaired) for v in fixed] == [('unused_ingredient', 'sugar', True)]
+    assert prims(plan, 1) == ['human'] and 'sugar' in plan.sentences[1].actions[0].args['reason']
+    assert not plan.sentences[1].no_action_reason
+    assert checker.check(plan, listed=True) == []
+
+
+# --- variants seen on real web recipes (RISeC train): where a step goes, what the tagger misses ----
+
+def test_verb_after_a_leading_phrase_and_an_abbreviated_unit():
+    # "F. In" is not a sentence end for the tagger: "cream" becomes a noun of the previous sentence
+    plan = plan_text('Preheat the oven to 375 degrees F. In a large bowl, cream together the butter and sugar.',
+                     ingredients=['butter', 'sugar'])
+    assert prims(plan, 1) == ['pour', 'pour', 'mix'] and poured(plan, 1) == ['butter', 'sugar']
+
+
+@pytest.mark.parametrize('sentence,expected', [
+    ('Preheat the oven to 350°F and butter a loaf pan.', ['preheat', 'grease']),
+    ('Heat oven to 110°C and line two trays with baking paper.', ['preheat', 'grease']),
+    ('Butter a round cake tin.', ['grease']),
+    ('Brush a large baking sheet with melted butter.', ['grease']),
+])
+def test_greasing_the_oven_vessel(sentence, expected):
+    plan = plan_text(sentence, ingredients=['flour'])
+    assert prims(plan, 0) == expected
+
+
+@pytest.mark.parametrize('sentence', ['Lightly oil the grill grate.', 'Line a pie plate with pastry.'])
+def test_greasing_something_else_goes_to_a_person(sentence):
+    plan = plan_text('Mix the flour and sugar. ' + sentence, ingredients=['flour', 'sugar'])
+    assert prims(plan, 1) == ['human']
+
+
+def test_covering_the_filled_dish_is_not_greasing():
+    plan = plan_text('Mix the flour and sugar. Pour into a baking dish. Cover the dish with foil.',
+                     ingredients=['flour', 'sugar'])
+    assert prims(plan, 2) == ['human']
+
+
+def test_moving_food_to_serving_ware_goes_to_a_person():
+    plan = plan_text('Mix the flour and sugar. Transfer to plates and serve.', ingredients=['flour', 'sugar'])
+    assert prims(plan, 1) == ['human'] and 'scrape' not in prims(plan)
+
+
+def test_coordinated_operation_the_tagger_misses():
+    plan = plan_text('Peel, core and quarter the pears.', ingredients=['pears'])
+    assert prims(plan) == ['peel', 'core', 'halve', 'quarter']
+
+
+def test_all_ingredients_except_one():
+    plan = plan_text('Combine all ingredients except the raspberries in a bowl. Fold in the raspberries.',
+                     ingredients=['flour', 'sugar', 'milk', 'raspberries'])
+    assert poured(plan, 0) == ['flour', 'sugar', 'milk'] and poured(plan, 1) == ['raspberries']
+
+
+@pytest.mark.parametrize('sentence,primitive', [
+    ('Leave to cool for 15 minutes.', 'cool'),
+    ('Let the cookies cool for 5 minutes on the sheet.', 'cool'),
+    ('Leave to rise for 1 hour.', 'wait'),
+])
+def test_helper_verbs_take_the_step_they_govern(sentence, primitive):
+    plan = plan_text('Mix the flour and water. Pour onto a baking sheet. ' + sentence, ingredients=['flour', 'water'])
+    assert prims(plan, 2) == [primitive]
+
+
+def test_oven_temperature_change_is_a_preheat_not_a_cut():
+    plan = plan_text('Mix the flour and water. Pour into a pan. Bake for 10 minutes at 220 C. Reduce the heat to '
+                     '180 C and bake for 20 minutes more.', ingredients=['flour', 'water'])
+    assert prims(plan, 3) == ['preheat', 'bake'] and plan.sentences[3].actions[0].args['temperature_c'] == 180
+
+
+def test_shared_head_and_a_name_that_starts_like_a_verb():
+    plan = plan_text('Blend olive oil, orange and lemon juice in a jar. Blend in applesauce, and then sour cream.',
+                     ingredients=['olive oil', 'orange juice', 'lemon juice', 'applesauce', 'sour cream'])
+    assert poured(plan, 0) == ['olive_oil', 'orange_juice', 'lemon_juice']
+    assert poured(plan, 1) == ['applesauce', 'sour_cream'] and 'human' not in prims(plan, 1)
+
+
+def test_vague_duration_is_no_duration():
+    plan = plan_text('Mix the flour and water. Chill for several hours.', ingredients=['flour', 'water'])
+    acts = plan.sentences[1].actions
+    assert [a.primitive for a in acts] == ['refrigerate'] and 'duration_s' not in acts[0].args

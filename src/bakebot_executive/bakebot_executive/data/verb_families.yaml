@@ -81,6 +81,9 @@ lemmas:
   line: grease
   spray: grease
   let: aux
+  leave: aux
+  rub in: mix
+  work in: mix
   allow: aux
   stand: wait
   rest: wait

@@ -12,6 +12,6 @@ sentences:
   - {text: "Knead the dough on a floured surface for 8 minutes.", plan: "human"}
   - {text: "Let the dough rise for 1 hour.", plan: "wait(1h)"}
   - {text: "Grease a baking sheet.", plan: "grease"}
-  - {text: "Shape the dough into a round loaf and set it on the sheet.", plan: "scrape"}
+  - {text: "Shape the dough into a round loaf and set it on the sheet.", plan: "human; scrape"}
   - {text: "Bake at 200°C for 30 minutes.", plan: "preheat(200); bake(30m)"}
   - {text: "Cool on a rack before slicing.", plan: "cool"}

@@ -12,6 +12,6 @@ sentences:
   - {text: "Using a large bowl, beat the butter and sugar until light and fluffy.", plan: "pour(butter); pour(sugar); mix"}
   - {text: "Beat in the egg and the vanilla extract.", plan: "pour(eggs); pour(vanilla_extract); mix"}
   - {text: "Gradually blend in the flour, baking powder and salt.", plan: "pour(flour); pour(baking_powder); pour(salt); mix"}
-  - {text: "Roll rounded teaspoonfuls of dough into balls and set them on an ungreased cookie sheet.", plan: "scrape"}
+  - {text: "Roll rounded teaspoonfuls of dough into balls and set them on an ungreased cookie sheet.", plan: "human; scrape"}
   - {text: "Bake 8 to 10 minutes or until the edges are lightly browned.", plan: "bake(8m)"}
   - {text: "Let cool on the sheet for 2 minutes.", plan: "cool(2m)"}

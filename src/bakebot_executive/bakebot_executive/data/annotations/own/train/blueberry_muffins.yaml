@@ -9,7 +9,7 @@ ingredients:
   - "1/3 cup milk"
   - "1 cup fresh blueberries"
 sentences:
-  - {text: "Preheat oven to 400 degrees F (200 degrees C).", plan: "preheat(200)"}
+  - {text: "Preheat oven to 400 degrees F (200 degrees C).", plan: "preheat(400F)"}
   - {text: "Grease the muffin cups.", plan: "grease"}
   - {text: "Combine the flour, sugar, salt and baking powder.", plan: "pour(flour); pour(sugar); pour(salt); pour(baking_powder); mix"}
   - {text: "Add the vegetable oil, egg and milk.", plan: "pour(vegetable_oil); pour(eggs); pour(milk)"}

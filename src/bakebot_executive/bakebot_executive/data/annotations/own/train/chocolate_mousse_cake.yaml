@@ -13,4 +13,4 @@ sentences:
   - {text: "Sift over the cocoa and fold it in.", plan: "pour(cocoa); mix"}
   - {text: "Pour into the tin.", plan: "scrape"}
   - {text: "Bake for 35 minutes.", plan: "bake(35m)"}
-  - {text: "Chill overnight before serving.", plan: "refrigerate"}
+  - {text: "Chill overnight before serving.", plan: "refrigerate(8h)"}

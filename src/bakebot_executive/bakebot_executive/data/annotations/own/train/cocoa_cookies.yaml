@@ -12,7 +12,7 @@ sentences:
   - {text: "Mix the sugar, oil and cocoa in a bowl.", plan: "pour(sugar); pour(vegetable_oil); pour(cocoa); mix"}
   - {text: "Beat in the eggs and vanilla.", plan: "pour(eggs); pour(vanilla_extract); mix"}
   - {text: "Stir in the flour and baking powder.", plan: "pour(flour); pour(baking_powder); mix"}
-  - {text: "Cover and refrigerate the dough for at least 3 hours.", plan: "refrigerate(3h)"}
+  - {text: "Cover and refrigerate the dough for at least 3 hours.", plan: "human; refrigerate(3h)"}
   - {text: "Heat the oven to 350°F and grease a cookie sheet.", plan: "preheat(350F); grease"}
   - {text: "Drop teaspoonfuls of dough onto the cookie sheet.", plan: "scrape"}
   - {text: "Dust with powdered sugar.", plan: "sprinkle(powdered_sugar)"}

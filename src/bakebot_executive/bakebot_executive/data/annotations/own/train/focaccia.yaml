@@ -8,7 +8,7 @@ ingredients:
 sentences:
   - {text: "Mix the flour, yeast and salt in a bowl.", plan: "pour(bread_flour); pour(yeast); pour(salt); mix"}
   - {text: "Add the water and half the oil and stir to a wet dough.", plan: "pour(water); pour(olive_oil); mix"}
-  - {text: "Cover and leave for 2 hours.", plan: "wait(2h)"}
+  - {text: "Cover and leave for 2 hours.", plan: "human; wait(2h)"}
   - {text: "Oil a baking tray.", plan: "grease"}
   - {text: "Tip the dough onto the tray.", plan: "scrape"}
   - {text: "Press dimples all over the dough with your fingers.", plan: "human"}

@@ -9,7 +9,7 @@ ingredients:
   - "1/4 teaspoon salt"
   - "1/4 teaspoon baking powder"
 sentences:
-  - {text: "Preheat oven to 350°F (175°C).", plan: "preheat(175)"}
+  - {text: "Preheat oven to 350°F (175°C).", plan: "preheat(350F)"}
   - {text: "Grease an 8 inch square pan.", plan: "grease"}
   - {text: "In a bowl, mix the melted butter with the sugar.", plan: "pour(butter); pour(sugar); mix"}
   - {text: "Beat in the eggs and vanilla.", plan: "pour(eggs); pour(vanilla_extract); mix"}

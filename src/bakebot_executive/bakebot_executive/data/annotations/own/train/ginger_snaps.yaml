@@ -14,6 +14,6 @@ sentences:
   - {text: "Beat in the egg and molasses.", plan: "pour(eggs); pour(molasses); mix"}
   - {text: "Sift the flour, baking soda, ginger and cinnamon together and add them.", plan: "pour(flour); pour(baking_soda); pour(ginger); pour(cinnamon)"}
   - {text: "Mix thoroughly.", plan: "mix"}
-  - {text: "Roll into walnut-sized balls and place 2 inches apart on a baking sheet.", plan: "scrape"}
+  - {text: "Roll into walnut-sized balls and place 2 inches apart on a baking sheet.", plan: "human; scrape"}
   - {text: "Bake for 10 minutes.", plan: "bake(10m)"}
   - {text: "Enjoy!", plan: ""}

@@ -11,7 +11,7 @@ sentences:
   - {text: "Knead for 10 minutes until smooth and elastic.", plan: "human"}
   - {text: "Leave to rise for 1 hour.", plan: "wait(1h)"}
   - {text: "Grease a loaf tin.", plan: "grease"}
-  - {text: "Shape the dough into a loaf and put it in the tin.", plan: "scrape"}
+  - {text: "Shape the dough into a loaf and put it in the tin.", plan: "human; scrape"}
   - {text: "Let it prove for 30 minutes.", plan: "wait(30m)"}
   - {text: "Bake at 220°C for 30 minutes.", plan: "preheat(220); bake(30m)"}
   - {text: "Cool on a wire rack.", plan: "cool"}
