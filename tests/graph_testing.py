@@ -1,11 +1,24 @@
-"""Helpers of the multi-node tests (importable by name: `from graph_testing import ...`)."""
+"""The one helper module of the tests that start processes or DDS (tests/ and the package tests).
+
+- :func:`wait_until`: poll with a deadline (fail the test with a reason, or return the last value)
+- :class:`Processes`: processes of one test, each in its own process group, all stopped afterwards
+- :func:`free_domain_id` / :class:`DomainLease`: a ROS domain no other test or process on this machine
+  uses (a lock file per domain, plus a look at the environment of the running processes)
+- :func:`node_pids`, :func:`start_graph`: the real graph under ``bakebot-up``
+
+Importable by name (pytest.ini puts tests/ on the path); the fixtures built on it (``ros_domain``,
+``processes``, ``rclpy_context``) are in the repository's conftest.py, and every test that uses one
+of them counts as ``integration``.
+"""
 from __future__ import annotations
 
+import fcntl
 import os
 import random
 import signal
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -13,43 +26,130 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 PYTHON = sys.executable
+#: ROS domains the tests may take (0-100 are left to people and their graphs).
+TEST_DOMAINS = range(101, 230)
+_LOCK_DIR = Path(tempfile.gettempdir()) / 'bakebot-ros-domains'
+
+
+def wait_until(predicate, timeout_s: float, what: str = '', interval_s: float = 0.05):
+    """Poll `predicate` until it returns a true value, and return it.
+
+    After the deadline: fail the test saying `what` was waited for, or, without `what`, return the
+    last (false) value for the caller to assert on.
+    """
+    deadline = time.monotonic() + timeout_s
+    while True:
+        value = predicate()
+        if value or time.monotonic() >= deadline:
+            break
+        time.sleep(interval_s)
+    if not value and what:
+        pytest.fail(f'timed out after {timeout_s:.0f} s waiting for {what}')
+    return value
+
+
+def _domains_in_use() -> set[int]:
+    """ROS_DOMAIN_IDs in the environment of the running processes (those not taken by a lock)."""
+    used = set()
+    for entry in os.listdir('/proc'):
+        if not entry.isdigit():
+            continue
+        try:
+            env = open(f'/proc/{entry}/environ', 'rb').read().split(b'\0')
+        except OSError:
+            continue
+        for item in env:
+            if item.startswith(b'ROS_DOMAIN_ID='):
+                try:
+                    used.add(int(item.split(b'=', 1)[1]))
+                except ValueError:
+                    pass
+    return used
+
+
+class DomainLease:
+    """A ROS domain held by this process until release() (an flock on a per-domain file)."""
+
+    def __init__(self, domain: int, fd: int) -> None:
+        self.id = domain
+        self._fd = fd
+
+    def release(self) -> None:
+        """Give the domain back."""
+        if self._fd >= 0:
+            os.close(self._fd)
+            self._fd = -1
+
+    def __enter__(self) -> 'DomainLease':
+        return self
+
+    def __exit__(self, *_exc) -> None:
+        self.release()
+
+
+def lease_domain() -> DomainLease:
+    """A free ROS domain of TEST_DOMAINS, held until the lease is released."""
+    _LOCK_DIR.mkdir(exist_ok=True)
+    used = _domains_in_use()
+    candidates = [d for d in TEST_DOMAINS if d not in used] or list(TEST_DOMAINS)
+    random.Random(os.getpid() * 7919 + time.monotonic_ns()).shuffle(candidates)
+    for domain in candidates:
+        fd = os.open(_LOCK_DIR / f'{domain}.lock', os.O_RDWR | os.O_CREAT, 0o666)
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            os.close(fd)
+            continue
+        return DomainLease(domain, fd)
+    raise RuntimeError(f'no free ROS domain in {TEST_DOMAINS.start}-{TEST_DOMAINS.stop - 1}')
+
+
+_process_leases: list[DomainLease] = []
 
 
 def free_domain_id() -> int:
-    """A ROS_DOMAIN_ID for this test (150-229: the range kept for tests/)."""
-    return random.Random(os.getpid() * 7919 + time.monotonic_ns()).randint(150, 229)
+    """A free ROS domain, held for the rest of this process (prefer the ros_domain fixture)."""
+    lease = lease_domain()
+    _process_leases.append(lease)
+    return lease.id
 
 
-def wait_until(predicate, timeout_s: float, what: str, interval_s: float = 0.05):
-    """Poll `predicate` until true; fail the test with `what` after the deadline."""
-    deadline = time.monotonic() + timeout_s
-    while time.monotonic() < deadline:
-        value = predicate()
-        if value:
-            return value
-        time.sleep(interval_s)
-    pytest.fail(f'timed out after {timeout_s:.0f} s waiting for {what}')
+def ros_env(domain: int, **extra: str) -> dict:
+    """os.environ for a child process on `domain`, discovery on this machine only."""
+    return dict(os.environ, ROS_DOMAIN_ID=str(domain), ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST',
+                PYTHONUNBUFFERED='1', **extra)
 
 
 class Processes:
-    """Start processes for a test and make sure they are gone afterwards."""
+    """Start processes for a test (each leads its own process group) and make sure they are gone afterwards."""
 
-    def __init__(self, log_dir: Path) -> None:
-        self.log_dir = log_dir
+    def __init__(self, log_dir: Path, env: dict | None = None) -> None:
+        """Logs go to <log_dir>/<name>.log; env: the default environment of the children."""
+        self.log_dir = Path(log_dir)
+        self.env = env
         self.procs: list[tuple[str, subprocess.Popen]] = []
 
     def start(self, name: str, argv: list[str], **kwargs) -> subprocess.Popen:
-        log = open(self.log_dir / f'{name}.log', 'wb')
+        """Start argv as `name` (kwargs as for Popen; env defaults to this group's)."""
+        log = open(self.log_dir / f'{name}.log', 'ab')
+        kwargs.setdefault('env', self.env)
         proc = subprocess.Popen(argv, stdout=log, stderr=subprocess.STDOUT, start_new_session=True,
                                 cwd=kwargs.pop('cwd', None), **kwargs)
+        log.close()
         self.procs.append((name, proc))
         return proc
 
+    def get(self, name: str) -> subprocess.Popen | None:
+        """The newest process started as `name`."""
+        return next((p for n, p in reversed(self.procs) if n == name), None)
+
     def log(self, name: str) -> str:
+        """What the process `name` wrote so far."""
         path = self.log_dir / f'{name}.log'
         return path.read_text(errors='replace') if path.exists() else ''
 
     def stop(self, proc: subprocess.Popen, sig=signal.SIGINT, timeout: float = 20.0) -> int:
+        """Send sig to the process group, SIGKILL after timeout; the exit code."""
         if proc.poll() is None:
             try:
                 os.killpg(proc.pid, sig)
@@ -62,9 +162,13 @@ class Processes:
                 proc.wait()
         return proc.returncode
 
-    def stop_all(self) -> None:
-        for _name, proc in reversed(self.procs):
-            self.stop(proc)
+    def stop_all(self) -> dict[str, int]:
+        """Stop every process, newest first; {name: exit code} (of the newest of each name)."""
+        codes: dict[str, int] = {}
+        for name, proc in reversed(self.procs):
+            code = self.stop(proc)
+            codes.setdefault(name, code)
+        return codes
 
 
 def node_pids(domain: int, names) -> dict:

@@ -7,6 +7,8 @@ from pathlib import Path
 
 import pytest
 
+pytestmark = pytest.mark.integration   # starts the node process (DDS)
+
 rclpy = pytest.importorskip('rclpy')
 from bakebot_interfaces.srv import QueryGraph, ResolveAction  # noqa: E402
 

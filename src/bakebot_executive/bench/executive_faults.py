@@ -11,7 +11,6 @@ heartbeat disabled (bridge_heartbeat_topic:=''), i.e. detection by DDS discovery
 import argparse
 import os
 from pathlib import Path
-import random
 import signal
 import statistics
 import sys
@@ -22,6 +21,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent / 'test'))
 
 from node_harness import Client, Graph, wait_until  # noqa: E402
+from graph_testing import lease_domain  # noqa: E402  (node_harness put tests/ on the path)
 
 
 def _start_bridge(g, real_bridge, bridge_args):
@@ -123,7 +123,9 @@ def main():
     ap.add_argument('-n', type=int, default=3, help='repetitions per scenario')
     ap.add_argument('--real-bridge', action='store_true', help='use pr2_sim_bridge instead of the fake')
     args = ap.parse_args()
-    domain = random.Random(os.getpid()).randint(130, 139)
+    lease = lease_domain()          # held until the bench ends
+    domain = lease.id
+    os.environ.update(ROS_DOMAIN_ID=str(domain), ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')  # this process only
 
     def med(xs):
         xs = [x for x in xs if x is not None]

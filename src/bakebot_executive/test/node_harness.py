@@ -1,42 +1,34 @@
-"""Helpers of the node tests: real processes on a private ROS domain and an in-process test client."""
+"""Helpers of the executive's node tests: its processes on a leased ROS domain and an in-process client.
+
+Built on the repository's one test-helper module (tests/graph_testing.py: wait_until, process groups,
+free ROS domains); this adds what is the executive's own: the fake nodes and the test client.
+"""
 import os
 from pathlib import Path
-import signal
-import subprocess
 import sys
 import threading
 import time
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[2]
+if str(ROOT / 'tests') not in sys.path:   # outside pytest (the benches): the helper module by path
+    sys.path.insert(0, str(ROOT / 'tests'))
+
+from graph_testing import Processes, ros_env, wait_until  # noqa: E402,F401
+
 CONFIG = Path(os.environ.get('BAKEBOT_CONFIG_DIR', ROOT / 'config')) / 'bakebot_executive.yaml'
 
 
-def wait_until(pred, timeout_s, period_s=0.05):
-    """Poll pred until true or the deadline; returns the last value."""
-    deadline = time.monotonic() + timeout_s
-    while True:
-        v = pred()
-        if v or time.monotonic() > deadline:
-            return v
-        time.sleep(period_s)
-
-
-class Graph:
-    """Processes of one test, all killed in stop()."""
+class Graph(Processes):
+    """The executive and its fake neighbours on one ROS domain; all stopped in stop()."""
 
     def __init__(self, log_dir, domain):
-        self.log_dir = Path(log_dir)
-        self.env = dict(os.environ, ROS_DOMAIN_ID=str(domain), ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST',
-                        PYTHONUNBUFFERED='1',
-                        PYTHONPATH=os.pathsep.join([str(HERE), os.environ.get('PYTHONPATH', '')]))
-        self.procs = {}
+        super().__init__(log_dir, ros_env(domain, PYTHONPATH=os.pathsep.join(
+            [str(HERE), os.environ.get('PYTHONPATH', '')])))
+        self.domain = domain
 
     def start(self, name, argv, cwd=None):
-        log = open(self.log_dir / f'{name}.log', 'ab')
-        self.procs[name] = subprocess.Popen(argv, stdout=log, stderr=subprocess.STDOUT, env=self.env,
-                                            cwd=cwd or self.log_dir, start_new_session=True)
-        return self.procs[name]
+        return super().start(name, argv, cwd=cwd or self.log_dir)
 
     def start_bridge(self, *args):
         return self.start('bridge', [sys.executable, str(HERE / 'fake_bridge_node.py'), *args])
@@ -51,34 +43,27 @@ class Graph:
             argv += ['-p', p]
         return self.start('executive', argv)
 
-    def log(self, name):
-        p = self.log_dir / f'{name}.log'
-        return p.read_text(errors='replace') if p.exists() else ''
+    def kill(self, name, sig=None):
+        """Signal the newest process `name` (SIGKILL by default) and wait for it; its exit code."""
+        import signal
+        proc = self.get(name)
+        if proc is None:
+            return None
+        return self.stop(proc, signal.SIGKILL if sig is None else sig, timeout=15)
 
-    def kill(self, name, sig=signal.SIGKILL):
-        proc = self.procs.get(name)
-        if proc is not None and proc.poll() is None:
-            os.killpg(proc.pid, sig)
-            try:
-                proc.wait(timeout=15)
-            except subprocess.TimeoutExpired:
-                os.killpg(proc.pid, signal.SIGKILL)
-                proc.wait()
-        return proc.returncode if proc is not None else None
-
-    def stop(self):
-        codes = {}
-        for name in list(self.procs):
-            codes[name] = self.kill(name, signal.SIGINT)
-        return codes
+    def stop(self, proc=None, sig=None, timeout=20.0):
+        """Without arguments: stop every process with SIGINT; {name: exit code}."""
+        import signal
+        if proc is None:
+            return self.stop_all()
+        return super().stop(proc, signal.SIGINT if sig is None else sig, timeout)
 
 
 class Client:
     """An rclpy client of the executive, on its own context."""
 
     def __init__(self, domain):
-        os.environ['ROS_DOMAIN_ID'] = str(domain)
-        os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
+        """A node on its own context, on `domain` (discovery on localhost: the ros_domain fixture's env)."""
         import rclpy
         from rclpy.action import ActionClient
         from rclpy.executors import MultiThreadedExecutor
@@ -90,7 +75,7 @@ class Client:
         self.rclpy = rclpy
         self.ExecuteRecipe, self.HelpResponse, self.ParsedRecipe = ExecuteRecipe, HelpResponse, ParsedRecipe
         self.ctx = rclpy.Context()
-        rclpy.init(context=self.ctx)
+        rclpy.init(context=self.ctx, domain_id=int(domain))
         self.node = Node('executive_test_client', context=self.ctx)
         qos = QoSProfile(depth=200, reliability=ReliabilityPolicy.RELIABLE)
         self.lock = threading.Lock()

@@ -1,19 +1,21 @@
 """Node tests: the REAL bakebot_executive process against a fake bridge and fake parser/reasoner nodes.
 
-Each test has its own ROS_DOMAIN_ID (130-139), every wait has a deadline, processes die in finally.
+Each test has a ROS domain of its own (the ros_domain fixture), every wait has a deadline, processes
+die in finally.
 """
 import os
-import random
 import signal
 import time
 
 from node_harness import Client, Graph, wait_until
 import pytest
 
+pytestmark = pytest.mark.integration
+
 
 @pytest.fixture
-def graph(tmp_path, request):
-    domain = random.Random(os.getpid() ^ time.monotonic_ns()).randint(130, 139)
+def graph(tmp_path, request, ros_domain):
+    domain = ros_domain
     g = Graph(tmp_path, domain)
     client = None
     try:

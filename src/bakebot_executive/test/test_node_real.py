@@ -4,14 +4,14 @@ Skipped when the plan weights are missing (packaged data/plan_weights.json, or B
 """
 import os
 from pathlib import Path
-import random
 import sys
-import time
 
-from node_harness import CONFIG, Client, Graph, ROOT, wait_until
+from node_harness import CONFIG, Client, Graph, ROOT
 import pytest
 
 import bakebot_executive
+
+pytestmark = pytest.mark.integration
 
 WEIGHTS = os.environ.get('BAKEBOT_PLAN_WEIGHTS') or str(
     Path(bakebot_executive.__file__).resolve().parent / 'data' / 'plan_weights.json')
@@ -19,8 +19,8 @@ AFGHAN = ROOT / 'recipes' / 'afghan_biscuits.txt'
 
 
 @pytest.mark.skipif(not Path(WEIGHTS).is_file(), reason=f'no plan weights at {WEIGHTS}')
-def test_afghan_biscuits_through_the_real_parser_reasoner_and_plan_model(tmp_path):
-    domain = random.Random(os.getpid() ^ time.monotonic_ns()).randint(130, 139)
+def test_afghan_biscuits_through_the_real_parser_reasoner_and_plan_model(tmp_path, ros_domain):
+    domain = ros_domain
     g = Graph(tmp_path, domain)
     c = None
     try:

@@ -86,6 +86,7 @@ def _wait(fn, timeout, what):
     raise AssertionError(f'timed out waiting for {what}')
 
 
+@pytest.mark.integration   # starts the node process (DDS)
 def test_killed_bridge_node_restores_its_world_and_stops_cleanly(tmp_path):
     rclpy = pytest.importorskip('rclpy')
     from rclpy.action import ActionClient

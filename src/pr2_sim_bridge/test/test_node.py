@@ -78,6 +78,7 @@ def _call(node, srv_type, name, req, timeout=20.0):
     return fut.result()
 
 
+@pytest.mark.integration   # starts the node process (DDS)
 def test_joint_states_every_joint_at_50hz(bridge):
     node, _ = bridge
     stamps, names = [], []
@@ -93,6 +94,7 @@ def test_joint_states_every_joint_at_50hz(bridge):
     assert len(names[-1]) == 30
 
 
+@pytest.mark.integration   # starts the node process (DDS)
 def test_robot_description_is_latched(bridge):
     node, _ = bridge
     got = []
@@ -102,6 +104,7 @@ def test_robot_description_is_latched(bridge):
     assert '<robot' in got[0] and 'r_gripper_tool_frame' in got[0] and 'package://' not in got[0]
 
 
+@pytest.mark.integration   # starts the node process (DDS)
 def test_world_state_and_reset(bridge):
     node, _ = bridge
     res = _call(node, WorldState, '/pr2/world_state', WorldState.Request())
@@ -133,6 +136,7 @@ def _run(client, goal, feedback=None, timeout=120.0):
     return handle, res.result()
 
 
+@pytest.mark.integration   # starts the node process (DDS)
 def test_run_primitive_feedback_failure_and_cancel(bridge):
     node, _ = bridge
     client = ActionClient(node, RunPrimitive, '/pr2/run_primitive')

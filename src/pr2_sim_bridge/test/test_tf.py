@@ -82,6 +82,7 @@ def test_frame_tree_covers_every_link_once():
     assert np.allclose(R, [[0, 0, 1], [-1, 0, 0], [0, -1, 0]])
 
 
+@pytest.mark.integration   # starts the node process (DDS)
 def test_tf_composed_from_odom_matches_pinocchio_fk(tmp_path):
     env = dict(os.environ, ROS_DOMAIN_ID=DOMAIN, ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST', PYTHONUNBUFFERED='1')
     proc = subprocess.Popen([sys.executable, '-m', 'pr2_sim_bridge.node', '--ros-args', '--params-file',

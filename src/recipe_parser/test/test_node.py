@@ -8,6 +8,8 @@ from pathlib import Path
 
 import pytest
 
+pytestmark = pytest.mark.integration   # starts the node process (DDS)
+
 rclpy = pytest.importorskip('rclpy')
 msgs = pytest.importorskip('bakebot_interfaces.msg')
 
