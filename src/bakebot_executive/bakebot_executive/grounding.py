@@ -92,6 +92,8 @@ AUX_RESULT = [(re.compile(r'\b(cool|cooled|cooling)\b', re.I), 'cool'),
               (re.compile(r'\b(chill|chilled|set in the (?:fridge|refrigerator)|freeze|frozen)\b', re.I),
                'refrigerate'),
               (re.compile(r'\b(rise|stand|rest|sit|soak|proof|prove|marinate)\b', re.I), 'wait')]
+#: A sentence that describes rather than instructs ("It should come out clean.", "The dough will be sticky.")
+DESCRIPTIVE = re.compile(r'\b(should|will|would|can|could|may|might|must|is|are|was|were)\b', re.I)
 #: Verbs of keeping food (in the fridge too): a person's job, not a chill step of the recipe.
 KEEPS = frozenset(['store', 'keep', 'serve', 'refrigerate leftovers'])
 #: Words the tagger sometimes reads as verbs inside a noun phrase ("a loaf pan", "sour cream").
@@ -230,6 +232,8 @@ def build_frames(ctx: F.SentenceContext, sense_of: Callable[[dict], Sense] | Non
                 (_value(verb, 'temperature') is not None or F.temperatures_c(after)):
             verb = dict(verb, lemma_untrimmed='preheat', particle='')
         fam, readings = family_of(verb, sense, families)
+        if re.match(r'[\s-]*fry\b', after, re.I):
+            fam, readings = 'human', ('human',)              # "stir fry", "stir-fry"
         if fam == 'pour' and readings == ('pour',):
             readings = ('pour', 'mix')       # "Add cornflakes last." may close the mixing (Fig. 4)
         if fam == 'cut':
@@ -255,6 +259,8 @@ def build_frames(ctx: F.SentenceContext, sense_of: Callable[[dict], Sense] | Non
         where = re.search(r'\b(?:into|onto|in|on|to|among|between|over)\b(.*)', after, re.I)
         frame.dest = _dest_kind(dest_text) or _dest_kind(after if FRIDGE.search(after) else '') or \
             ('aside' if fam == 'reserve' else '') or (_dest_kind(where.group(1)) if where else '')
+        if not frame.dest and re.search(r'\b(?:over|into|onto|to) (?:the )?(?:\w+ )?(?:mixture|batter|dough)\b', after, re.I):
+            frame.dest = 'mixture'             # "Pour over the chicken mixture": into what the bowl holds
         if frame.dest == 'fridge' and fam in ('place', 'wait', 'human', 'remove') and \
                 frame.lemma.split(' ')[0] not in KEEPS:
             frame.family, frame.readings = 'refrigerate', ('refrigerate',)
@@ -402,7 +408,10 @@ def _refine_reading(frame: Frame, obj_kind: str, after: str) -> None:
     """Readings that depend on where the verb acts (`obj_kind`: the kind of vessel its object or
     destination is): greasing the oven vessel, moving something elsewhere."""
     base = frame.lemma.split(' ')[0]
-    if base in GREASES and ' ' not in frame.lemma and obj_kind == 'oven_vessel' and not NOT_GREASE.search(after):
+    lining = bool(re.search(r'\b(foil|paper|parchment|liners?)\b', after, re.I))
+    if base == 'cover' and not lining:
+        frame.family, frame.readings = 'human', ('human',)      # "Cover the dish and refrigerate."
+    elif base in GREASES and ' ' not in frame.lemma and obj_kind == 'oven_vessel' and not NOT_GREASE.search(after):
         frame.family, frame.readings = 'grease', ('grease',)     # "Butter a round cake tin."
     elif frame.family == 'grease' and (NOT_GREASE.search(after) or obj_kind in ('work_vessel', 'elsewhere')):
         frame.family, frame.readings = 'human', ('human',)       # "oil the grill grate", "line with pastry"
@@ -497,6 +506,8 @@ def compile_frame(frame: Frame, reading: str, state: K.KitchenState, ctx: F.Sent
         for x in ings:
             emit(K.pour(x))
         onto = frame.dest == 'oven_vessel' or (not frame.dest and frame.over)
+        if frame.dest == 'mixture' and not ings:
+            return out                  # the bowl's own contents: nothing moves
         if onto and st.bowl and (not ings or 'bowl' in frame.refs):
             emit(K.scrape())            # "pour the batter into the pan", "pour it over the apples"
         return out
@@ -638,7 +649,11 @@ def candidates(ctx: F.SentenceContext, state: K.KitchenState, frames: Sequence[F
         if key not in out:
             out[key] = Candidate(acts, decisions, '', verbs)
     if () not in out:
-        out[()] = Candidate((), ('empty',), 'not an instruction')
+        # what an empty reading would leave undone, for the model to weigh against the text
+        dropped = tuple(d for d, hit in (
+            ('empty:unused', any(x in state.unused for f in frames for x in f.ingredients)),
+            ('empty:robot', any(f.family in ROBOT_FAMILIES for f in frames))) if hit)
+        out[()] = Candidate((), ('empty',) + dropped, 'not an instruction')
     elif not out[()].reason:
         c = out[()]
         out[()] = Candidate((), c.decisions, _empty_reason(ctx, frames))
@@ -662,9 +677,9 @@ def frame_features(frames: Sequence[Frame], with_akg: bool, ctx: F.SentenceConte
             feats.add('mentions')
         if NOT_AN_ACTION.match(ctx.text):
             feats.add('yield_or_note')
-        if not frames:
-            word = (re.findall(r'[A-Za-z]+', ctx.text) or [''])[0].lower()
-            feats.add('w0=' + word)
+        if DESCRIPTIVE.search(ctx.text):
+            feats.add('descriptive')
+        feats.add('w0=' + (re.findall(r'[A-Za-z]+', ctx.text) or [''])[0].lower())
     for k, f in enumerate(frames):
         feats.add('v=' + f.lemma)
         feats.add('fam=' + f.family)

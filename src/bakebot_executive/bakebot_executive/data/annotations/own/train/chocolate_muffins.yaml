@@ -13,7 +13,7 @@ sentences:
   - {text: "Line a muffin tray with paper cases.", plan: "grease"}
   - {text: "Sift the flour and cocoa into a bowl.", plan: "pour(flour); pour(cocoa)"}
   - {text: "Add the sugar and baking powder.", plan: "pour(sugar); pour(baking_powder)"}
-  - {text: "Whisk the milk, oil and egg in and stir well.", plan: "pour(milk); pour(vegetable_oil); pour(eggs); mix"}
+  - {text: "Whisk the milk, oil and egg in and stir well.", plan: "pour(milk); pour(vegetable_oil); pour(eggs); mix; mix"}
   - {text: "Add the chocolate chips last.", plan: "pour(chocolate_chips); mix"}
   - {text: "Spoon into the cases.", plan: "scrape"}
   - {text: "Bake for 20 minutes.", plan: "bake(20m)"}
