@@ -176,6 +176,9 @@ class PlanExecutor:
         deviations: list[str] = []
         outcome, message = 'done', f'{len(plan.steps)} steps done'
         check_world = bool(done)
+        if done:
+            self._emit(plan, None, RUNNING, f'resumed after a restart: steps {", ".join(map(str, sorted(done)))} were '
+                       f'done before', level='recipe')
         machine.send('start')
         for step in plan.steps:
             if step.index in done:

@@ -49,6 +49,8 @@ class Journal:
         self._fsync = fsync
         self._lock = threading.Lock()
         self._fd = os.open(self.path, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
+        if self.path.stat().st_size and not self.path.read_bytes().endswith(b'\n'):
+            os.write(self._fd, b'\n')   # end a record torn by a kill, so the next one stands on its own line
 
     # -- writing ------------------------------------------------------------------------------
     def _append(self, record: dict) -> None:

@@ -161,3 +161,66 @@ def test_a_cancel_the_executive_did_not_ask_for_is_a_failure_and_replanned():
     rep, _, _, _ = _run(b)
     assert rep.success and rep.steps[2].outcome == 'succeeded' and rep.steps[2].attempts == 2
     assert 'canceled the goal itself' in rep.steps[2].detail
+
+
+def test_a_help_step_reports_primitive_human_like_its_feedback():
+    b = FakeBridge(script={'scrape': [PrimitiveStatus.FAILED] * 3})
+    rep, events, _, _ = _run(b, 'done')
+    assert rep.steps[9].primitive == 'human' and rep.steps[9].outcome == 'human_done'
+    asked = [e for e in events if e.state == 'waiting_for_help']
+    assert asked and all(e.primitive == 'human' for e in asked)
+    assert rep.steps[8].primitive == 'mix'       # robot steps keep their primitive
+
+
+def test_motion_counts_never_exceed_their_total():
+    b = FakeBridge()
+
+    def run_primitive(goal, cancel=None, on_feedback=None, _orig=b.run_primitive):
+        if on_feedback is not None:
+            for i in range(12):          # a bridge reporting more motions than it announced
+                on_feedback(i, 10, 'circle', '')
+        return _orig(goal, cancel, None)
+    b.run_primitive = run_primitive
+    _, events, _, _ = _run(b)
+    import re
+    counts = [tuple(map(int, m.groups())) for e in events for m in [re.search(r'motion (\d+)/(\d+)', e.message)] if m]
+    assert counts and all(i <= n for i, n in counts) and (10, 10) in counts
+
+
+def _restart_empty_during_the_second_mix(b):
+    """The bridge dies in the second mix and comes back with an empty kitchen (no checkpoint)."""
+    calls = {'mix': 0}
+
+    def on_run(goal):
+        if goal.primitive == 'mix':
+            calls['mix'] += 1
+            if calls['mix'] == 2:
+                b.up = False
+                b.objects.clear()
+                threading.Timer(0.1, lambda: setattr(b, 'up', True)).start()
+    b.on_run = on_run
+
+
+def test_after_a_bridge_restart_with_an_empty_kitchen_the_done_steps_are_redone_from_fresh_stock():
+    b = FakeBridge()
+    _restart_empty_during_the_second_mix(b)
+    rep, events, person, _ = _run(b)
+    assert rep.outcome == 'done' and not person.questions, rep.message
+    goals = [g.primitive for g in b.goals]
+    # mise, pour butter, mix, pour sugar, mix (lost) -> fresh stock, the three done steps again, the mix, the rest
+    assert goals[:11] == ['mise_en_place', 'pour', 'mix', 'pour', 'mix', 'mise_en_place', 'pour', 'mix', 'pour',
+                          'mix', 'pour'], goals
+    assert b.objects['cookie_sheet'].contents[:2] == ('butter', 'sugar')
+    assert any('world differs from the plan (no stock of flour, cocoa, cornflakes; the mixing bowl should hold '
+               'butter, sugar but holds nothing); re-doing steps 0, 1, 2, 3 from fresh stock' in e.message for e in events)
+
+
+def test_when_the_kitchen_cannot_be_redone_a_person_is_told_the_difference():
+    b = FakeBridge()
+    _restart_empty_during_the_second_mix(b)
+    b.script['mise_en_place'] = [PrimitiveStatus.SUCCEEDED] + [PrimitiveStatus.FAILED] * 3
+    rep, _, person, _ = _run(b, 'skip')
+    assert person.questions and 'the mixing bowl should hold butter, sugar but holds nothing' in \
+        person.questions[0].reason
+    # the person left it as it is: the run goes on, the difference is a deviation
+    assert rep.outcome == 'done' and any('differed from the plan' in d for d in rep.deviations)
