@@ -28,6 +28,7 @@ setup(
             'recipe-parse = recipe_parser.cli:main',
             'recipe-parse-eval = recipe_parser.evaluate:main',
             'recipe-parse-bench = recipe_parser.bench:main',
+            'recipe-parse-flood = recipe_parser.flood:main',
         ],
     },
 )

@@ -10,15 +10,24 @@ The other direction (message -> data) lives with the consumer, ``bakebot_executi
 from __future__ import annotations
 
 import math
+import re
+import time
 import uuid
 from typing import Any, List
 
 from .data import ArgumentData, ParsedRecipeData, VerbData
 
 
-def new_recipe_id() -> str:
-    """Return a fresh recipe id (``recipe-<12 hex>``)."""
-    return f'recipe-{uuid.uuid4().hex[:12]}'
+RECIPE_ID_FORM = re.compile(r'recipe-\d{8}-\d{6}-[0-9a-f]{8}')
+
+
+def new_recipe_id(now: float | None = None) -> str:
+    """Return a fresh recipe id, ``recipe-<UTC yyyymmdd-hhmmss>-<8 hex>``: the one form of every route.
+
+    The executive uses it too (topic and action goals), so bag directories sort by time and look alike.
+    """
+    stamp = time.strftime('%Y%m%d-%H%M%S', time.gmtime(time.time() if now is None else now))
+    return f'recipe-{stamp}-{uuid.uuid4().hex[:8]}'
 
 
 def _msgs():
@@ -103,4 +112,4 @@ def failure_msg(text: str, error: str, recipe_id: str = '', stamp=None):
     return to_msg(ParsedRecipeData.failure(text, error), recipe_id, stamp)
 
 
-__all__ = ['new_recipe_id', 'to_msg', 'verb_msgs', 'verb_to_msg', 'arg_to_msg', 'failure_msg']
+__all__ = ['RECIPE_ID_FORM', 'new_recipe_id', 'to_msg', 'verb_msgs', 'verb_to_msg', 'arg_to_msg', 'failure_msg']

@@ -102,3 +102,19 @@ def test_topic_service_and_bad_input(client, node_proc):
     assert _spin_until(ex, fut.done, 20)
     assert fut.result().recipe.ok is False and fut.result().recipe.recipe_id
     assert node_proc.poll() is None
+
+
+@pytest.mark.integration
+def test_a_flood_is_answered_text_by_text_and_the_drops_are_counted(tmp_path):
+    """300 hostile texts at 400 per s into a queue of 5: drops happen, and every text is answered and counted."""
+    from recipe_parser.flood import hostile_texts, run_flood
+    texts = [t for _, t in hostile_texts(300, seed=1)]
+    log = tmp_path / 'recipe_parser.log'
+    report = run_flood(texts, rate_hz=400.0, domain=114, max_queued=5, log_path=log, config=CONFIG,
+                       settle_timeout_s=60.0)
+    assert report['adds_up'], report
+    assert report['sent'] == report['received'] == report['answers'] == 300
+    assert report['dropped'] > 0 and report['parsed'] > 0 and report['refused'] > 0, report
+    assert report['node_exit_code'] == 0
+    text = log.read_text(errors='replace')
+    assert 'dropped so far' in text and 'Traceback' not in text
