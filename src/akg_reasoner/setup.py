@@ -31,6 +31,7 @@ setup(
             'akg-eval-precision = akg_reasoner.precision:main',
             'akg-bench = akg_reasoner.bench:main',
             'akg-paper-tables = akg_reasoner.paper_tables:main',
+            'akg-ask = akg_reasoner.ask:main',
         ],
     },
 )
