@@ -10,3 +10,4 @@ bakebot_recorder:
     linger_s: 1.0            # s: keep recording after the terminal status
     preroll_s: 3.0           # s: messages kept from before an execution starts (the recipe text)
     single_bag: ""           # non-empty: record everything into this one bag
+    diagnostics_period_s: 1.0  # s: /diagnostics with received, written, lost, write errors, last error

@@ -1,4 +1,5 @@
 """The recorder node: one MCAP bag per execution, readable by rosbags and mcap, also after SIGINT and SIGKILL."""
+import os
 import signal
 import time
 
@@ -22,6 +23,17 @@ def _publishers(node):
 def _status(recipe_id, state):
     from bakebot_interfaces.msg import ExecutionStatus
     return ExecutionStatus(recipe_id=recipe_id, state=state)
+
+
+def _stop_twice(proc, gap_s: float = 0.05) -> int:
+    """SIGINT to the process group, then again while it stops (what Ctrl-C under `ros2 launch` does)."""
+    os.killpg(proc.pid, signal.SIGINT)
+    time.sleep(gap_s)
+    try:
+        os.killpg(proc.pid, signal.SIGINT)
+    except ProcessLookupError:
+        pass
+    return proc.wait(timeout=20)
 
 
 def test_one_bag_per_execution_and_clean_close_on_sigint(tmp_path, processes, rclpy_context):
@@ -51,7 +63,8 @@ def test_one_bag_per_execution_and_clean_close_on_sigint(tmp_path, processes, rc
         js_pub.publish(JointState(name=['torso_lift_joint'], position=[0.0]))
         time.sleep(0.005)
     time.sleep(0.5)
-    assert processes.stop(rec, signal.SIGINT) == 0, processes.log('recorder')
+    assert _stop_twice(rec) == 0, processes.log('recorder')
+    assert 'Traceback' not in processes.log('recorder')
     node.destroy_node()
     for recipe, n_js in (('first', 30), ('second', 30), ('third', 10)):
         summary = summarize(bag_dir / recipe)
@@ -90,3 +103,64 @@ def test_sigkilled_recorder_bag_is_recovered(tmp_path, processes, rclpy_context)
     assert recovered == sent, (recovered, sent, result)
     print(f'recorder SIGKILLed: {recovered} of {sent} /joint_states messages recovered by reindex '
           f'({result["complete_chunks"]} complete chunks)')
+
+
+def test_latched_urdf_does_not_stretch_the_bag_and_the_bag_is_honest(tmp_path, processes, rclpy_context):
+    """The URDF arrives 3 s before the execution (more than the pre-roll): the bag still spans the execution only,
+    keeps the URDF's QoS for a replay, and `bakebot-bag-info --check` agrees; /diagnostics counts what came in."""
+    import rclpy
+    from diagnostic_msgs.msg import DiagnosticArray
+    from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+    from sensor_msgs.msg import JointState
+    from std_msgs.msg import String
+    from bakebot_bringup.bag_tools import check_bag, custom_data, info_main, summarize
+    from bakebot_bringup.bagging import META_LATCHED_PREFIX
+    bag_dir = tmp_path / 'bags'
+    rec = processes.start('recorder', [PYTHON, '-m', 'bakebot_bringup.recorder', '--ros-args',
+                                       '-p', f'bag_dir:={bag_dir}', '-p', 'linger_s:=0.2', '-p', 'preroll_s:=1.0'])
+    node = rclpy.create_node('recorder_latch_test', context=rclpy_context)
+    status_pub, js_pub, _ = _publishers(node)
+    urdf_pub = node.create_publisher(String, '/robot_description', QoSProfile(
+        depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL))
+    diagnostics = []
+    node.create_subscription(DiagnosticArray, '/diagnostics', diagnostics.append, 10)
+    urdf_pub.publish(String(data='<robot name="pr2"/>'))
+    wait_until(lambda: status_pub.get_subscription_count() and urdf_pub.get_subscription_count(), 30,
+               'the recorder to subscribe')
+    time.sleep(3.0)
+    t0 = time.monotonic()
+    status_pub.publish(_stamped(node, 'latched', 'running'))
+    for i in range(20):
+        js_pub.publish(JointState(name=['torso_lift_joint'], position=[0.01 * i]))
+        time.sleep(0.025)
+    status_pub.publish(_stamped(node, 'latched', 'done'))
+    span_s = time.monotonic() - t0
+    executor = rclpy.executors.SingleThreadedExecutor(context=rclpy_context)
+    executor.add_node(node)
+
+    def recorder_status():
+        executor.spin_once(timeout_sec=0.1)
+        found = [s for a in diagnostics for s in a.status if s.name == 'bakebot_recorder: bags']
+        values = {kv.key: kv.value for kv in found[-1].values} if found else {}
+        return values if values.get('bags_closed') == '1' else None
+
+    values = wait_until(recorder_status, 15, 'the recorder to report a closed bag on /diagnostics')
+    assert int(values['received']) >= 23 and values['lost_in_transport'] == '0' and values['write_errors'] == '0'
+    assert _stop_twice(rec) == 0, processes.log('recorder')
+    node.destroy_node()
+    bag = bag_dir / 'latched'
+    summary = summarize(bag)
+    assert summary.topics['/robot_description']['count'] == 1
+    assert summary.topics['/robot_description']['durability'] == ['transient_local']
+    assert summary.duration_s < span_s + 0.2 + 1.0, summary   # the execution and the linger, not the 3 s before
+    latched_ns = int(custom_data(bag)[META_LATCHED_PREFIX + '/robot_description'])
+    assert summary.start_ns - latched_ns > 2.5e9            # the real reception time is kept, outside the bag
+    checks = check_bag(bag)
+    assert all(c.ok for c in checks), checks
+    assert info_main([str(bag), '--check']) == 0
+
+
+def _stamped(node, recipe_id, state):
+    msg = _status(recipe_id, state)
+    msg.header.stamp = node.get_clock().now().to_msg()
+    return msg
