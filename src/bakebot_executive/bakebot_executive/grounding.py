@@ -111,6 +111,10 @@ ASIDE = re.compile(r'\baside\b', re.I)
 REF_ALL = re.compile(r'\b(all (?:of )?(?:the )?(?:remaining )?ingredients|everything|the rest|'
                      r'(?:the )?remaining ingredients|rest of (?:the )?ingredients|'
                      r'all remaining|other ingredients)\b', re.I)
+REF_FIRST = re.compile(r'\b(?:the )?first (\d+|two|three|four|five|six|seven|eight|nine|ten) ingredients\b', re.I)
+NUMBER_WORDS = {w: i for i, w in enumerate('zero one two three four five six seven eight nine ten'.split())}
+#: Where a verb's clause ends ("11-in. baking dish" keeps its abbreviation).
+CLAUSE_END = re.compile(r'[;,]|\.(?=\s+[A-Z]|\s*$)| and | then ')
 REF_DRY = re.compile(r'\bdry ingredients\b', re.I)
 REF_WET = re.compile(r'\b(wet|liquid) ingredients\b', re.I)
 REF_BOWL = re.compile(r'\b(mixture|batter|dough|sauce|filling|mix|paste|it|them|this|contents)\b', re.I)
@@ -220,7 +224,7 @@ def build_frames(ctx: F.SentenceContext, sense_of: Callable[[dict], Sense] | Non
     claimed: set[str] = set()
     for k, verb in enumerate(verbs):
         sense = sense_of(verb) if sense_of else Sense()
-        after = re.split(r'[;,.]| and | then ', text[int(verb.get('end', 0)) - ctx.start:])[0]
+        after = CLAUSE_END.split(text[int(verb.get('end', 0)) - ctx.start:])[0]
         m = re.search(r'\b(together|aside)\b', after, re.I)
         if not verb.get('particle') and m:
             verb = dict(verb, particle=m.group(1).lower())
@@ -264,6 +268,10 @@ def build_frames(ctx: F.SentenceContext, sense_of: Callable[[dict], Sense] | Non
         if frame.dest == 'fridge' and fam in ('place', 'wait', 'human', 'remove') and \
                 frame.lemma.split(' ')[0] not in KEEPS:
             frame.family, frame.readings = 'refrigerate', ('refrigerate',)
+        first = REF_FIRST.search(arg_text)
+        if first:                              # "combine the first five ingredients"
+            n = first.group(1).lower()
+            frame.refs.append(f'first{int(n) if n.isdigit() else NUMBER_WORDS[n]}')
         if REF_DRY.search(arg_text):
             frame.refs.append('dry')
         if REF_WET.search(arg_text):
@@ -307,6 +315,12 @@ def build_frames(ctx: F.SentenceContext, sense_of: Callable[[dict], Sense] | Non
                 if j != i and frames[j].family in SHARES_OBJECT and frames[j].ingredients:
                     frame.ingredients = list(frames[j].ingredients)
                     break
+    # "Cook and stir the garlic": the person cooks, the robot stirs what was named
+    for a, b in zip(frames, frames[1:]):
+        between = text[int(a.verb.get('end', 0)) - ctx.start:int(b.verb.get('start', 0)) - ctx.start]
+        if a.family == 'human' and a.ingredients and not b.ingredients and b.family in ('mix', 'pour') and \
+                re.fullmatch(r'\s*and\s*', between):
+            b.ingredients = list(a.ingredients)
     # "let cool", "allow to stand": the helper verb gives nothing when another verb follows
     for i, frame in enumerate(frames):
         if frame.family == 'aux':
@@ -394,7 +408,7 @@ def _missed_greasing(ctx: F.SentenceContext, verbs: Sequence[dict]) -> list[dict
     """A greasing verb the tagger read as a noun after "and" ("Preheat the oven and butter a loaf pan")."""
     starts = {int(v.get('start', -1)) - ctx.start for v in verbs}
     out = []
-    for m in re.finditer(r'(?:\band\s+|[.;]\s+)(butter|grease|line|oil|spray)\s+(?=(?:a|an|the|two|one|\d)\b)',
+    for m in re.finditer(r'(?:\band\s+|[.;)]\s+)(butter|grease|line|oil|spray)\s+(?=(?:a|an|the|two|one|\d)\b)',
                          ctx.text, re.I):
         rest = re.split(r'[;.]', ctx.text[m.end():])[0]
         if m.start(1) not in starts and _dest_kind(rest) == 'oven_vessel':
@@ -409,6 +423,9 @@ def _refine_reading(frame: Frame, obj_kind: str, after: str) -> None:
     destination is): greasing the oven vessel, moving something elsewhere."""
     base = frame.lemma.split(' ')[0]
     lining = bool(re.search(r'\b(foil|paper|parchment|liners?)\b', after, re.I))
+    if base == 'fill' and frame.family == 'scrape' and obj_kind != 'oven_vessel' and frame.dest != 'oven_vessel':
+        frame.family, frame.readings = 'human', ('human',)      # "fill the crepes with jam"
+        return
     if base == 'cover' and not lining:
         frame.family, frame.readings = 'human', ('human',)      # "Cover the dish and refrigerate."
     elif base in GREASES and ' ' not in frame.lemma and obj_kind == 'oven_vessel' and not NOT_GREASE.search(after):
@@ -471,6 +488,8 @@ def referred(frame: Frame, state: K.KitchenState) -> list[str]:
             extra = [x for x in state.unused if F.is_dry(x)]
         elif ref == 'wet':
             extra = [x for x in state.unused if not F.is_dry(x)]
+        elif ref.startswith('first'):
+            extra = [x for x in state.all_ingredients[:int(ref[5:])] if x in state.unused]
         else:
             extra = []
         out += [x for x in extra if x not in out and x not in frame.excluded]
@@ -505,7 +524,7 @@ def compile_frame(frame: Frame, reading: str, state: K.KitchenState, ctx: F.Sent
     if reading == 'pour' and not (frame.dest == 'work_vessel' and not ings and st.bowl):
         for x in ings:
             emit(K.pour(x))
-        onto = frame.dest == 'oven_vessel' or (not frame.dest and frame.over)
+        onto = frame.dest == 'oven_vessel' or (not frame.dest and frame.over and bool(st.sheet))
         if frame.dest == 'mixture' and not ings:
             return out                  # the bowl's own contents: nothing moves
         if onto and st.bowl and (not ings or 'bowl' in frame.refs):
@@ -562,7 +581,7 @@ def compile_frame(frame: Frame, reading: str, state: K.KitchenState, ctx: F.Sent
     if reading == 'sprinkle':
         for x in ings:
             emit(K.sprinkle(st, x))
-        if not out and not frame.ingredients and st.bowl and frame.over:
+        if not out and not frame.ingredients and st.bowl and frame.over and st.sheet:
             emit(K.scrape())                   # "Sprinkle (the topping) over the apples."
         if not out and not frame.ingredients:
             return person(f"'{frame.lemma}': nothing to sprinkle")
@@ -591,6 +610,8 @@ def compile_frame(frame: Frame, reading: str, state: K.KitchenState, ctx: F.Sent
     if reading == 'grease':
         if frame.lemma != 'grease' and st.sheet:
             return person(f"'{frame.lemma}': covering the food in the dish is done by a person")
+        if st.sheet_greased:
+            return out                          # "Grease and line a cake tin": done once
         if not emit(K.grease()):
             return person(f"'{frame.lemma}': {K.why_not(st, K.grease())}")
         return out
