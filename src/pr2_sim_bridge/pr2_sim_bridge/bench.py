@@ -7,6 +7,7 @@ Usage::
                    [--no-baseline] [--baseline-n N]
     pr2-bench sim  [...]     # delegated to pr2_sim_bridge.sim_bench (world half)
     pr2-bench tf   [--seconds 20] [--json]   # bridge CPU per second with and without /tf (node_bench)
+    pr2-bench rtf  [--recipes ...] [--json]  # real-time factor of motion phases and waits on inferred plans
 
 Each prints a progress bar (stderr), a table, and with ``--json`` the last line on stdout is one
 JSON object:
@@ -384,7 +385,10 @@ def build_parser() -> argparse.ArgumentParser:
     tf = sub.add_parser('tf', help='bridge CPU per second with and without /tf (real node)')
     from .node_bench import add_tf_arguments
     add_tf_arguments(tf)
-    for s in (ik, pl, sm, tf):
+    rtf = sub.add_parser('rtf', help='real-time factor of motions and waits on inferred recipe plans')
+    from .plan_bench import add_rtf_arguments
+    add_rtf_arguments(rtf)
+    for s in (ik, pl, sm, tf, rtf):
         s.add_argument('--seed', type=int, default=0)
         s.add_argument('--json', action='store_true', help='last stdout line is one JSON object')
     for s in (ik, pl):
@@ -409,6 +413,9 @@ def main(argv=None) -> int:
             out = run_ik(args)
         elif args.cmd == 'plan':
             out = run_plan(args)
+        elif args.cmd == 'rtf':
+            from .plan_bench import run_rtf
+            out = run_rtf(args)
         elif args.cmd == 'tf':
             from .node_bench import run_tf
             out = run_tf(args)

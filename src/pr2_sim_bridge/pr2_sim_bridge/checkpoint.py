@@ -159,7 +159,7 @@ def _restore_locked(w: World, data: dict) -> None:
         pt = Particle(rec['ingredient'], tuple(rec['colour']), -1, False, container=where,
                       consistency=rec['consistency'], state=rec['state'])
         pt.local = np.array(local)
-        pt.body = p.createMultiBody(0, -1, w._vis(pt.colour), pos, physicsClientId=c)
+        pt.body = w.dormant_body(pt.colour, pos)
         w.particles.append(pt)
     for arm, name in data['held'].items():
         w.attach(arm, name)

@@ -197,18 +197,30 @@ class Motion:
         samples = None if dense else self._time_parameterize(arm, path)
         if dense and len(path) > 2:
             samples = self._dense_samples(arm, path, self._min_times)
+        # nothing but the robot can move: follow the path kinematically (no physics, same timing)
+        kinematic = self.step_cb is None and w.quiet()
+        riding = [] if kinematic else self._dormant_held()
+
+        def to(q) -> None:
+            if kinematic:
+                w.set_joints_kinematic({nm: float(v) for nm, v in zip(names, q)})
+                w.tick_kinematic()
+                return
+            with w.lock:
+                for nm, v in zip(names, q):
+                    w.targets[nm] = float(v)
+                w.apply_targets(names)
+            w.step()
+            if riding and steps % 4 == 3:
+                w.move_dormant(riding)
+            if self.step_cb:
+                self.step_cb()
         if samples is not None:
             for q in samples[1:]:
                 if self.canceled():
                     return MotionResult(False, 'canceled', steps)
-                with w.lock:
-                    for nm, v in zip(names, q):
-                        w.targets[nm] = float(v)
-                    w.apply_targets(names)
-                w.step()
+                to(q)
                 steps += 1
-                if self.step_cb:
-                    self.step_cb()
             path = [path[-1]]
         q_prev = np.asarray(path[0], float)
         for q_next in path[1:]:
@@ -220,24 +232,18 @@ class Motion:
                     return MotionResult(False, 'canceled', steps)
                 s = k / n
                 s = s * s * (3 - 2 * s) if n > 3 else s   # smooth start/stop per segment
-                q = q_prev + (q_next - q_prev) * s
-                with w.lock:
-                    for nm, v in zip(names, q):
-                        w.targets[nm] = float(v)
-                    w.apply_targets(names)
-                w.step()
+                to(q_prev + (q_next - q_prev) * s)
                 steps += 1
-                if self.step_cb:
-                    self.step_cb()
             q_prev = q_next
         # settle: wait until the arm is at the goal (or give up after max_settle_s)
         goal = q_prev
-        for _ in range(int(max_settle_s / w.dt)):
+        for _ in range(0 if kinematic else int(max_settle_s / w.dt)):
             err = np.max(np.abs(self.arm_q(arm) - goal))
             if err < settle_tol:
                 break
             w.step()
             steps += 1
+        w.move_dormant(riding)
         err = np.max(np.abs(self.arm_q(arm) - goal))
         if err > 0.1:
             return MotionResult(False, f'arm did not reach its goal (joint error {err:.2f} rad: blocked?)', steps)
@@ -452,11 +458,15 @@ class Motion:
         """Open (0.45) / close (0.02) the fingers of ``arm`` (finger joint angle, rad)."""
         w = self.world
         names = w.gripper_joints(arm)
-        with w.lock:
-            for n in names:
-                w.targets[n] = opening
-            w.apply_targets(names)
         n = int(duration_s / w.dt)
+        if w.quiet():    # the fingers touch nothing (they have no collision shapes): no physics needed
+            w.set_joints_kinematic({nm: opening for nm in names})
+            w.tick_kinematic(n)
+            return MotionResult(True, '', n)
+        with w.lock:
+            for nm in names:
+                w.targets[nm] = opening
+            w.apply_targets(names)
         w.step(n)
         return MotionResult(True, '', n)
 
@@ -481,7 +491,13 @@ class Motion:
         h1 = float(np.clip(height_m, 0.0, 0.31))
         h0 = self.torso()
         n = max(1, int(abs(h1 - h0) / speed_m_s / w.dt))
-        riding = self._ride_along()
+        if w.quiet():
+            for k in range(1, n + 1):
+                s = k / n
+                w.set_joints_kinematic({'torso_lift_joint': h0 + (h1 - h0) * s * s * (3 - 2 * s)})
+                w.tick_kinematic()
+            return
+        riding, awake = self._ride_along()
         for k in range(1, n + 1):
             s = k / n
             s = s * s * (3 - 2 * s)
@@ -493,19 +509,28 @@ class Motion:
                 w.move_dormant(riding)
         w.step(int(0.3 / w.dt))
         w.move_dormant(riding)
-        for c in riding:
+        for c in awake:
             w.wake(c)
 
-    def _ride_along(self) -> list:
-        """Containers held by the grippers: their contents ride along (dormant) during base/torso moves."""
+    def _ride_along(self) -> tuple[list, list]:
+        """Containers held by the grippers: their contents ride along (dormant) during base/torso moves.
+
+        Returns (held containers, those whose contents were awake: to wake again after the move)."""
         w = self.world
-        out = []
+        out, awake = [], []
         for a in ('r', 'l'):
             name = w.held(a)
             if name and w.objects[name].kind in ('ingredient_bowl', 'mixing_bowl', 'cookie_sheet'):
-                w.sleep(name)
+                if w.sleep(name):
+                    awake.append(name)
                 out.append(name)
-        return out
+        return out, awake
+
+    def _dormant_held(self) -> list:
+        """Held containers whose contents are dormant: they are moved along with the container."""
+        w = self.world
+        held = {w.held(a) for a in ('r', 'l')} - {None}
+        return sorted({pt.container for pt in w.particles if not pt.active and pt.container in held})
 
     def drive_base(self, x: float, y: float, yaw: float | None = None, speed: float | None = None) -> MotionResult:
         """Drive the base in a straight line to (x, y, yaw), stepping the physics (held objects follow)."""
@@ -518,9 +543,19 @@ class Motion:
         # smooth start and stop (carried bowls must not slosh): 1.5x the constant-speed time
         n = max(1, int(math.ceil(1.5 * max(dist / speed, abs(yaw - yaw0) / 0.8) / w.dt)))
         steps = 0
+        if w.quiet():    # nothing carried, nothing moving: the base moves kinematically, time passes
+            for k in range(1, n + 1):
+                if self.canceled():
+                    return MotionResult(False, 'canceled', steps)
+                s = k / n
+                s = s * s * (3 - 2 * s)
+                w.set_base_pose(x0 + (x - x0) * s, y0 + (y - y0) * s, yaw0 + (yaw - yaw0) * s)
+                w.tick_kinematic()
+                steps += 1
+            return MotionResult(True, '', steps)
         # what is in a carried bowl or on a carried tray rides along without sloshing (the base is moved
         # kinematically, which would jolt loose grains): dormant, moved with its container, woken after
-        riding = self._ride_along()
+        riding, awake = self._ride_along()
         try:
             for k in range(1, n + 1):
                 if self.canceled():
@@ -537,7 +572,7 @@ class Motion:
             w.step(int(0.2 / w.dt))   # let carried things settle
             w.move_dormant(riding)
         finally:
-            for c in riding:
+            for c in awake:
                 w.wake(c)
         return MotionResult(True, '', steps)
 

@@ -426,6 +426,10 @@ def main(args=None) -> int:
         if node is not None:
             node.destroy_node()
         rclpy.try_shutdown()
+        # interpreter finalization puts Python-handled signals back to SIG_DFL (a late Ctrl-C would then
+        # kill with -2); ignored ones stay ignored
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            signal.signal(sig, signal.SIG_IGN)
     return 0
 
 

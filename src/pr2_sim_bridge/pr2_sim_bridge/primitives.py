@@ -488,14 +488,13 @@ class Primitives:
         arm = 'r' if self._perceived(target)[1] < 0 else 'l'
         self._drive_for_arm(arm, self._perceived(target)[1], self._perceived(target)[0])
         clock = self.grasp_bowl(arm, target, start)
-        self.w.wake(target)
+        # the grains ride along dormant while the bowl is carried upright; they fall only when tilted
         self._step('lift', f'{self.s.lift_height_m:.2f} m')
         tp, tq = self.w.tool_pose(arm)
         self._ok(self.m.move_cartesian(arm, tp + [0, 0, self.s.lift_height_m], tq), 'lift')
         self._home_base()
         dest = self.w.objects[destination]
         self.perceive([destination])
-        self.w.wake(destination)
         dc = self._perceived(destination)
         self._step('move_upright', f'over {destination}')
         g = src.geometry
@@ -516,6 +515,8 @@ class Primitives:
         self._ok(self.m.move_cartesian(arm, over, tq), 'carry upright')
         tilt = math.pi / 2 + angle
         self._step('pour', f'tilt {math.degrees(tilt):.0f} deg')
+        self.w.wake(target)
+        self.w.wake(destination)
         self._tilt(arm, tilt, max(0.5, duration * 0.6))
         self.w.step(int(max(0.3, duration * 0.4) / self.w.dt))
         self._step('shake', '3 shakes')
@@ -525,6 +526,7 @@ class Primitives:
         moved = self.w.contents(destination).get(src.ingredient or target, 0) - dest_before
         frac = moved / max(1, n0)
         self.metrics['pour_transfer'].append(frac)
+        self.w.sleep()            # what is poured stays where it landed: no physics for it from here
         self._step('discard_bowl', 'into the bin')
         self._discard(arm, target, clock)
         self._step('home', '')
@@ -652,6 +654,7 @@ class Primitives:
         self._step('lift_spatula', '')
         self._ok(self.m.move_cartesian('r', above, quat), 'lift spatula')
         self.w.step(int(0.3 / self.w.dt))
+        self.w.sleep()            # the batter rests: it rides in the held bowl until it is set down
         self.return_utensil('r', 'spatula')
         self._step('release_bowl', '')
         tp, tq = self.w.tool_pose('l')
@@ -667,11 +670,13 @@ class Primitives:
         tips = np.array(tips) if tips else np.zeros((0, 3))
         inside = float(np.mean(self.w.inside_bowl(target, tips))) if len(tips) else 0.0
         self.metrics['mix_containment'].append(contain)
-        for pt in self.w.particles:
-            if pt.active and self.w.inside_bowl(target, np.array([self.w.pose_of_body(pt.body)]))[0]:
-                pt.state = 'mixed'
+        sel, pts = self.w.particle_positions()
+        for pt, in_bowl in zip(sel, self.w.inside_bowl(target, pts)):
+            if in_bowl:
+                pt.state = 'mixed'              # sticky batter from now on (set when it is woken)
                 self.w.set_particle_colour(pt, BATTER_COLOUR)
-                self.w.set_batter_dynamics(pt)
+                if pt.active:
+                    self.w.set_batter_dynamics(pt)
         bowl.state = 'mixed'
         detail = f'{motion} x{reps} at {frac:.2f} of the radius; {n1}/{n0} particles stayed in {target} ' \
                  f'({contain * 100:.1f}%), {moved * 100:.0f}% of the grains moved, spatula tip inside the bowl ' \

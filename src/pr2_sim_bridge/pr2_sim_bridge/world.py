@@ -606,6 +606,12 @@ class World:
         pt.container = None
         pt.local = None
 
+    def dormant_body(self, colour, pos) -> int:
+        """A visual-only sphere: a static rigid body (maximal coordinates cost ~40% less per step than a
+        multibody, and there are hundreds of these)."""
+        return p.createMultiBody(0, -1, self._vis(colour), list(pos), useMaximalCoordinates=True,
+                                 physicsClientId=self.client)
+
     def _vis(self, colour) -> int:
         key = tuple(round(c, 3) for c in colour)
         if key not in self._particle_vis:
@@ -644,7 +650,7 @@ class World:
                     cpos, rot = self._container_frame(where)
                     local = (q - cpos) @ rot
                 p.removeBody(pt.body, physicsClientId=self.client)
-                pt.body = p.createMultiBody(0, -1, self._vis(pt.colour), q.tolist(), physicsClientId=self.client)
+                pt.body = self.dormant_body(pt.colour, q.tolist())
                 pt.active, pt.container, pt.local = False, where, local
                 count += 1
             return count
@@ -751,6 +757,42 @@ class World:
                 if now - self._last_snapshot_wall >= self.cfg['physics']['joint_snapshot_period_s']:
                     self._last_snapshot_wall = now
                     self._take_snapshot()
+
+    def quiet(self, lin_tol: float = 2e-3, ang_tol: float = 2e-2) -> bool:
+        """Nothing can move but the robot: no grasp, no active particle, every object and the door at rest.
+
+        Then an arm, gripper, torso or base motion needs no physics (the paths are collision-checked):
+        :meth:`tick_kinematic` only advances the clock."""
+        with self.lock:
+            if self.constraints or any(pt.active for pt in self.particles):
+                return False
+            for obj in self.objects.values():
+                if obj.kind in FIXED_KINDS:
+                    continue
+                for b in obj.geometry.get('pieces', [obj.body]):
+                    lin, ang = p.getBaseVelocity(b, physicsClientId=self.client)
+                    if max(map(abs, lin)) > lin_tol or max(map(abs, ang)) > ang_tol:
+                        return False
+            return abs(p.getJointState(self.oven_body, 0, physicsClientId=self.client)[1]) <= ang_tol
+
+    def tick_kinematic(self, n: int = 1) -> None:
+        """``n`` physics periods pass for a robot moved kinematically while the world is quiet."""
+        with self.lock:
+            for _ in range(n):
+                self._oven_tick(self.dt)
+                self.sim_time += self.dt
+            now = time.monotonic()
+            if now - self._last_snapshot_wall >= self.cfg['physics']['joint_snapshot_period_s']:
+                self._last_snapshot_wall = now
+                self._take_snapshot()
+
+    def set_joints_kinematic(self, values: dict) -> None:
+        """Put joints there directly and make the controllers hold them (no physics step)."""
+        with self.lock:
+            for n, q in values.items():
+                p.resetJointState(self.robot, self.joint_index[n], q, 0.0, physicsClientId=self.client)
+                self.targets[n] = q
+            self.apply_targets(list(values))
 
     def advance_clock(self, seconds: float) -> None:
         """Let time pass without stepping the physics (nothing moves): oven model, baking, clock."""
