@@ -18,7 +18,7 @@ AKG = Namespace('http://bakebot-akg.invalid/akg#')
 PROV = Namespace('http://www.w3.org/ns/prov#')
 
 DATA_DIR = Path(__file__).resolve().parent / 'data'
-DEFAULT_GRAPH_FILES = ('akg_schema.ttl', 'action_cores.ttl', 'food.ttl')
+DEFAULT_GRAPH_FILES = ('akg_schema.ttl', 'action_cores.ttl', 'cutting.ttl', 'mixing.ttl', 'food.ttl', 'produce.ttl')
 
 
 @dataclass(frozen=True)
@@ -246,7 +246,7 @@ class AkgGraph:
         idx.noun_cues = frozenset([str(w).lower() for w in g.objects(None, AKG.nounCueWord)]
                                   + [t.lower().split(' ')[-1] for t in things])
         idx.no_prefix_trim = frozenset(str(o).lower() for o in g.objects(None, AKG.noPrefixTrim))
-        food_props = (AKG.cutWith, AKG.peelWith, AKG.coreWith)
+        food_props = sorted(set(g.objects(None, AKG.toolFromFood)), key=str)   # cutWith, peelWith, ...
         for food in g.subjects(RDF.type, AKG.Food):
             label = self.label(food)
             cons = g.value(food, AKG.hasConsistency)

@@ -5,7 +5,7 @@ import ctypes
 import threading
 import time
 from dataclasses import dataclass, field
-from typing import List
+from typing import List, Mapping, Optional
 
 import rdflib
 from rdflib.plugins.sparql import prepareQuery
@@ -84,8 +84,8 @@ class BoundedQueryRunner:
         self.lock = lock
         self._busy = threading.Lock()
 
-    def run(self, text: str, max_rows: int, timeout_s: float) -> QueryResult:
-        """Run a checked SELECT; never raises."""
+    def run(self, text: str, max_rows: int, timeout_s: float, bindings: Optional[Mapping[str, object]] = None) -> QueryResult:
+        """Run a checked SELECT; bindings (variable -> rdflib term) go in as initBindings, never into the text."""
         t0 = time.perf_counter()
         try:
             q = check_select(text)
@@ -99,7 +99,7 @@ class BoundedQueryRunner:
         def work() -> None:
             try:
                 with self.lock:
-                    res = self.graph.query(q)
+                    res = self.graph.query(q, initBindings=dict(bindings) if bindings else None)
                     out.columns = [str(v) for v in (res.vars or [])]
                     for row in res:
                         if stop.is_set():

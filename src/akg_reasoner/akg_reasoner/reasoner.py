@@ -461,13 +461,14 @@ class Reasoner:
             explanation=f'{m.why}; group {group.label} of core {group.core_label}.',
             input_verb=nv.raw, via=m.via, object=obj)
 
-    def query(self, sparql: str, max_rows: Optional[int] = None, timeout_s: Optional[float] = None) -> QueryResult:
-        """Run a read-only SELECT with a row and time limit (server defaults when 0/None)."""
+    def query(self, sparql: str, max_rows: Optional[int] = None, timeout_s: Optional[float] = None,
+              bindings: Optional[Dict[str, object]] = None) -> QueryResult:
+        """Run a read-only SELECT with a row and time limit (server defaults when 0/None); bindings: initBindings."""
         rows = int(max_rows) if max_rows else self.config.query_max_rows
         rows = max(1, min(rows, self.config.query_max_rows))
         tmo = float(timeout_s) if timeout_s else self.config.query_timeout_s
         tmo = max(0.01, min(tmo, self.config.query_timeout_s))
-        return self._runner.run(sparql, rows, tmo)
+        return self._runner.run(sparql, rows, tmo, bindings)
 
     def graph_size(self) -> int:
         """Return the number of triples in the graph."""

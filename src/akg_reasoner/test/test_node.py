@@ -95,3 +95,27 @@ def test_services(node_proc):
     r = _call(probe, resolve, ResolveAction.Request(verb='stir'))
     assert r.ok and time.perf_counter() - t0 < 2.0
     assert proc.poll() is None, 'node died'
+
+
+def test_knowledge_over_the_query_service(node_proc):
+    """akg-ask --ros: the fixed templates go over the real node's /akg/query; answers match the in-process graph."""
+    from akg_reasoner.ask import RosQuery, ask
+    from akg_reasoner.knowledge import Knowledge, filtering_runner
+    proc, _probe = node_proc
+    client = RosQuery(timeout_s=60.0)
+    try:
+        remote = Knowledge(filtering_runner(client))
+        local = Knowledge.local()
+        for question, expect in [('When quartering an apple, what is the input?', ['half']),
+                                 ('What does dicing give?', ['cube']),
+                                 ('What peels a mango?', ['peeler']),
+                                 ('Which parts of an apple are eaten?', ['flesh', 'peel']),
+                                 ('Which tool and motion for whisking eggs?', ['orbital', 'whisk', 'bowl'])]:
+            res = ask(remote, question)
+            assert res.found and res.answers[0]['symbols'][:len(expect)] == expect, res.text
+            assert res.to_dict() == ask(local, question).to_dict()
+        res = ask(remote, 'What peels a durian?')
+        assert res.ok and not res.found and 'not a food in the graph' in res.text
+    finally:
+        client.close()
+    assert proc.poll() is None, 'node died'
