@@ -321,6 +321,11 @@ def build_frames(ctx: F.SentenceContext, sense_of: Callable[[dict], Sense] | Non
         if a.family == 'human' and a.ingredients and not b.ingredients and b.family in ('mix', 'pour') and \
                 re.fullmatch(r'\s*and\s*', between):
             b.ingredients = list(a.ingredients)
+    # "Turn the dough onto a floured surface and pat it out": after a person's step the food may have
+    # left the bowl, so spreading it may be the person's too
+    for a, b in zip(frames, frames[1:]):
+        if a.family == 'human' and b.family == 'spread':
+            b.readings = ('human', 'spread')
     # "let cool", "allow to stand": the helper verb gives nothing when another verb follows
     for i, frame in enumerate(frames):
         if frame.family == 'aux':

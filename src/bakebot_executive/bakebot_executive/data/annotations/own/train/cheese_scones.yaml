@@ -11,5 +11,5 @@ sentences:
   - {text: "Rub in the butter.", plan: "pour(butter); mix"}
   - {text: "Stir in the cheese and then the milk to get a soft dough.", plan: "pour(cheddar_cheese); pour(milk); mix"}
   - {text: "Turn the dough onto a floured work surface and pat it out.", plan: "human"}
-  - {text: "Cut out rounds and put them on the tray.", plan: "scrape"}
+  - {text: "Cut out rounds and put them on the tray.", plan: "human; scrape"}
   - {text: "Bake for 12 minutes until well risen.", plan: "bake(12m)"}
