@@ -122,7 +122,8 @@ def parse(knowledge: Knowledge, text: str) -> Question:
             q.part = q.part or word
             i += 1
         else:
-            if word not in STOPWORDS and not knowledge.find('tool', word, False):
+            # a word the graph does not know names something only after a determiner ('a durian', 'of brunoising')
+            if after_det and word not in STOPWORDS and not knowledge.find('tool', word, False):
                 q.unknown.append(word)
             i += 1
     # the task asked about: a gerund ('when halving a lemon') before a plain verb ('where do I cut')
@@ -243,6 +244,37 @@ class RosQuery:
             self._rclpy.try_shutdown()
 
 
+# ---------------------------------------------------------------------- answer rate on written questions
+QUESTIONS_PATH = Path(__file__).resolve().parent / 'data' / 'ask_questions.tsv'
+
+
+def _agrees(res: AskResult, expected: str) -> bool:
+    """Does the first answer give the expected symbol ('-': nothing, e.g. no prior task, a part not eaten)?"""
+    first = res.answers[0] if res.answers else {}
+    if 'eaten' in first.get('details', {}):
+        return (expected == '-') != bool(first['details']['eaten'])
+    got = first.get('symbols', [])
+    if first.get('kind') == 'prior':      # in execution order: the direct prior task is the last
+        got = got[::-1]
+    if expected == '-':
+        return not got
+    return bool(got) and got[0] in expected.split('|')
+
+
+def evaluate(knowledge: Knowledge, path: Path = QUESTIONS_PATH) -> Dict[str, Dict[str, int]]:
+    """Per question type: questions, answered from the graph, answers that agree with the expected one."""
+    out: Dict[str, Dict[str, int]] = {}
+    rows = [line.rstrip('\n').split('\t') for line in path.read_text(encoding='utf-8').splitlines()
+            if line.strip() and not line.startswith('#')][1:]
+    for kind, question, expected in rows:
+        res = ask(knowledge, question)
+        c = out.setdefault(kind, {'questions': 0, 'answered': 0, 'agree': 0})
+        c['questions'] += 1
+        c['answered'] += int(res.found)
+        c['agree'] += int(res.found and _agrees(res, expected))
+    return out
+
+
 # ---------------------------------------------------------------------- stats before/after
 def _text_runner(graph):
     """A text-only SELECT callable over an rdflib graph (the stats' fixed queries)."""
@@ -287,7 +319,16 @@ def main(argv=None) -> int:
     ap.add_argument('--timeout', type=float, default=10.0, help='ROS service timeout (s)')
     ap.add_argument('--stats', action='store_true', help='count the tasks, foods, tools, parts... of the graph')
     ap.add_argument('--baseline', default='', help='with --stats: also count the graph of this git revision')
+    ap.add_argument('--eval', action='store_true', help='answer rate per question type on data/ask_questions.tsv')
     args = ap.parse_args(argv)
+    if args.eval:
+        rates = evaluate(Knowledge.local())
+        if args.json:
+            print(json.dumps(rates, indent=1))
+        for kind, c in ([] if args.json else rates.items()):
+            print(f"{kind:14s} answered {c['answered']:2d}/{c['questions']:2d}   agree with the reference "
+                  f"{c['agree']:2d}/{c['questions']:2d}")
+        return 0
     if args.stats:
         from .graph import AkgGraph
         after = graph_stats(_text_runner(AkgGraph.load().graph))

@@ -207,3 +207,16 @@ def test_akg_ask_command():
     d = json.loads(out.stdout)
     assert set(d['now']) == set(STATS) and d['now']['mixing rules (task + ingredient types)'] >= 30
     assert d['now']['triples'] > 0 and d['before']['triples'] > 0
+
+
+def test_answer_rate_on_questions_from_the_reference_graph(knowledge):
+    """akg-ask --eval: every written question is answered, and the answers agree with the reference graph's facts
+    except where this graph knows otherwise (an avocado is scooped out of its peel with a spoon)."""
+    from akg_reasoner.ask import evaluate
+    rates = evaluate(knowledge)
+    assert set(rates) == {'prior', 'repetitions', 'position', 'input', 'result', 'peeling_tool', 'tool',
+                          'edible_parts'}
+    assert all(c['answered'] == c['questions'] for c in rates.values()), rates
+    agree = sum(c['agree'] for c in rates.values())
+    total = sum(c['questions'] for c in rates.values())
+    assert total >= 40 and agree >= total - 1, rates
