@@ -13,7 +13,9 @@ each cascade stage, share of recipes covered completely, the similarity-threshol
 from __future__ import annotations
 
 import argparse
+import bisect
 import json
+import math
 import sys
 from collections import Counter, defaultdict
 from dataclasses import dataclass
@@ -21,6 +23,7 @@ from pathlib import Path
 from typing import Dict, Iterator, List, Optional, Tuple
 
 STAGE_NAMES = ('direct', 'prefix_trimmed', 'synonym', 'similarity', 'llm')
+VERBS_GIVEN = 'parser batch output (verbs given)'
 
 
 @dataclass
@@ -78,6 +81,45 @@ def read_brat(folder: Path) -> Iterator[Recipe]:
         yield Recipe(str(ann.relative_to(folder).with_suffix('')), verbs)
 
 
+def record_verbs(row: dict, i: int, extract) -> Recipe:
+    """One JSONL record -> Recipe; extract() gives the text extractor (loaded on first use)."""
+    rid = str(row.get('id', i))
+    if isinstance(row.get('verbs'), list):
+        return Recipe(rid, [_verb_of(v) if isinstance(v, dict) else str(v) for v in row['verbs']])
+    if isinstance(row.get('text'), str):
+        return Recipe(rid, extract()(row['text']))
+    raise ValueError(f'record {rid} has neither "verbs" nor "text"')
+
+
+class VerbsJob:
+    """bakebot_batch job: the verbs of each record (one JSON line each), one parser per worker."""
+
+    def __init__(self, options: dict) -> None:
+        self._extractor = None
+        self.name = VERBS_GIVEN
+
+    def _extract(self):
+        if self._extractor is None:
+            self._extractor, self.name = _parser()
+        return self._extractor
+
+    def run(self, records: list, timeout_s: float = 0.0) -> list:
+        """{'id', 'ok', 'verbs', 'extractor'} per record; ok false with the error for a bad one."""
+        out = []
+        for r in records:
+            try:
+                row = json.loads(r['raw'])
+                if not isinstance(row, dict):
+                    raise ValueError('not a JSON object')
+                rec = record_verbs(row, r['index'], self._extract)
+                given = isinstance(row.get('verbs'), list)
+                out.append({'id': rec.id, 'ok': True, 'verbs': rec.verbs,
+                            'extractor': VERBS_GIVEN if given else self.name})
+            except ValueError as exc:
+                out.append({'id': str(r['index']), 'ok': False, 'error': f"line {r['line']}: {exc}"})
+        return out
+
+
 def read_corpus(path: Path, progress=None) -> Tuple[List[Recipe], str]:
     """Read a corpus (JSONL recipes, JSONL parser output, or brat folder); return recipes and the extractor."""
     if path.is_dir():
@@ -89,20 +131,15 @@ def read_corpus(path: Path, progress=None) -> Tuple[List[Recipe], str]:
             rows.append(json.loads(ln))
         except ValueError as exc:
             raise ValueError(f'{path}:{n}: not JSON: {exc}') from exc
-    extractor, name = None, 'parser batch output (verbs given)'
+    job = VerbsJob({})
     recipes = []
     it = progress(rows, desc='extracting verbs', unit='recipe') if progress else rows
     for i, row in enumerate(it):
-        rid = str(row.get('id', i))
-        if isinstance(row.get('verbs'), list):
-            recipes.append(Recipe(rid, [_verb_of(v) if isinstance(v, dict) else str(v) for v in row['verbs']]))
-        elif isinstance(row.get('text'), str):
-            if extractor is None:
-                extractor, name = _parser()
-            recipes.append(Recipe(rid, extractor(row['text'])))
-        else:
-            raise ValueError(f'{path}: record {rid} has neither "verbs" nor "text"')
-    return recipes, name
+        try:
+            recipes.append(record_verbs(row, i, job._extract))
+        except ValueError as exc:
+            raise ValueError(f'{path}: {exc}') from exc
+    return recipes, job.name
 
 
 # ---------------------------------------------------------------------- analysis
@@ -172,20 +209,19 @@ def analyse(reasoner, recipes: List[Recipe], progress=None, top: int = 20) -> di
                        'percent': 100.0 * c / total if total else 0.0})
     # threshold sweep (Fig. 5 / 6): earlier stages fixed, the similarity threshold varies
     ths = [round(float(t), 2) for t in np.arange(0.30, 1.001, 0.01)]
-    sweep = []
-    for t in ths:
-        def placed(v, base):
-            r = res[v]
-            return bool(base(r)) or (r.sim_score is not None and r.sim_score >= t)
-        cascade_ok = {v: placed(v, lambda r: r.before_similarity) for v in distinct}
-        paper_ok = {v: placed(v, lambda r: r.direct_core) for v in distinct}
-        sweep.append({
-            'threshold': t,
-            'tokens_cascade': sum(c for v, c in counts.items() if cascade_ok[v]),
-            'tokens_direct_plus_similarity': sum(c for v, c in counts.items() if paper_ok[v]),
-            'recipes_full_cascade': sum(1 for r in recipes if r.verbs and all(cascade_ok[v] for v in r.verbs)),
-            'recipes_full_direct_plus_similarity': sum(1 for r in recipes if r.verbs and all(paper_ok[v] for v in r.verbs)),
-        })
+    sweep = [{'threshold': t} for t in ths]
+    for key, base in (('cascade', lambda r: r.before_similarity), ('direct_plus_similarity', lambda r: r.direct_core)):
+        # a verb is placed at threshold t iff t <= reach[v]; a recipe iff t <= the least reach of its verbs
+        reach = {v: math.inf if base(r) else (r.sim_score if r.sim_score is not None else -math.inf)
+                 for v, r in res.items()}
+        recipe_reach = sorted(min(reach[v] for v in r.verbs) for r in recipes if r.verbs)
+        for row in sweep:
+            t = row['threshold']
+            row[f'tokens_{key}'] = sum(counts[v] for v, x in reach.items() if t <= x)
+            row[f'recipes_full_{key}'] = len(recipe_reach) - bisect.bisect_left(recipe_reach, t)
+    order = ('threshold', 'tokens_cascade', 'tokens_direct_plus_similarity', 'recipes_full_cascade',
+             'recipes_full_direct_plus_similarity')
+    sweep = [{k: row[k] for k in order} for row in sweep]
     per_core: Dict[str, Counter] = defaultdict(Counter)
     for v, c in counts.items():
         if res[v].core:
@@ -274,6 +310,39 @@ def format_summary(s: dict) -> str:
     return '\n'.join(lines)
 
 
+def _engine_available() -> bool:
+    try:
+        import bakebot_batch.runner  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+def _is_brat(corpus: Path) -> bool:
+    return corpus.is_dir() and not any(corpus.glob('*.jsonl')) and any(corpus.rglob('*.ann'))
+
+
+def read_sharded(args) -> Tuple[List[Recipe], str, dict]:
+    """Verbs of a JSONL corpus (or folder of JSONL shards) through bakebot_batch: sharded, resumable,
+    on Ray or in this process. Shard results go to OUT/ (a temporary folder without --out)."""
+    import tempfile
+
+    from bakebot_batch.runner import run_corpus
+    with tempfile.TemporaryDirectory(prefix='akg-coverage-') as tmp:
+        work = args.out or Path(tmp)
+        store, stats = run_corpus('akg_reasoner.coverage:VerbsJob', {}, args.corpus, work, args,
+                                  chunk_size=16, desc='extracting verbs')
+        recipes, names, bad = [], set(), []
+        for r in store.results():
+            if r.get('ok'):
+                recipes.append(Recipe(r['id'], r['verbs']))
+                names.add(r['extractor'])
+            else:
+                bad.append({'id': r.get('id'), 'error': r.get('error', '')})
+    extractor = next((n for n in sorted(names) if n != VERBS_GIVEN), VERBS_GIVEN)   # as read_corpus names it
+    return recipes, extractor, {'unreadable': bad, 'engine': stats.to_dict()}
+
+
 def main(argv=None) -> int:
     """Entry point of akg-coverage."""
     from tqdm import tqdm
@@ -286,6 +355,10 @@ def main(argv=None) -> int:
     ap.add_argument('--json', action='store_true', help='print the summary as JSON')
     ap.add_argument('--top', type=int, default=20, help='rows of Table 1')
     ap.add_argument('--no-progress', action='store_true')
+    sharded = _engine_available()
+    if sharded:   # bakebot_batch: --workers, --address, --shard-size, --resume, --timeout
+        from bakebot_batch.runner import add_arguments
+        add_arguments(ap)
     args = ap.parse_args(argv)
     if not args.corpus.exists():
         print(f'akg-coverage: {args.corpus} does not exist', file=sys.stderr)
@@ -294,14 +367,22 @@ def main(argv=None) -> int:
     def progress(items, **kw):
         return tqdm(items, file=sys.stderr, disable=args.no_progress, **kw)
 
-    reasoner = Reasoner.from_default_graph(**load_config())
+    extra = {}
     try:
-        recipes, extractor = read_corpus(args.corpus, progress)
-    except ValueError as exc:
+        if sharded and not _is_brat(args.corpus):
+            recipes, extractor, extra = read_sharded(args)
+        else:
+            recipes, extractor = read_corpus(args.corpus, progress)
+    except ValueError as exc:   # CorpusError is a ValueError
         print(f'akg-coverage: {exc}', file=sys.stderr)
         return 2
+    reasoner = Reasoner.from_default_graph(**load_config())
     summary = analyse(reasoner, recipes, progress, top=args.top)
     summary['extractor'] = extractor
+    if extra.get('unreadable'):
+        summary['unreadable_records'] = extra['unreadable']
+        print(f"akg-coverage: {len(extra['unreadable'])} records left out: "
+              + '; '.join(r['error'] for r in extra['unreadable'][:5]), file=sys.stderr)
     summary['corpus'] = args.corpus.name
     if args.out:
         args.out.mkdir(parents=True, exist_ok=True)
@@ -318,7 +399,7 @@ def main(argv=None) -> int:
         print(format_summary(summary))
         if args.out:
             print(f"\nwrote {args.out}/summary.json, table1.csv, " + ', '.join(Path(p).name for p in summary['plots']))
-    return 0
+    return 1 if extra.get('unreadable') else 0
 
 
 if __name__ == '__main__':

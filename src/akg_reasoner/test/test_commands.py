@@ -66,7 +66,7 @@ def test_coverage_parsed_output(reasoner, corpora):
 
 def test_coverage_command_with_plots(corpora, capsys):
     out = corpora / 'out'
-    rc = coverage.main([str(corpora / 'texts.jsonl'), '--out', str(out), '--no-progress'])
+    rc = coverage.main([str(corpora / 'texts.jsonl'), '--out', str(out), '--no-progress', '--workers', '1'])
     text = capsys.readouterr().out
     assert rc == 0 and 'Table 1' in text
     for name in ('summary.json', 'table1.csv', 'fig5_threshold_tokens.png', 'fig6_threshold_recipes.png',
@@ -81,5 +81,7 @@ def test_coverage_command_with_plots(corpora, capsys):
 def test_coverage_bad_corpus(tmp_path, capsys):
     bad = tmp_path / 'bad.jsonl'
     bad.write_text('{"id": 1}\nnot json\n', encoding='utf-8')
-    assert coverage.main([str(bad), '--no-progress']) == 2
+    assert coverage.main([str(bad), '--no-progress', '--workers', '1']) == 1   # analysed without them, listed
+    err = capsys.readouterr().err
+    assert '2 records left out' in err and 'neither "verbs" nor "text"' in err and 'line 2' in err
     assert coverage.main([str(tmp_path / 'missing.jsonl')]) == 2

@@ -43,7 +43,7 @@ def test_batch(tmp_path, capsys):
     inp.write_text('\n'.join(json.dumps(r) for r in rows) + '\nnot json\n')
     out = tmp_path / 'out.jsonl'
     assert cli.main(['--batch', str(inp), '--out', str(out), '--no-progress',
-                     '--batch-size', '2']) == 0
+                     '--batch-size', '2', '--workers', '1']) == 0
     res = [json.loads(x) for x in out.read_text().splitlines()]
     assert [r['id'] for r in res] == ['a', 'b', 'c', 4]
     assert [r['ok'] for r in res] == [True, False, True, False]

@@ -1,0 +1,1 @@
+"""Corpus runs on Ray (or in process): sharded, resumable, restarted workers; bakebot-batch."""
