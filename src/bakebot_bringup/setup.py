@@ -33,6 +33,7 @@ setup(
             'bakebot-demo = bakebot_bringup.demo:main',
             'bakebot-bag-info = bakebot_bringup.bag_tools:info_main',
             'bakebot-bag-reindex = bakebot_bringup.bag_tools:reindex_main',
+            'bakebot-shutdown-bench = bakebot_bringup.shutdown_bench:main',
         ],
     },
 )

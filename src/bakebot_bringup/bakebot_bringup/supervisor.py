@@ -19,6 +19,8 @@ _PR_SET_PDEATHSIG = 1
 
 
 def _die_with_parent() -> None:  # pragma: no cover - runs in the child between fork and exec
+    for sig in (signal.SIGINT, signal.SIGTERM):   # an ignored signal would stay ignored across exec
+        signal.signal(sig, signal.SIG_DFL)
     os.setsid()
     try:
         ctypes.CDLL('libc.so.6', use_errno=True).prctl(_PR_SET_PDEATHSIG, signal.SIGTERM)
@@ -139,26 +141,27 @@ class Supervisor:
         return all(c.proc is not None and c.proc.poll() is None for c in self._children.values())
 
     def stop(self, timeout_s: float = 10.0, order: list[str] | None = None) -> dict[str, int | None]:
-        """SIGINT each child (in `order`, others after), wait, SIGKILL what is left; return exit codes."""
+        """Stop the children one after the other: `order` first, the others after; return their exit codes.
+
+        Each gets SIGINT and `timeout_s` to exit (then SIGKILL) before the next one is asked, so a node that
+        reports the end (the recorder, last) still hears the ones stopped before it.
+        """
         self._stopping = True
         first = [n for n in (order or []) if n in self._children]
         names = first + [n for n in self._children if n not in first]
-        for name in names:
-            proc = self._children[name].proc
-            if proc is not None and proc.poll() is None:
-                try:
-                    os.killpg(proc.pid, signal.SIGINT)
-                except ProcessLookupError:
-                    pass
-        deadline = time.monotonic() + timeout_s
         codes: dict[str, int | None] = {}
         for name in names:
             proc = self._children[name].proc
             if proc is None:
                 codes[name] = None
                 continue
+            if proc.poll() is None:
+                try:
+                    os.killpg(proc.pid, signal.SIGINT)
+                except ProcessLookupError:
+                    pass
             try:
-                codes[name] = proc.wait(timeout=max(0.0, deadline - time.monotonic()))
+                codes[name] = proc.wait(timeout=timeout_s)
             except subprocess.TimeoutExpired:
                 self._on_event(f'{name} did not stop in {timeout_s:.0f} s: SIGKILL')
                 try:

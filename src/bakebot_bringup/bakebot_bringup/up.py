@@ -2,14 +2,15 @@
 
 Reads config/bringup.yaml (the same nodes and params files as launch/bakebot.launch.py), respawns a node that
 dies (back-off as launch's `respawn`), reports when every server answers, and on Ctrl-C/SIGTERM stops all
-children cleanly (SIGINT, then SIGKILL after a timeout). No orphans: children die with the runner.
+children cleanly (SIGINT, then SIGKILL after a timeout), in the configured order. No orphans: children die with
+the runner. Further Ctrl-Cs during the stop are ignored; it prints every node's exit code and exits 0 when all
+exited 0 (1 otherwise).
 """
 from __future__ import annotations
 
 import argparse
 import os
 import shutil
-import signal
 import sys
 import time
 from pathlib import Path
@@ -18,6 +19,7 @@ import yaml
 
 from bakebot_bringup import paths
 from bakebot_bringup.supervisor import BackoffPolicy, ProcessSpec, Supervisor
+from recipe_parser.shutdown import stop_on_signals
 
 
 def load_config(config_dir: Path) -> dict:
@@ -63,6 +65,8 @@ def build_specs(cfg: dict, config_dir: Path, *, record: bool = True, gui: bool =
             argv += ['-p', 'gui:=true']
         if bag_dir and name in ('bakebot_recorder', 'bakebot_executive'):
             argv += ['-p', f'bag_dir:={bag_dir}']
+        if not record and name == 'bakebot_executive':
+            argv += ['-p', "bag_dir:=''"]   # nothing is recorded: the executive names no bag
         specs.append(ProcessSpec(name=name, argv=argv,
                                  respawn=cfg.get('respawn', True) if respawn is None else respawn))
     return specs
@@ -95,6 +99,7 @@ class ReadinessProbe:
 
 def main(argv: list[str] | None = None) -> int:
     """Entry point of `bakebot-up`."""
+    stop = stop_on_signals()
     parser = argparse.ArgumentParser(prog='bakebot-up', description=__doc__.splitlines()[0])
     parser.add_argument('--config-dir', type=Path, default=None, help='directory of the params YAML files')
     parser.add_argument('--no-record', action='store_true', help='do not start the recorder')
@@ -123,14 +128,6 @@ def main(argv: list[str] | None = None) -> int:
                            stable_after_s=float(cfg.get('respawn_stable_after_s', 30.0)))
     sup = Supervisor(specs, policy=policy, log_dir=log_dir, on_event=event)
 
-    stop = {'requested': False}
-
-    def request_stop(signum, _frame) -> None:
-        stop['requested'] = True
-
-    signal.signal(signal.SIGINT, request_stop)
-    signal.signal(signal.SIGTERM, request_stop)
-
     import rclpy
     rclpy.init(args=None, signal_handler_options=rclpy.signals.SignalHandlerOptions.NO)
     probe = rclpy.create_node('bakebot_up_probe')
@@ -143,7 +140,7 @@ def main(argv: list[str] | None = None) -> int:
     ready_timeout = float(cfg.get('ready_timeout_s', 120.0))
     warned = False
     try:
-        while not stop['requested']:
+        while not stop.is_set():
             sup.poll()
             if not ready:
                 rclpy.spin_once(probe, timeout_sec=0.0)
@@ -156,16 +153,28 @@ def main(argv: list[str] | None = None) -> int:
                     warned = True
                     print(f'[bakebot-up] still waiting after {ready_timeout:.0f} s for: {", ".join(missing)} '
                           f'(see {log_dir}/*.log)', file=sys.stderr, flush=True)
-            time.sleep(0.2)
+            stop.wait(0.2)
     finally:
         print('[bakebot-up] stopping', flush=True)
         codes = sup.stop(timeout_s=float(cfg.get('shutdown_timeout_s', 10.0)), order=cfg.get('stop_order'))
         probe.destroy_node()
         rclpy.try_shutdown()
-        bad = {n: c for n, c in codes.items() if c not in (0, None, -2, 130)}
-        if bad:
-            print(f'[bakebot-up] exit codes: {bad}', file=sys.stderr, flush=True)
-    return 0
+    print(f'[bakebot-up] {format_exit_codes(codes)}', flush=True)
+    bad = {n: c for n, c in codes.items() if c not in (0, None)}
+    if bad:
+        print(f'[bakebot-up] not a clean stop: {format_exit_codes(bad)}', file=sys.stderr, flush=True)
+    return 1 if bad else 0
+
+
+def format_exit_codes(codes: dict[str, int | None]) -> str:
+    """`exit codes: name=code ...` (the line tests and people read after a stop)."""
+    return 'exit codes: ' + ' '.join(f'{n}={"-" if c is None else c}' for n, c in codes.items())
+
+
+def parse_exit_codes(line: str) -> dict[str, int | None]:
+    """The inverse of :func:`format_exit_codes` for a line of bakebot-up's output."""
+    text = line.split('exit codes:', 1)[1]
+    return {n: None if c == '-' else int(c) for n, c in (item.split('=') for item in text.split())}
 
 
 if __name__ == '__main__':
