@@ -158,7 +158,7 @@ def training_data(recipes: Sequence[C.Recipe], core_of) -> list[list[M.TrainingS
         sents = []
         for i, (ctx, gold) in enumerate(zip(ctxs, golds)):
             cands = [(c.actions, c.decisions) for c in
-                     G.candidates(ctx, st, ctx.frames, I._last_mention(ctxs, i))]
+                     G.candidates(ctx, st, ctx.frames, I.previous_food(ctxs, i))]
             sents.append(M.TrainingSentence(ctx, st, gold, cands))
             st = K.run(st, gold)
         data.append(sents)

@@ -79,7 +79,7 @@ OVEN = re.compile(r'\boven\b', re.I)
 ELSEWHERE = re.compile(r'\b(serving (?:plates?|platters?|dish(?:es)?|bowls?)|platters?|(?:dinner |individual )?'
                        r'plates|grill|grates?|slow cooker|crock ?pot|(?:deep )?fryer|(?:fryer |drain )?basket|'
                        r'hot oil|(?:plastic |resealable |freezer |oven |zip\w* )?bags?|measuring cup|food mill|'
-                       r'sieve|strainer|colander|glasses|mugs|each (?:\w+ ){0,2}(?:crepe|tortilla|roll|ball|'
+                       r'sieve|strainer|colander|glasses|mugs|(?:wire |cooling )?racks?|each (?:\w+ ){0,2}(?:crepe|tortilla|roll|ball|'
                        r'breast|slice|piece|square|cookie|cake|tart|shell|cup)s?)\b', re.I)
 #: Verbs that grease the oven vessel when it is their object ("Butter a round cake tin").
 GREASES = frozenset(['butter', 'oil', 'brush', 'spray', 'cover', 'line', 'coat', 'grease', 'rub'])
@@ -140,6 +140,7 @@ class Frame:
     dest: str = ''                     # 'oven_vessel' | 'work_vessel' | 'oven' | 'fridge' | 'aside' | 'elsewhere' | ''
     over: bool = False                 # "over/onto/on top of" something: what moves lands on food
     excluded: list[str] = field(default_factory=list)      # "all ingredients except the raspberries"
+    has_object: bool = False           # the parser gave it an object, a destination or a source
     duration_s: float | None = None
     temperature_c: float | None = None
 
@@ -265,7 +266,8 @@ def build_frames(ctx: F.SentenceContext, sense_of: Callable[[dict], Sense] | Non
             ('aside' if fam == 'reserve' else '') or (_dest_kind(where.group(1)) if where else '')
         if not frame.dest and re.search(r'\b(?:over|into|onto|to) (?:the )?(?:\w+ )?(?:mixture|batter|dough)\b', after, re.I):
             frame.dest = 'mixture'             # "Pour over the chicken mixture": into what the bowl holds
-        if frame.dest == 'fridge' and fam in ('place', 'wait', 'human', 'remove') and \
+        frame.has_object = bool(obj_spans)
+        if frame.dest == 'fridge' and fam in ('place', 'wait', 'human') and \
                 frame.lemma.split(' ')[0] not in KEEPS:
             frame.family, frame.readings = 'refrigerate', ('refrigerate',)
         first = REF_FIRST.search(arg_text)
@@ -318,9 +320,12 @@ def build_frames(ctx: F.SentenceContext, sense_of: Callable[[dict], Sense] | Non
     # "Cook and stir the garlic": the person cooks, the robot stirs what was named
     for a, b in zip(frames, frames[1:]):
         between = text[int(a.verb.get('end', 0)) - ctx.start:int(b.verb.get('start', 0)) - ctx.start]
-        if a.family == 'human' and a.ingredients and not b.ingredients and b.family in ('mix', 'pour') and \
-                re.fullmatch(r'\s*and\s*', between):
-            b.ingredients = list(a.ingredients)
+        pronoun = re.match(r'\s*(it|them)\b', text[int(b.verb.get('end', 0)) - ctx.start:], re.I)
+        if a.family == 'human' and a.ingredients and not b.ingredients and \
+                (b.family in ('mix', 'pour') or b.family in SHARES_OBJECT) and \
+                (re.fullmatch(r'\s*(?:,\s*)?and\s*', between) or pronoun and b.family in ('pour', 'place')):
+            b.ingredients = list(a.ingredients)    # "Melt the butter, and add it", "Wash and cut the potatoes"
+            b.refs = [r for r in b.refs if r != 'bowl']
     # "Turn the dough onto a floured surface and pat it out": after a person's step the food may have
     # left the bowl, so spreading it may be the person's too
     for a, b in zip(frames, frames[1:]):
@@ -351,7 +356,9 @@ def build_frames(ctx: F.SentenceContext, sense_of: Callable[[dict], Sense] | Non
                     sum(f.family in ('bake', 'wait', 'cool', 'refrigerate') for f in frames) == 1:
                 frame.duration_s = ctx.duration_s
         if frame.family in ('bake', 'preheat') and frame.temperature_c is None:
-            frame.temperature_c = ctx.temperature_c
+            # "Reduce heat to 300 F (150 C) and continue baking": the preheat's own reading, not the C value
+            set_to = [f.temperature_c for f in frames if f.family == 'preheat' and f.temperature_c is not None]
+            frame.temperature_c = set_to[0] if set_to and frame.family == 'bake' else ctx.temperature_c
     return frames
 
 
@@ -527,8 +534,8 @@ def compile_frame(frame: Frame, reading: str, state: K.KitchenState, ctx: F.Sent
     if reading == 'none':
         return []
     if reading == 'pour' and not (frame.dest == 'work_vessel' and not ings and st.bowl):
-        for x in ings:
-            emit(K.pour(x))
+        for x in ings:                 # "add the avocado on top of each breast": over the food in the dish
+            emit(K.sprinkle(st, x) if frame.over and st.sheet and not frame.dest else K.pour(x))
         onto = frame.dest == 'oven_vessel' or (not frame.dest and frame.over and bool(st.sheet))
         if frame.dest == 'mixture' and not ings:
             return out                  # the bowl's own contents: nothing moves
@@ -561,7 +568,7 @@ def compile_frame(frame: Frame, reading: str, state: K.KitchenState, ctx: F.Sent
             return out
         if ings:
             for x in ings:
-                emit(K.pour(x))
+                emit(K.sprinkle(st, x) if frame.over and st.sheet and not frame.dest else K.pour(x))
             return out
         if frame.dest == 'oven_vessel' and st.bowl and not st.sheet:
             emit(K.scrape())
@@ -580,8 +587,8 @@ def compile_frame(frame: Frame, reading: str, state: K.KitchenState, ctx: F.Sent
             emit(K.place(K.MIXING_BOWL, K.TABLE))
         return out
     if reading == 'remove':
-        if frame.dest == 'oven' or OVEN.search(ctx.text) and st.sheet_baked:
-            return []
+        if frame.dest in ('oven', 'fridge') or OVEN.search(ctx.text) and st.sheet_baked or not frame.has_object:
+            return []                          # 'Remove from the oven', 'Remove and let stand'
         return person(f"'{frame.lemma}': taking food out of a pan is done by a person")
     if reading == 'sprinkle':
         for x in ings:
@@ -651,7 +658,7 @@ def compile_sentence(frames: Sequence[Frame], readings: Sequence[str], state: K.
             out.append(a)
             verbs.append(frame.index if frame.index is not None and frame.index >= 0 else None)
         if frame.ingredients:
-            last_ingredient = frame.ingredients[-1]
+            last_ingredient = frame.ingredients[0]     # the main food of the clause ("cook beef and onion; drain")
     return tuple(out), tuple(verbs)
 
 

@@ -159,7 +159,7 @@ class PlanInferencer:
         state0 = K.KitchenState.initial(names)
         beam: list[tuple[float, tuple[G.Candidate, ...], K.KitchenState]] = [(0.0, (), state0)]
         for i, ctx in enumerate(ctxs):
-            last = _last_mention(ctxs, i)
+            last = previous_food(ctxs, i)
             nxt = []
             for score, plans, st in beam:
                 scored = []
@@ -193,10 +193,10 @@ class PlanInferencer:
         return RecipePlan(sentences, list(names), best_score, model_name, states)
 
 
-def _last_mention(ctxs: Sequence[F.SentenceContext], i: int) -> str | None:
-    """The last ingredient the previous sentence named ("Brown the beef. Drain.")."""
+def previous_food(ctxs: Sequence[F.SentenceContext], i: int) -> str | None:
+    """The main food of the previous sentence: the first ingredient it named ("Brown the beef and onion. Drain.")."""
     if i > 0 and ctxs[i - 1].mentions:
-        return ctxs[i - 1].mentions[-1].ingredient
+        return ctxs[i - 1].mentions[0].ingredient
     return None
 
 
