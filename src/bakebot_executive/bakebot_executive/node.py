@@ -192,17 +192,35 @@ class ExecutiveNode(Node):
 def main(args: list[str] | None = None) -> None:
     """Entry point `bakebot_executive`: the first SIGINT/SIGTERM stops it cleanly, later ones are ignored."""
     stop = threading.Event()
+
+    def on_signal(*_a: Any) -> None:
+        # later signals are ignored, not left to Python: it restores SIG_DFL while finalizing, and a second
+        # SIGINT then (launch and the terminal both send one) killed the process with -2
+        for s in (signal.SIGINT, signal.SIGTERM):
+            signal.signal(s, signal.SIG_IGN)
+        stop.set()
     for sig in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(sig, lambda *_a: stop.set())
+        signal.signal(sig, on_signal)
     rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
     node, code = None, 0
     executor = MultiThreadedExecutor(num_threads=8)
-    spin = threading.Thread(target=executor.spin, name='spin')
+    spinning = threading.Event()
+
+    def spin() -> None:
+        # our own loop, so that it has ended before executor.shutdown(): rclpy's shutdown racing a spin()
+        # destroys the guard condition a callback still triggers
+        while spinning.is_set():
+            try:
+                executor.spin_once(timeout_sec=0.1)
+            except ExternalShutdownException:
+                return
+    spinner = threading.Thread(target=spin, name='spin')
     try:
         node = ExecutiveNode()
         executor.add_node(node)
-        spin.start()
-        while not stop.wait(0.2) and spin.is_alive():
+        spinning.set()
+        spinner.start()
+        while not stop.wait(0.2) and spinner.is_alive():
             pass
         # stop while the executor still spins: the bridge goal is canceled, the status published
         node.executive.stop(timeout_s=float(node.settings.timeouts.cancel_wait_s) + 2.0)
@@ -213,9 +231,10 @@ def main(args: list[str] | None = None) -> None:
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     finally:
+        spinning.clear()
+        if spinner.ident is not None:
+            spinner.join(timeout=5.0)  # no thread may be inside rcl when the context goes (SIGABRT)
         executor.shutdown(timeout_sec=5.0)
-        if spin.ident is not None:
-            spin.join(timeout=5.0)     # no thread may be inside rcl when the context goes (SIGABRT)
         if node is not None:
             node.destroy_node()
         rclpy.try_shutdown()

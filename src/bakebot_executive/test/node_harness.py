@@ -85,6 +85,9 @@ class Client:
         self.action = ActionClient(self.node, ExecuteRecipe, '/bakebot/execute_recipe')
         self.help_client = self.node.create_client(HelpResponse, '/bakebot/help_response')
         self.parsed_pub = self.node.create_publisher(ParsedRecipe, '/recipe/parsed', qos)
+        from diagnostic_msgs.msg import DiagnosticArray
+        self.diagnostics = []
+        self.node.create_subscription(DiagnosticArray, '/diagnostics', self._diag, 10)
         self.executor = MultiThreadedExecutor(num_threads=2, context=self.ctx)
         self.executor.add_node(self.node)
         self.thread = threading.Thread(target=self.executor.spin, daemon=True)
@@ -97,6 +100,10 @@ class Client:
     def _help(self, msg):
         with self.lock:
             self.helps.append(msg)
+
+    def _diag(self, msg):
+        with self.lock:
+            self.diagnostics.append((time.monotonic(), {kv.key: kv.value for st in msg.status for kv in st.values}))
 
     def states(self, recipe_id=None):
         with self.lock:

@@ -164,3 +164,47 @@ def test_parsed_topic_queue_and_parse_errors(graph):
     res = c.result(h, 40)
     assert res is not None and res.result.success
     assert 'done' in c.states('topic-0') and not c.states('topic-1') and not c.states('topic-2')
+
+
+def test_a_sigkilled_executive_resumes_its_recipe_after_the_done_steps_and_reports_diagnostics(graph):
+    g, c = graph
+    g.start_bridge('--primitive-s', '1.0')
+    g.start_executive('unavailable_wait_s:=30.0')
+    h = c.send('Add butter. Beat it. Add sugar.', 'node-resume')
+    assert h is not None and h.accepted
+    assert wait_until(lambda: g.log('bridge').count('DONE pour') >= 1 and 'GOAL mix' in g.log('bridge'), 30), \
+        g.log('executive')
+    diag = wait_until(lambda: [d for _t, d in c.diagnostics if d.get('running') == 'node-resume'], 10)
+    assert diag and diag[-1]['received'] == '1' and diag[-1]['queue_depth'] == '0'
+    t_kill = time.monotonic()
+    g.kill('executive')                                    # SIGKILL mid-mix: the journal is all that is left
+    g.start_executive('unavailable_wait_s:=30.0')
+    resumed = wait_until(lambda: c.find_status(lambda m: m.recipe_id == 'node-resume' and
+                                               m.message.startswith('resumed after a restart: steps 0, 1')), 40)
+    assert resumed, (c.states('node-resume'), g.log('executive'))
+    assert wait_until(lambda: c.states('node-resume')[-1:] == ['done'], 40), (c.states('node-resume'),
+                                                                                g.log('executive'))
+    after = g.log('bridge').split('GOAL mix', 1)[1]
+    # after the restart: the mix again and the last pour, no second mise en place nor butter pour
+    assert 'GOAL mise_en_place' not in after and 'GOAL pour butter' not in after and 'GOAL pour sugar' in after
+    done = wait_until(lambda: [d for _t, d in c.diagnostics if d.get('done') == '1'], 10)
+    assert done and done[-1]['resumed'] == '1'
+    print(f'MEASURED executive SIGKILL -> resumed from the journal: {resumed[0] - t_kill:.2f} s')
+
+
+def test_a_second_sigint_during_shutdown_still_exits_0_without_a_traceback(graph):
+    g, c = graph
+    g.start_bridge('--primitive-s', '0.5')
+    codes = []
+    for i in range(4):
+        proc = g.start_executive("journal_path:=''")
+        assert wait_until(lambda: g.log('executive').count('bakebot_executive ready') > i, 30)
+        if i % 2:
+            assert c.send('Add butter. Beat it.', f'node-sigint-{i}').accepted
+            time.sleep(0.5 + 0.3 * i)
+        os.killpg(proc.pid, signal.SIGINT)
+        time.sleep(0.05 * i)
+        os.killpg(proc.pid, signal.SIGINT)                 # launch and the terminal both send one
+        codes.append(proc.wait(timeout=30))
+    log = g.log('executive')
+    assert codes == [0, 0, 0, 0] and 'Traceback' not in log and 'terminate called' not in log, (codes, log[-3000:])
