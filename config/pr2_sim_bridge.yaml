@@ -12,6 +12,9 @@ pr2_sim_bridge:
     tf_robot_links: true               # the links too (false when robot_state_publisher publishes them)
     checkpoint_path: ""                # world checkpoint after every primitive ("" = <ROS log dir>/pr2_sim_bridge/world_domain<ROS_DOMAIN_ID>.json)
     planner: RRTConnect                # OMPL planner of the arm motions
+    second_collision_check: coal       # every planned path re-checked by coal on the URDF meshes (none = off)
+    second_check_step_m: 0.01          # coal samples: largest arm point motion between two, m
+    second_check_step_deg: 1.0         # ... and largest joint motion, deg
     # primitive checks and defaults (see pr2_sim_bridge.primitives.Settings)
     min_pour_transfer: 0.9             # fraction of a bowl that must reach the destination
     min_mix_containment: 0.97          # fraction that must stay in the bowl while mixing

@@ -3,8 +3,8 @@
 Usage::
 
     pr2-bench ik   [--n 500] [--seed 0] [--arm right] [--json] [--no-baseline]
-    pr2-bench plan [--n 50]  [--seed 0] [--timeout 1.0] [--planner RRTConnect] [--json]
-                   [--no-baseline] [--baseline-n N]
+    pr2-bench plan [--n 30]  [--seed 0] [--timeout 1.0] [--planner RRTConnect] [--json]
+                   [--scenes all|tabletop,toaster_oven,...] [--no-baseline] [--baseline-n N]
     pr2-bench sim  [...]     # delegated to pr2_sim_bridge.sim_bench (world half)
     pr2-bench tf   [--seconds 20] [--json]   # bridge CPU per second with and without /tf (node_bench)
     pr2-bench rtf  [--recipes ...] [--json]  # real-time factor of motion phases and waits on inferred plans
@@ -12,21 +12,23 @@ Usage::
 Each prints a progress bar (stderr), a table, and with ``--json`` the last line on stdout is one
 JSON object:
     ik:   n, success_rate (0-1), median_ms, p95_ms, ... baseline_*, median_speedup, p95_speedup
-    plan: n, solved_rate, median_total_s, p95_total_s, collisions_on_recheck, ... baseline_*,
-          median_speedup
+    plan: n, solved_rate, median_total_s, p95_total_s, collisions_on_recheck (coal),
+          second_checker_rejections, ... baseline_*, median_speedup, scenes: {name: same keys}
 
 IK targets: FK of uniformly random in-limit arm configurations (full 6-D pose) at a random torso
 height. Baseline: plain damped least squares (fixed damping, no Jlog6 correction, no seed table,
 mid-range seed then random restarts), on the same targets in the same run.
 
-Planning queries ("tabletop"): a 1.4 m table in front of the robot with five bowls, a bottle and a
-tall box (``tabletop_obstacles``); the left arm tucked; torso 0.2 m; start and goal are IK
-solutions (random seeds) of pre-grasp poses 8-20 cm above random bowls, gripper pointing down,
-random yaw, each with >= 1 cm clearance; every third query starts or ends at the arm-at-the-side
-pose instead (``tabletop_queries``). Every final path is re-checked by an independent checker
-at 1 cm / 1 degree with zero margin. Baseline: OMPL RRTConnect with the checker as a plain Python
-callback on a checker with the full 81-link PR2 (no fixed-link merging), OMPL's discrete motion
-validator at 1 degree, OMPL's simplifySolution.
+Planning scenes and queries: :mod:`plan_scenes` (tabletop; narrow passages: into a toaster
+oven, between bowls on a crowded table, under a shelf, with both arms in the workspace); start and
+goal are IK solutions with >= 1 cm clearance. The planner runs with its in-planner second check
+(coal, 1 cm / 1 degree, as in the bridge: a path coal rejects is replanned); every path it
+returns is then re-checked by a separate coal checker at 5 mm / 0.5 degree:
+``collisions_on_recheck`` counts the returned paths coal finds colliding (target 0),
+``second_checker_rejections`` the paths PyBullet accepted and coal did not. Baseline: OMPL
+RRTConnect with the checker as a plain Python callback on a checker with the full 81-link PR2 (no
+fixed-link merging), OMPL's discrete motion validator at 1 degree, OMPL's simplifySolution, no
+second check.
 
 ``pr2-bench sim`` imports ``pr2_sim_bridge.sim_bench`` only when asked; if the module has
 ``add_arguments(parser)`` it defines the options, and ``run(args)`` does the work.
@@ -43,73 +45,13 @@ import time
 
 import numpy as np
 
-TABLETOP_TORSO_M = 0.2
-LEFT_ARM_TUCKED = {'l_shoulder_pan_joint': 1.5, 'l_shoulder_lift_joint': 1.2,
-                   'l_upper_arm_roll_joint': 1.5, 'l_elbow_flex_joint': -2.0,
-                   'l_forearm_roll_joint': 0.0, 'l_wrist_flex_joint': -0.5}
-TABLE_TOP_Z = 0.75
-BOWLS_XY = ((0.62, -0.42), (0.62, -0.12), (0.84, -0.30), (0.80, 0.12), (0.60, 0.28))
+from .plan_scenes import LEFT_ARM_TUCKED, RIGHT_ARM_SIDE  # noqa: F401 (used by the tests)
 
 
 def tabletop_obstacles() -> dict:
     """The planning benchmark's tabletop scene (base_footprint = world frame)."""
-    from .collision import Box, Cylinder
-    obs = {'table': Box((0.35, 0.7, 0.025), (0.85, 0.0, TABLE_TOP_Z - 0.025))}
-    for i, (x, y) in enumerate(BOWLS_XY):
-        obs[f'bowl{i}'] = Cylinder(0.07, 0.08, (x, y, TABLE_TOP_Z + 0.04))
-    obs['bottle'] = Cylinder(0.04, 0.30, (0.72, -0.27, TABLE_TOP_Z + 0.15))
-    obs['tall_box'] = Box((0.05, 0.12, 0.16), (0.74, -0.0, TABLE_TOP_Z + 0.16))
-    return obs
-
-
-def make_tabletop_checker(margin_m: float = 0.0, merge_fixed_links: bool = True):
-    """A CollisionChecker holding the tabletop scene, torso up and left arm tucked."""
-    from .collision import CollisionChecker
-    js = dict(LEFT_ARM_TUCKED)
-    js['torso_lift_joint'] = TABLETOP_TORSO_M
-    cc = CollisionChecker(margin_m=margin_m, joint_positions=js,
-                          merge_fixed_links=merge_fixed_links)
-    for name, spec in tabletop_obstacles().items():
-        cc.add_obstacle(spec, name)
-    return cc
-
-
-def pregrasp_configuration(kin, checker, rng, arm: str = 'right', clearance_m: float = 0.01,
-                           max_tries: int = 200) -> np.ndarray:
-    """A collision-free arm configuration with the gripper pointing down above a random bowl."""
-    import pinocchio as pin
-    for _ in range(max_tries):
-        x, y = BOWLS_XY[int(rng.integers(len(BOWLS_XY)))]
-        yaw = rng.uniform(-math.pi, math.pi)
-        R = pin.utils.rotate('z', yaw) @ pin.utils.rotate('y', math.pi / 2)
-        quat = pin.Quaternion(R).coeffs()
-        p = [x + rng.uniform(-0.03, 0.03), y + rng.uniform(-0.03, 0.03),
-             TABLE_TOP_Z + 0.08 + rng.uniform(0.08, 0.20)]
-        res = kin.solve_ik(arm, p, quat, q_seed=kin.random_configuration(arm, rng),
-                           torso=TABLETOP_TORSO_M)
-        if res.success and checker.is_valid(arm, res.q, clearance_m):
-            return res.q
-    raise RuntimeError('no collision-free pre-grasp configuration found')
-
-
-# a PR2 "arm at the side" pose (elbow bent, gripper beside the base), right arm
-RIGHT_ARM_SIDE = (-1.4, 0.9, -1.2, -2.1, 0.0, -1.0, 0.0)
-
-
-def tabletop_queries(kin, checker, rng, n: int, arm: str = 'right') -> list:
-    """n (start, goal) pairs: every third query goes between the arm-at-the-side pose and a
-    pre-grasp (either direction), the others between two pre-grasps over different bowls."""
-    out = []
-    side = np.array(RIGHT_ARM_SIDE)
-    if not checker.is_valid(arm, side):
-        raise RuntimeError('the arm-at-the-side pose collides in the tabletop scene')
-    for i in range(n):
-        a = pregrasp_configuration(kin, checker, rng, arm)
-        if i % 3 == 2:
-            out.append((side.copy(), a) if i % 2 else (a, side.copy()))
-        else:
-            out.append((a, pregrasp_configuration(kin, checker, rng, arm)))
-    return out
+    from .plan_scenes import tabletop
+    return tabletop().obstacles
 
 
 # ---------------------------------------------------------------------- IK baseline
@@ -246,92 +188,106 @@ def run_ik(args) -> dict:
     return out
 
 
+def _plan_stats(rows: list) -> dict:
+    """Figures of one scene: rows of (PlanResult, colliding on the coal re-check)."""
+    solved = [r for r, _ in rows if r.success]
+    tot = np.array([r.total_time_s for r in solved])
+
+    def med(values):
+        return float(np.median(values)) if len(values) else float('nan')
+    return {
+        'n': len(rows),
+        'solved_rate': len(solved) / max(1, len(rows)),
+        'median_total_s': med(tot),
+        'p95_total_s': _pct(tot, 95),
+        'collisions_on_recheck': int(sum(bad for _, bad in rows)),
+        'second_checker_rejections': int(sum(r.second_rejections for r, _ in rows)),
+        'rejected_by_second_checker': int(sum(r.second_check == 'rejected' for r, _ in rows)),
+        'median_second_check_s': med([r.second_check_time_s for r in solved]),
+        'median_total_with_second_check_s': med([r.total_time_s + r.second_check_time_s
+                                                 for r in solved]),
+        'straight_line_fraction': float(np.mean([r.method == 'straight line' for r in solved]))
+        if solved else 0.0,
+        'median_path_length_rad': med([np.sum(np.linalg.norm(np.diff(r.path, axis=0), axis=1))
+                                       for r in solved]),
+    }
+
+
 def run_plan(args) -> dict:
-    """Planning benchmark on tabletop queries, re-checked by an independent checker."""
+    """Planning benchmark on the scenes of plan_scenes, every path re-checked by coal."""
+    from . import plan_scenes
+    from .coal_check import CoalChecker
     from .kinematics import PR2Kinematics
     from .planning import ArmPlanner
     kin = PR2Kinematics()
-    checker = make_tabletop_checker()
-    rechecker = make_tabletop_checker()
-    rng = np.random.default_rng(args.seed)
-    arm = 'right'
-    queries = tabletop_queries(kin, checker, rng, args.n, arm)
-    planner = ArmPlanner(kin, checker, planner=args.planner, seed=args.seed,
-                         margin_m=args.margin)
-
-    # the baseline gets the plain checker too (all 81 PR2 links, no merging)
-    base_planner = None if args.no_baseline else ArmPlanner(
-        kin, make_tabletop_checker(merge_fixed_links=False), planner=args.planner,
-        seed=args.seed)
-
-    def bench(baseline: bool, qs, label):
-        rows = []
-        pl = base_planner if baseline else planner
-        cpu = []
-        for a, b in _progress(qs, len(qs), label):
-            c0 = time.thread_time()
-            r = pl.plan(arm, a, b, timeout_s=args.timeout, baseline=baseline)
-            cpu.append(time.thread_time() - c0)
-            bad = False
-            if r.success:
-                bad = not rechecker.path_is_valid(arm, r.path, 0.01, math.radians(1.0), 0.0)
-            rows.append((r, bad))
-        solved = [r for r, _ in rows if r.success]
-        tot = np.array([r.total_time_s for r in solved])
-        return {
-            'n': len(rows),
-            'solved_rate': len(solved) / max(1, len(rows)),
-            'median_total_s': float(np.median(tot)) if len(tot) else float('nan'),
-            'p95_total_s': _pct(tot, 95),
-            'median_plan_s': float(np.median([r.plan_time_s for r in solved])) if solved
-            else float('nan'),
-            'median_simplify_s': float(np.median([r.simplify_time_s for r in solved]))
-            if solved else float('nan'),
-            'collisions_on_recheck': int(sum(bad for _, bad in rows)),
-            'median_total_s_not_straight': float(np.median(
-                [r.total_time_s for r in solved if r.method != 'straight line'] or [np.nan])),
-            'median_verify_s': float(np.median([r.verify_time_s for r in solved]))
-            if solved else float('nan'),
-            'straight_line_fraction': float(np.mean([r.method == 'straight line'
-                                                      for r in solved])) if solved else 0.0,
-            'median_waypoints': float(np.median([len(r.path) for r in solved])) if solved
-            else float('nan'),
-            'median_path_length_rad': float(np.median([
-                np.sum(np.linalg.norm(np.diff(r.path, axis=0), axis=1)) for r in solved]))
-            if solved else float('nan'),
-            'median_checks': float(np.median([r.n_checks for r in solved])) if solved
-            else float('nan'),
-            'median_call_cpu_s': float(np.median(cpu)),
-        }
-    ours = bench(False, queries, 'plan')
+    names = plan_scenes.SCENES if args.scenes == 'all' else args.scenes.split(',')
+    unknown = [n for n in names if n not in plan_scenes.SCENES]
+    if unknown:
+        raise SystemExit(f'pr2-bench plan: unknown scene(s) {unknown}; choose from '
+                         f'{sorted(plan_scenes.SCENES)} or all')
+    # the planner's own second check runs at the bridge's settings; the bench's re-check is a
+    # separate coal checker at half that step
+    recheck = CoalChecker(step_m=0.005, step_rad=math.radians(0.5))
+    in_planner = None if args.no_second_check else CoalChecker()
     out = {'command': 'plan', 'planner': args.planner, 'seed': args.seed,
-           'margin_m': args.margin, 'load_average_1min': _load(),
-           'timeout_s': args.timeout, **ours}
-    rows = [['ours', f"{ours['solved_rate'] * 100:.0f}%", f"{ours['median_total_s']:.3f}",
-             f"{ours['p95_total_s']:.3f}", f"{ours['median_plan_s']:.3f}",
-             f"{ours['median_simplify_s']:.3f}", ours['collisions_on_recheck'],
-             f"{ours['straight_line_fraction'] * 100:.0f}%",
-             f"{ours['median_path_length_rad']:.2f}"]]
-    if not args.no_baseline:
-        nb = args.baseline_n if args.baseline_n is not None else args.n
-        base = bench(True, queries[:nb], 'plan baseline')
+           'margin_m': args.margin, 'timeout_s': args.timeout, 'scenes': {},
+           'recheck': 'coal (Pinocchio URDF meshes), 5 mm / 0.5 deg, penetration > 0.1 mm'}
+    rows_all, base_rows_all, table = [], [], []
+    for name in names:
+        scene = plan_scenes.SCENES[name]()
+        checker = plan_scenes.make_checker(scene)
+        rng = np.random.default_rng(args.seed)
+        queries = plan_scenes.queries(scene, kin, checker, rng, args.n)
+        planner = ArmPlanner(kin, checker, planner=args.planner, seed=args.seed,
+                             margin_m=args.margin, second_checker=in_planner)
+        base_planner = None if args.no_baseline else ArmPlanner(
+            kin, plan_scenes.make_checker(scene, merge_fixed_links=False),
+            planner=args.planner, seed=args.seed)
+
+        def bench(pl, qs, baseline, label):
+            rows = []
+            for q in _progress(qs, len(qs), label):
+                pl.checker.set_joint_positions(q.joints)
+                r = pl.plan(q.arm, q.start, q.goal, timeout_s=args.timeout, baseline=baseline)
+                bad = False
+                if r.success:
+                    recheck.sync(pl.checker.scene())
+                    bad = bool(recheck.path_collisions(q.arm, r.path))
+                rows.append((r, bad))
+            return rows
+        rows = bench(planner, queries, False, f'plan {name}')
+        stats = _plan_stats(rows)
+        rows_all += rows
+        table.append([name, 'ours', f"{stats['solved_rate'] * 100:.0f}%",
+                      f"{stats['median_total_s']:.3f}", f"{stats['p95_total_s']:.3f}",
+                      stats['collisions_on_recheck'], stats['second_checker_rejections'],
+                      f"{stats['straight_line_fraction'] * 100:.0f}%"])
+        if base_planner is not None:
+            nb = args.baseline_n if args.baseline_n is not None else args.n
+            brows = bench(base_planner, queries[:nb], True, f'baseline {name}')
+            base_rows_all += brows
+            bstats = _plan_stats(brows)
+            stats.update({f'baseline_{k}': v for k, v in bstats.items()})
+            table.append([name, 'baseline', f"{bstats['solved_rate'] * 100:.0f}%",
+                          f"{bstats['median_total_s']:.3f}", f"{bstats['p95_total_s']:.3f}",
+                          bstats['collisions_on_recheck'], '-', '-'])
+        out['scenes'][name] = stats
+    out.update(_plan_stats(rows_all))
+    if base_rows_all:
+        base = _plan_stats(base_rows_all)
         out.update({f'baseline_{k}': v for k, v in base.items()})
         out['baseline'] = ('OMPL RRTConnect, plain Python callback on the full 81-link PR2, '
-                           '1 deg motion checks, OMPL simplifySolution')
-        out['median_speedup'] = base['median_total_s'] / max(ours['median_total_s'], 1e-12)
-        rows.append(['baseline', f"{base['solved_rate'] * 100:.0f}%",
-                     f"{base['median_total_s']:.3f}", f"{base['p95_total_s']:.3f}",
-                     f"{base['median_plan_s']:.3f}", f"{base['median_simplify_s']:.3f}",
-                     base['collisions_on_recheck'], '-',
-                     f"{base['median_path_length_rad']:.2f}"])
-    _table(f'{args.planner}, {args.n} tabletop queries (seed {args.seed}, timeout '
-           f'{args.timeout} s); re-check at 1 cm / 1 deg',
-           ['planner', 'solved', 'median s', 'p95 s', 'plan s', 'simplify s', 'collisions',
-            'straight', 'path rad'], rows)
-    if 'median_speedup' in out:
-        print(f"speed-up vs baseline (median plan + simplify): x{out['median_speedup']:.1f}")
-    print(f"median CPU time of a whole plan() call (with its own re-check): "
-          f"{ours['median_call_cpu_s']:.3f} s (load average {out['load_average_1min']:.1f})")
+                           '1 deg motion checks, OMPL simplifySolution, no second check')
+        out['median_speedup'] = base['median_total_s'] / max(out['median_total_s'], 1e-12)
+    out['load_average_1min'] = _load()
+    _table(f'{args.planner}, {args.n} queries per scene (seed {args.seed}, timeout '
+           f'{args.timeout} s); every returned path re-checked by coal at 5 mm / 0.5 deg',
+           ['scene', 'planner', 'solved', 'median s', 'p95 s', 'coal collisions',
+            'coal rejections in planner', 'straight'], table)
+    print(f"all scenes: solved {out['solved_rate'] * 100:.0f}%, median "
+          f"{out['median_total_s']:.3f} s, p95 {out['p95_total_s']:.3f} s, "
+          f"{out['collisions_on_recheck']} collisions found by coal "
+          f"(load average {out['load_average_1min']:.1f})")
     return out
 
 
@@ -372,7 +328,7 @@ def build_parser() -> argparse.ArgumentParser:
     ik.add_argument('--n', type=int, default=500)
     ik.add_argument('--arm', default='right', choices=['right', 'left'])
     pl = sub.add_parser('plan', help='tabletop planning time and re-checked collisions')
-    pl.add_argument('--n', type=int, default=50)
+    pl.add_argument('--n', type=int, default=30, help='queries per scene')
     pl.add_argument('--timeout', type=float, default=1.0, help='per-query planner timeout (s)')
     pl.add_argument('--planner', default='RRTConnect',
                     choices=['RRTConnect', 'RRT', 'RRTstar', 'InformedRRTstar', 'SORRTstar',
@@ -381,6 +337,11 @@ def build_parser() -> argparse.ArgumentParser:
                     help='world clearance kept by planned configurations (m)')
     pl.add_argument('--baseline-n', type=int, default=None,
                     help='queries for the baseline (default: all)')
+    pl.add_argument('--scenes', default='all',
+                    help='comma-separated scenes of plan_scenes (tabletop, toaster_oven, '
+                         'crowded_table, under_shelf, both_arms) or all')
+    pl.add_argument('--no-second-check', action='store_true',
+                    help='plan without the in-planner coal check (the re-check still runs)')
     sm = sub.add_parser('sim', help='world simulation benchmark (pr2_sim_bridge.sim_bench)')
     tf = sub.add_parser('tf', help='bridge CPU per second with and without /tf (real node)')
     from .node_bench import add_tf_arguments

@@ -134,6 +134,21 @@ class Contact:
 
 
 @dataclass
+class Scene:
+    """A checker's scene as plain data (see :meth:`CollisionChecker.scene`).
+
+    ``obstacles``: (name, parts, world position, world quat xyzw), each part (PyBullet geometry
+    type, shape kwargs, local position, local quat); ``base``: base_footprint pose in the world;
+    ``joints``: every movable PR2 joint; ``held``: arm -> (shape spec, position and quat in the
+    tool frame)."""
+
+    obstacles: tuple
+    base: tuple
+    joints: dict
+    held: dict
+
+
+@dataclass
 class _Obstacle:
     name: str
     parts: list          # (geom type, createCollisionShape kwargs, local pos, local quat)
@@ -280,6 +295,7 @@ class CollisionChecker:
         self._inflation = 0.0
         self._mode_inflated = False
         self._attached: dict[str, int] = {}
+        self._attached_spec: dict[str, tuple] = {}
         self._n_checks = 0
         self._counter = 0
         self._lever = ARM_LEVER_M.copy()
@@ -603,6 +619,7 @@ class CollisionChecker:
             if 'gripper' in self._link_name[link] or 'wrist' in self._link_name[link]:
                 pb.setCollisionFilterPair(body, self.robot, -1, link, 0, physicsClientId=c)
         self._attached[arm] = body
+        self._attached_spec[arm] = (spec, tuple(position_in_tool), tuple(quat_in_tool))
         self._attach_pose = getattr(self, '_attach_pose', {})
         # object pose relative to the link carrying the tool frame
         rel_p, rel_o = pb.multiplyTransforms(tool_pos, tool_orn, list(position_in_tool),
@@ -617,6 +634,7 @@ class CollisionChecker:
         """Forget the object held by an arm."""
         arm = rm.arm_name(arm)
         body = self._attached.pop(arm, None)
+        self._attached_spec.pop(arm, None)
         if body is not None:
             pb.removeBody(body, physicsClientId=self.client)
         if not self._attached:
@@ -635,6 +653,20 @@ class CollisionChecker:
                              physicsClientId=self.client)
         wp, wo = pb.multiplyTransforms(st[4], st[5], pos, orn)
         pb.resetBasePositionAndOrientation(body, wp, wo, physicsClientId=self.client)
+
+    def scene(self) -> 'Scene':
+        """What this checker checks against, as plain data, so a second collision library can
+        be given the same scene (:mod:`coal_check`)."""
+        c = self.client
+        base = pb.getBasePositionAndOrientation(self.robot, physicsClientId=c)
+        joints = {}
+        for name, j in self._joint_index.items():
+            if pb.getJointInfo(self.robot, j, physicsClientId=c)[2] != pb.JOINT_FIXED:
+                joints[name] = pb.getJointState(self.robot, j, physicsClientId=c)[0]
+        obstacles = tuple((ob_.name, tuple(ob_.parts), ob_.position, ob_.quat)
+                          for ob_ in self._obstacles.values())
+        return Scene(obstacles, (tuple(base[0]), tuple(base[1])), joints,
+                     dict(self._attached_spec))
 
     # ------------------------------------------------------------------ queries
     @property

@@ -91,7 +91,13 @@ class Motion:
     """Motion execution for one :class:`World`."""
 
     def __init__(self, world: World, kinematics=None, use_planner: bool = True,
-                 planner_name: str = 'RRTConnect', planning_time_s: float = 0.5):
+                 planner_name: str = 'RRTConnect', planning_time_s: float = 0.5,
+                 second_check: str = 'coal', second_check_step_m: float = 0.01,
+                 second_check_step_rad: float = math.radians(1.0)):
+        if second_check not in ('coal', 'none'):
+            raise ValueError(f"second_check must be 'coal' or 'none', got {second_check!r}")
+        self.second_check = second_check
+        self.second_check_steps = (float(second_check_step_m), float(second_check_step_rad))
         self.world = world
         self.kin = kinematics if kinematics is not None else self._load_kinematics()
         self.use_planner = use_planner
@@ -104,7 +110,8 @@ class Motion:
         self.canceled: Callable[[], bool] = lambda: False
         self.tool_speed = 0.25              # m/s cap along Cartesian paths
         self._min_times = None
-        self.stats = {'ik_calls': 0, 'ik_failures': 0, 'plans': 0, 'plan_failures': 0}
+        self.stats = {'ik_calls': 0, 'ik_failures': 0, 'plans': 0, 'plan_failures': 0,
+                      'second_checks': 0, 'second_check_rejections': 0}
 
     @staticmethod
     def _load_kinematics():
@@ -281,7 +288,13 @@ class Motion:
         except Exception:  # noqa: BLE001 - planning half missing: straight joint segments
             return False
         self.checker = CollisionChecker()
-        self.planner = ArmPlanner(self.kin, self.checker, planner=self.planner_name)
+        second = None
+        if self.second_check == 'coal':   # every path re-checked by coal on the URDF meshes
+            from .coal_check import CoalChecker
+            step_m, step_rad = self.second_check_steps
+            second = CoalChecker(step_m=step_m, step_rad=step_rad)
+        self.planner = ArmPlanner(self.kin, self.checker, planner=self.planner_name,
+                                  second_checker=second)
         self._mirror_key = None
         return True
 
@@ -353,6 +366,8 @@ class Motion:
             gs[i] = (gs[i] + math.pi) % (2 * math.pi) - math.pi
         res = self.planner.plan(ARM_LONG[arm], qs - offs, gs, timeout_s=timeout_s or self.planning_time_s)
         self.last_plan = res
+        self.stats['second_checks'] += bool(res.second_check)
+        self.stats['second_check_rejections'] += res.second_rejections
         if not res.success:
             self.stats['plan_failures'] += 1
             return None

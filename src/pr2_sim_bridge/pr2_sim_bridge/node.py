@@ -21,6 +21,7 @@ The simulation runs as fast as the CPU allows while a primitive executes; betwee
 from __future__ import annotations
 
 import json
+import math
 import os
 import signal
 import sys
@@ -108,6 +109,12 @@ class Pr2SimBridge(Node):
         self.cloud_stride = d('point_cloud_stride', 2, 'use every n-th pixel in the point cloud')
         self.world_frame = d('world_frame', 'odom', 'frame of poses and of the point cloud')
         self.planner = d('planner', 'RRTConnect', 'OMPL planner of the arm motions')
+        self.second_check = d('second_collision_check', 'coal',
+                              "re-check of every planned path by a second library: coal | none")
+        self.second_check_step_m = d('second_check_step_m', 0.01,
+                                     'largest arm point motion between coal samples (m)', (1e-4, 0.1))
+        self.second_check_step_deg = d('second_check_step_deg', 1.0,
+                                       'largest joint motion between coal samples (deg)', (0.01, 10.0))
         self.publish_tf = d('publish_tf', True, 'publish /tf and /tf_static (base, objects; links see below)')
         self.tf_robot_links = d('tf_robot_links', True,
                                 'robot links on /tf(_static); false when robot_state_publisher publishes them')
@@ -119,7 +126,10 @@ class Pr2SimBridge(Node):
             settings[name] = d(name, val, f'primitive setting {name} (see primitives.Settings)')
         cfg = load_kitchen_config(self.kitchen_config or None)
         self.world = World(cfg, gui=self.gui)
-        self.motion = Motion(self.world, planner_name=self.planner)
+        self.motion = Motion(self.world, planner_name=self.planner,
+                             second_check=self.second_check,
+                             second_check_step_m=self.second_check_step_m,
+                             second_check_step_rad=math.radians(self.second_check_step_deg))
         self.camera = HeadCamera(self.world)
         self.prims = Primitives(self.world, self.motion, self.camera, Settings(**settings))
         self._busy = threading.Lock()

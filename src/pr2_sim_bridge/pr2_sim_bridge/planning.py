@@ -23,7 +23,10 @@ The state space is the arm's 7 joints inside their URDF limits (continuous joint
    resolution);
 4. the final path is re-checked at 1 cm / 1 degree (``verify_step_m`` / ``verify_step_rad``);
    only a verified path is returned as success. If the re-check fails, the query is planned
-   again with edges checked at the fine resolution (slower, but verified by construction).
+   again with edges checked at the fine resolution (slower, but verified by construction);
+5. with a ``second_checker`` (coal on Pinocchio's meshes, :mod:`coal_check`), the path is
+   checked again by that independent library; a path it rejects is replanned, and a query
+   whose paths it keeps rejecting fails (``second_check``, ``second_rejections`` tell).
 ``margin_m`` > 0 additionally keeps every planned configuration that far from world obstacles
 (the planner asks the checker for obstacle copies grown by the margin, so this costs no more
 than a zero-margin check; grown meshes are approximate), except for queries whose start or
@@ -66,6 +69,9 @@ class PlanResult:
     n_checks: int = 0
     method: str = ''
     message: str = ''
+    second_check: str = ''          # 'passed', 'rejected' or '' (no second checker)
+    second_check_time_s: float = 0.0
+    second_rejections: int = 0      # paths the second checker rejected before this one
 
     @property
     def total_time_s(self) -> float:
@@ -104,8 +110,13 @@ class ArmPlanner:
                  edge_step_rad: float = math.radians(3.0),
                  simplify_budget_s: float = 0.03, verify_step_m: float = 0.01,
                  verify_step_rad: float = math.radians(1.0), planner_range: float = 0.0,
-                 margin_m: float = 0.0, seed: int | None = None):
-        """Configure the planner; nothing is allocated until the first query."""
+                 margin_m: float = 0.0, seed: int | None = None, second_checker=None,
+                 second_check_retries: int = 2):
+        """Configure the planner; nothing is allocated until the first query.
+
+        ``second_checker`` (e.g. :class:`coal_check.CoalChecker`) re-checks every path the
+        first checker accepted, on the first checker's scene; a path it finds colliding is
+        planned again (``second_check_retries`` times) and otherwise not returned."""
         if planner not in _PLANNERS:
             raise ValueError(f'unknown planner {planner!r}; choose one of {_PLANNERS}')
         if edge_step_m <= 0 or edge_step_rad <= 0 or verify_step_m <= 0 or verify_step_rad <= 0:
@@ -131,6 +142,8 @@ class ArmPlanner:
             except Exception:  # noqa: BLE001 - seeding is best effort (only once per process)
                 pass
         self._q: _Query | None = None
+        self.second_checker = second_checker
+        self.second_check_retries = int(second_check_retries)
 
     # ------------------------------------------------------------------ helpers
     def _valid(self, q: np.ndarray) -> bool:
@@ -200,6 +213,43 @@ class ArmPlanner:
 
     def _plan(self, arm: str, qs: np.ndarray, qg: np.ndarray, timeout_s: float,
               baseline: bool) -> PlanResult:
+        res = self._plan_first(arm, qs, qg, timeout_s, baseline)
+        if self.second_checker is None or baseline or not res.success:
+            return res
+        self.second_checker.sync(self.checker.scene())
+        rejections, spent = 0, 0.0
+        while True:
+            t0 = time.perf_counter()
+            hits = self.second_checker.path_collisions(arm, res.path)
+            spent += time.perf_counter() - t0
+            res.second_check_time_s = spent
+            res.second_rejections = rejections
+            if not hits:
+                res.second_check = 'passed'
+                return res
+            rejections += 1
+            what = ', '.join(f'{c.link}-{c.other}' for c in hits[0].contacts[:3])
+            if rejections > self.second_check_retries:
+                res.success = False
+                res.second_check = 'rejected'
+                res.second_rejections = rejections
+                res.message = (f'the second collision checker found a collision ({what}) '
+                               f'on {rejections} planned paths')
+                return res
+            fine = _Query(arm, 0.0, self.verify_step_m, self.verify_step_rad)
+            again = self._plan_ompl(arm, qs, qg, timeout_s, fine, baseline=False,
+                                    n0=self.checker.n_checks)
+            again.plan_time_s += res.plan_time_s
+            again.simplify_time_s += res.simplify_time_s
+            again.method += f' (replanned: the second checker found {what})'
+            if not again.success:
+                again.second_check, again.second_rejections = 'rejected', rejections
+                again.second_check_time_s = spent
+                return again
+            res = again
+
+    def _plan_first(self, arm: str, qs: np.ndarray, qg: np.ndarray, timeout_s: float,
+                    baseline: bool) -> PlanResult:
         if timeout_s <= 0:
             raise ValueError('timeout_s must be > 0')
         n0 = self.checker.n_checks

@@ -22,13 +22,38 @@ def test_ik_json_contract(capsys):
 
 
 def test_plan_json_contract(capsys):
-    assert bench.main(['plan', '--n', '3', '--seed', '1', '--json', '--no-baseline']) == 0
+    assert bench.main(['plan', '--n', '2', '--seed', '1', '--json', '--no-baseline',
+                       '--scenes', 'tabletop,toaster_oven', '--timeout', '3']) == 0
     d = _last_json(capsys)
-    assert d['n'] == 3
-    for key in ('solved_rate', 'median_total_s', 'p95_total_s', 'collisions_on_recheck'):
-        assert key in d
+    assert d['n'] == 4 and set(d['scenes']) == {'tabletop', 'toaster_oven'}
+    for key in ('solved_rate', 'median_total_s', 'p95_total_s', 'collisions_on_recheck',
+                'second_checker_rejections'):
+        assert key in d and key in d['scenes']['toaster_oven']
     assert d['solved_rate'] == 1.0
     assert d['collisions_on_recheck'] == 0
+
+
+def test_plan_scenes_queries_are_free_and_narrow():
+    """Every scene yields queries whose ends are free, and the narrow scenes block the
+    straight joint-space line of most of them."""
+    import numpy as np
+    from pr2_sim_bridge import plan_scenes
+    from pr2_sim_bridge.kinematics import PR2Kinematics
+    kin = PR2Kinematics(seed_table_size=2000)
+    for name, make in plan_scenes.SCENES.items():
+        scene = make()
+        cc = plan_scenes.make_checker(scene)
+        qs = plan_scenes.queries(scene, kin, cc, np.random.default_rng(2), 4)
+        blocked = 0
+        for q in qs:
+            cc.set_joint_positions(q.joints)
+            assert cc.is_valid(q.arm, q.start, 0.009) and cc.is_valid(q.arm, q.goal, 0.009)
+            blocked += not cc.path_is_valid(q.arm, [q.start, q.goal])
+        if name in ('toaster_oven', 'crowded_table'):
+            assert blocked >= 3, name
+        cc.close()
+    with pytest.raises(SystemExit):
+        bench.main(['plan', '--scenes', 'kitchen_sink'])
 
 
 def test_table_without_json(capsys):
