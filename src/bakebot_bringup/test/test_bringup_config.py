@@ -67,7 +67,16 @@ def test_build_specs_applies_overrides(cfg, monkeypatch):
     assert 'bag_dir:=/tmp/b' in specs['bakebot_recorder'].argv
     assert 'bag_dir:=/tmp/b' in specs['bakebot_executive'].argv
     assert specs['recipe_parser'].argv[:4] == ['/bin/recipe_parser', '--ros-args', '-r', '__node:=recipe_parser']
-    no_rec = {s.name for s in up.build_specs(cfg, CONFIG, record=False, options={'web'})}
+    no_rec = {s.name: s for s in up.build_specs(cfg, CONFIG, record=False, bag_dir='/tmp/b', options={'web'})}
     assert 'bakebot_recorder' not in no_rec and 'bakebot_web' in no_rec
+    # nothing is recorded: the executive's last bag_dir is empty, so it names no bag
+    assert [a for a in no_rec['bakebot_executive'].argv if a.startswith('bag_dir:=')][-1] == "bag_dir:=''"
     only = [s.name for s in up.build_specs(cfg, CONFIG, only=['akg_reasoner'])]
     assert only == ['akg_reasoner']
+
+
+def test_exit_code_line_round_trips():
+    codes = {'recipe_parser': 0, 'pr2_sim_bridge': -6, 'bakebot_web': None}
+    line = '[bakebot-up] ' + up.format_exit_codes(codes)
+    assert line == '[bakebot-up] exit codes: recipe_parser=0 pr2_sim_bridge=-6 bakebot_web=-'
+    assert up.parse_exit_codes(line) == codes

@@ -94,3 +94,38 @@ def test_children_die_when_the_supervisor_is_killed(tmp_path):
             alive = False
         time.sleep(0.05)
     assert not alive, 'child outlived a SIGKILLed supervisor'
+
+
+def test_children_stop_one_after_the_other_in_the_given_order(tmp_path):
+    def recorder_of(name):
+        return _py(f"""
+            import signal, sys, time
+            def stop(*_):
+                open({str(tmp_path)!r} + '/{name}', 'w').write(repr(time.monotonic()))
+                time.sleep(0.3)   # a node that takes a moment to stop
+                sys.exit(0)
+            signal.signal(signal.SIGINT, stop)
+            while True:
+                time.sleep(0.05)
+        """)
+    sup = Supervisor([ProcessSpec(n, recorder_of(n), respawn=False) for n in ('recorder', 'executive', 'bridge')])
+    sup.start()
+    time.sleep(1.0)
+    codes = sup.stop(timeout_s=5.0, order=['executive', 'bridge'])
+    assert codes == {'executive': 0, 'bridge': 0, 'recorder': 0}
+    stopped = {n: float((tmp_path / n).read_text()) for n in codes}
+    assert stopped['executive'] + 0.3 <= stopped['bridge'] and stopped['bridge'] + 0.3 <= stopped['recorder']
+
+
+def test_a_child_started_while_sigint_is_ignored_still_stops_on_sigint():
+    """bakebot-up ignores further Ctrl-Cs once stopping; its children must not inherit that (SIG_IGN survives exec)."""
+    plain = _py("import time; time.sleep(30)")   # Python's default SIGINT handling
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        sup = Supervisor([ProcessSpec('plain', plain, respawn=False)])
+        sup.start()
+    finally:
+        signal.signal(signal.SIGINT, previous)
+    time.sleep(0.5)
+    codes = sup.stop(timeout_s=3.0)
+    assert codes['plain'] == -signal.SIGINT   # SIGINT ended it: no SIGKILL needed
