@@ -323,7 +323,7 @@ def build_frames(ctx: F.SentenceContext, sense_of: Callable[[dict], Sense] | Non
         pronoun = re.match(r'\s*(it|them)\b', text[int(b.verb.get('end', 0)) - ctx.start:], re.I)
         if a.family == 'human' and a.ingredients and not b.ingredients and \
                 (b.family in ('mix', 'pour') or b.family in SHARES_OBJECT) and \
-                (re.fullmatch(r'\s*(?:,\s*)?and\s*', between) or pronoun and b.family in ('pour', 'place')):
+                (re.fullmatch(r'\s*(?:,\s*)?and\s*', between) or pronoun and (b.family in ('pour', 'place') or b.family in SHARES_OBJECT)):
             b.ingredients = list(a.ingredients)    # "Melt the butter, and add it", "Wash and cut the potatoes"
             b.refs = [r for r in b.refs if r != 'bowl']
     # "Turn the dough onto a floured surface and pat it out": after a person's step the food may have

@@ -207,3 +207,22 @@ def test_vague_duration_is_no_duration():
     plan = plan_text('Mix the flour and water. Chill for several hours.', ingredients=['flour', 'water'])
     acts = plan.sentences[1].actions
     assert [a.primitive for a in acts] == ['refrigerate'] and 'duration_s' not in acts[0].args
+
+
+def test_a_persons_verb_hands_its_food_to_the_robots_verb():
+    plan = plan_text('Melt the butter, and add it to the bowl. Wash the apples and cut them into pieces.',
+                     ingredients=['butter', 'apples'])
+    assert prims(plan, 0) == ['human', 'pour'] and poured(plan, 0) == ['butter']
+    assert prims(plan, 1) == ['human', 'cut']
+
+
+def test_remove_asks_nothing_unless_a_person_takes_food_out():
+    plan = plan_text('Mix the flour and water. Pour into a pan. Bake for 20 minutes. Remove and let stand for '
+                     '5 minutes. Remove the cake from the pan.', ingredients=['flour', 'water'])
+    assert prims(plan, 3) == ['wait'] and prims(plan, 4) == ['human']
+
+
+def test_placing_on_top_of_the_food_in_the_dish_is_a_sprinkle():
+    plan = plan_text('Mix the flour and water. Pour into a baking dish. Place the pecans on top.',
+                     ingredients=['flour', 'water', 'pecans'])
+    assert prims(plan, 2) == ['sprinkle'] and poured(plan, 2) == ['pecans']
