@@ -85,3 +85,18 @@ def test_coverage_bad_corpus(tmp_path, capsys):
     err = capsys.readouterr().err
     assert '2 records left out' in err and 'neither "verbs" nor "text"' in err and 'line 2' in err
     assert coverage.main([str(tmp_path / 'missing.jsonl')]) == 2
+
+
+def test_coverage_sharded_summary_equals_plain(reasoner, tmp_path):
+    """akg-coverage over shards (bakebot_batch, in process) gives the summary of the plain in-process run."""
+    pytest.importorskip('bakebot_batch.runner')
+    verbs = [['preheat', 'bake'], ['whisk', 'fold in'], ['mix', 'wonder', 'pour'], ['set aside'], ['beat', 'mix']]
+    corpus = tmp_path / 'parsed.jsonl'
+    corpus.write_text(''.join(json.dumps({'id': f'v{i}', 'verbs': [{'lemma': v} for v in verbs[i % 5]]}) + '\n'
+                              for i in range(23)))
+    out = tmp_path / 'out'
+    assert coverage.main([str(corpus), '--out', str(out), '--workers', '1', '--shard-size', '4', '--no-progress']) == 0
+    assert len(list((out / 'shards').glob('*.jsonl'))) == 6
+    recipes, name = coverage.read_corpus(corpus)
+    plain = coverage.analyse(reasoner, recipes) | {'extractor': name, 'corpus': corpus.name}
+    assert json.loads((out / 'summary.json').read_text()) == json.loads(json.dumps(plain))

@@ -4,14 +4,14 @@ A *job* is a class built once per worker from a dict of options (it loads its mo
 ``run(records) -> results`` (one result dict per record, same order; a bad record is an
 ``ok: false`` result, never an exception). The engine cuts each shard into chunks, gives one chunk
 at a time to each worker, and writes a shard's results (ResultStore, atomically) as soon as all
-its chunks are back.
+its chunks are back. The records of a failed chunk are run again one by one; a record that fails on
+its own is retried once, then reported ``ok: false, failed: true`` with the reason.
 
 Ray: ``workers`` actors (one CPU each) on a local Ray started here, or on the cluster at
 ``address``. A worker that dies, or runs past ``timeout_s`` per record, is killed and replaced by a
-fresh one; the records of its chunk are retried one by one, once each; a record that fails again
-is reported ``ok: false, failed: true`` with the reason. In process (``workers == 1`` without an
-address, or Ray not installed) the same chunks and the same retry rule apply; a hang can only be
-bounded by the job itself there (the cooking job cancels its recipe at the timeout).
+fresh one. In process (``workers == 1`` without an address, or Ray not installed) the same chunks
+and the same retry rule apply; a hang can only be bounded by the job itself there (the cooking job
+cancels its recipe at the timeout).
 """
 from __future__ import annotations
 
@@ -27,9 +27,11 @@ from typing import Any, Callable
 from .shards import ResultStore, Shard
 
 
-def load_job(path: str, options: dict) -> Any:
-    """Build the job class 'module:Class' with its options."""
-    mod, _, name = path.partition(':')
+def load_job(job: str | type, options: dict) -> Any:
+    """Build the job 'module:Class' (or a class, in process only) with its options."""
+    if isinstance(job, type):
+        return job(options)
+    mod, _, name = job.partition(':')
     return getattr(importlib.import_module(mod), name)(options)
 
 
@@ -54,7 +56,7 @@ def peak_rss_mb() -> float:
 class JobWorker:
     """What runs in a worker (a Ray actor, or this process): the job and a few probes."""
 
-    def __init__(self, job: str, options: dict) -> None:
+    def __init__(self, job: str | type, options: dict) -> None:
         t0 = time.perf_counter()
         self.job = load_job(job, options)
         self.load_s = time.perf_counter() - t0
@@ -116,10 +118,11 @@ def ray_available() -> bool:
 class Engine:
     """Workers for one job: Ray actors or one in-process worker."""
 
-    def __init__(self, job: str, options: dict, workers: int | None = None, address: str | None = None,
-                 timeout_s: float = 600.0, log: Callable[[str], None] | None = None) -> None:
+    def __init__(self, job: str | type, options: dict, workers: int | None = None, address: str | None = None,
+                 timeout_s: float = 600.0, log: Callable[[str], None] | None = None, grace_s: float = 30.0) -> None:
+        """grace_s: past timeout_s per record, a Ray worker is killed (the job's own timeout comes first)."""
         self.job, self.options = job, options
-        self.timeout_s = float(timeout_s)
+        self.timeout_s, self.grace_s = float(timeout_s), float(grace_s)
         self._log = log or (lambda m: print(m, file=sys.stderr))
         n = workers or os.cpu_count() or 1
         self.use_ray = (n > 1 or bool(address)) and ray_available()
@@ -197,15 +200,16 @@ class Engine:
                 self.stats.written_shards += 1
 
         def failed(task: Task, why: str) -> None:
-            """Split a failed chunk into single records with one try used; give up on a second failure."""
-            if len(task.records) == 1 and task.attempts + 1 >= 2:
+            """A failed chunk is split into single records; a single record is retried once, then failed."""
+            if len(task.records) == 1 and task.attempts >= 1:
                 self.stats.failed += 1
                 self._log(f'bakebot-batch: record at line {task.records[0]["line"]} failed twice: {why}')
                 done(task, [failed_result(task.records[0], f'failed twice: {task.last_error}; then {why}')])
                 return
             self.stats.retried += len(task.records)
-            for slot, rec in zip(task.slots, task.records):
-                pending.appendleft(Task(task.shard, [slot], [rec], task.attempts + 1, why))
+            tries = task.attempts + 1 if len(task.records) == 1 else 0
+            pending.extendleft(reversed([Task(task.shard, [slot], [rec], tries, why)
+                                         for slot, rec in zip(task.slots, task.records)]))
 
         if self.use_ray:
             self._run_ray(pending, done, failed)
@@ -253,7 +257,7 @@ class Engine:
                 idle.append(k)
             now = time.monotonic()
             for ref, (k, task, started) in list(running.items()):
-                limit = self.timeout_s * len(task.records) + 30.0   # the job's own timeout comes first
+                limit = self.timeout_s * len(task.records) + self.grace_s
                 if now - started > limit:
                     running.pop(ref)
                     self._replace(k, f'no answer within {limit:.0f} s')
