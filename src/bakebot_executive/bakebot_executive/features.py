@@ -145,7 +145,7 @@ def find_mentions(text: str, ingredients: Sequence[str]) -> list[Mention]:
     found: dict[str, Mention] = {}
     phrases = []
     for ing in ingredients:
-        parts = [singular(p) for p in ing.split('_') if p]
+        parts = [singular(p) for p in _WORD.findall(ing.replace('_', ' ').lower())]   # "half-and-half" too
         alias_parts = [[singular(w) for w in k.split()] for k, v in _ALIASES.items() if v == ing]
         for p in [parts] + alias_parts:
             phrases.append((len(p), ing, p))
@@ -172,7 +172,8 @@ def find_mentions(text: str, ingredients: Sequence[str]) -> list[Mention]:
     # a plural head ("both sugars") refers to every ingredient with that head
     surface = [m.group() for m in _WORD.finditer(text.lower())]
     for i, s in enumerate(stems):
-        if surface[i] != s and surface[i].endswith('s') and not (claimed[i] or 0) > 1:
+        if surface[i] != s and surface[i].endswith('s') and not (claimed[i] or 0) > 1 and \
+                surface[i] not in ingredients:     # "peppers" listed as such names only itself
             sharing = [g for g in ingredients if singular(g.split('_')[-1]) == s]
             if len(sharing) > 1:
                 for g in sharing:

@@ -94,6 +94,12 @@ AUX_RESULT = [(re.compile(r'\b(cool|cooled|cooling)\b', re.I), 'cool'),
               (re.compile(r'\b(rise|stand|rest|sit|soak|proof|prove|marinate)\b', re.I), 'wait')]
 #: A sentence that describes rather than instructs ("It should come out clean.", "The dough will be sticky.")
 DESCRIPTIVE = re.compile(r'\b(should|will|would|can|could|may|might|must|is|are|was|were)\b', re.I)
+#: Shaping the food rather than an ingredient step ("Make a well in the center", "Cut slits in the pastry").
+MAKES_A_HOLE = re.compile(r'^\s*(?:a |an |some |several |\w+ )?(?:small |deep |shallow )?'
+                          r'(well|hole|slits?|indentation|depression|vents?|holes)\b', re.I)
+#: Words that open a clause before the verb ("Once cool, sprinkle ...", "When cool sprinkle ...").
+SUBORDINATORS = frozenset(['once', 'when', 'after', 'if', 'while', 'as', 'before', 'meanwhile', 'then', 'next',
+                           'finally', 'first'])
 #: Verbs of keeping food (in the fridge too): a person's job, not a chill step of the recipe.
 KEEPS = frozenset(['store', 'keep', 'serve', 'refrigerate leftovers'])
 #: Words the tagger sometimes reads as verbs inside a noun phrase ("a loaf pan", "sour cream").
@@ -237,8 +243,9 @@ def build_frames(ctx: F.SentenceContext, sense_of: Callable[[dict], Sense] | Non
                 (_value(verb, 'temperature') is not None or F.temperatures_c(after)):
             verb = dict(verb, lemma_untrimmed='preheat', particle='')
         fam, readings = family_of(verb, sense, families)
-        if re.match(r'[\s-]*fry\b', after, re.I):
-            fam, readings = 'human', ('human',)              # "stir fry", "stir-fry"
+        if re.match(r'[\s-]*fry\b', after, re.I) or \
+                verb_lemma(verb) in ('make', 'cut') and MAKES_A_HOLE.search(after):
+            fam, readings = 'human', ('human',)              # "stir fry", "make a well", "cut slits"
         if fam == 'pour' and readings == ('pour',):
             readings = ('pour', 'mix')       # "Add cornflakes last." may close the mixing (Fig. 4)
         if fam == 'cut':
@@ -390,11 +397,16 @@ def _leading_verb(ctx: F.SentenceContext, families: tuple[dict, dict] | None = N
     if not m or NOT_AN_ACTION.match(ctx.text) or any(x.start == m.start(1) for x in ctx.mentions):
         return []
     word = m.group(1).lower()
-    if word in F.STOP or len(word) < 3:
-        lead = re.match(r'[^,;.]{0,60},\s*([A-Za-z]+)', ctx.text)
+    if word in F.STOP or len(word) < 3 or word in SUBORDINATORS or word in NOT_VERBS:
         lemmas = (families or load_families())[1]
+        lead = re.match(r'[^,;.]{0,60},\s*([A-Za-z]+)', ctx.text)
         if lead and lead.group(1).lower() in lemmas and not any(x.start == lead.start(1) for x in ctx.mentions):
             return [_synthesized(ctx, lead.group(1), lead.start(1), True)]
+        if word in SUBORDINATORS:              # "Once cool sprinkle with sugar": the first verb the kitchen knows
+            for w in list(re.finditer(r'[A-Za-z]+', ctx.text))[1:8]:
+                if w.group().lower() in lemmas and w.group().lower() not in ('cool', 'cooled') and \
+                        not any(x.start <= w.start() < x.end for x in ctx.mentions):
+                    return [_synthesized(ctx, w.group(), w.start(), True)]
         return []
     return [_synthesized(ctx, m.group(1), m.start(1), True)]
 

@@ -82,6 +82,7 @@ lemmas:
   spray: grease
   let: aux
   leave: aux
+  scrape down: human
   rub in: mix
   work in: mix
   allow: aux
