@@ -9,10 +9,7 @@ Parameters come from the config dataclasses (settings.py); messages are built in
 """
 from __future__ import annotations
 
-import importlib
-from pathlib import Path
 import json
-import re
 import signal
 import threading
 from typing import Any
@@ -38,27 +35,12 @@ from .clients import RosBridgeClient, RosParserClient, RosReasonerClient
 from .executor import PlanExecutor, StatusEvent
 from .help import HelpDesk
 from .journal import Journal
-from .pipeline import RecipeJob, RecipeRunner
+from .pipeline import RecipeJob, RecipeRunner, load_inferencer
 from .service import Executive
-from .settings import build, parameter_table
+from .settings import bag_path, build, journal_file, parameter_table
 from .speech import Speaker
 
 PARAMETERS = parameter_table()   # name: (default, description, range)
-_SAFE_ID = re.compile(r'[^A-Za-z0-9_.-]+')
-
-
-def safe_bag_name(recipe_id: str) -> str:
-    """The recorder's directory name for a recipe id."""
-    return _SAFE_ID.sub('_', recipe_id).strip('._')[:120] or 'recipe'
-
-
-def load_inferencer(spec: str, weights: str = '') -> Any:
-    """'module:callable' (e.g. inference:PlanInferencer.load_default) called with the weights, if any."""
-    module, _, attr = spec.partition(':')
-    obj: Any = importlib.import_module(module)
-    for part in attr.split('.') if attr else []:
-        obj = getattr(obj, part)
-    return obj(weights) if weights else obj()
 
 
 class ExecutiveNode(Node):
@@ -93,7 +75,8 @@ class ExecutiveNode(Node):
         self.runner = RecipeRunner(RosParserClient(self, s.timeouts, clients), RosReasonerClient(self, s.timeouts, clients),
                                    lambda: load_inferencer(n.inferencer, n.plan_weights), core, s.assembly,
                                    self._on_event, self._log)
-        self.executive = Executive(self.runner, n.queue_limit, self._journal(n), self._publish_status,
+        journal = Journal(journal_file(n)) if journal_file(n) else None
+        self.executive = Executive(self.runner, n.queue_limit, journal, self._publish_status,
                                    lambda goal, ev: goal.publish_feedback(C.feedback_msg(ev)), self._log)
         self.create_service(HelpResponse, '/bakebot/help_response', self._on_help_response,
                             callback_group=self._help_group)
@@ -107,13 +90,6 @@ class ExecutiveNode(Node):
         self.executive.start()
         self._publish_status(StatusEvent('idle', message='ready'), '')
         self.get_logger().info('bakebot_executive ready: /bakebot/execute_recipe, /recipe/parsed')
-
-    def _journal(self, n: Any) -> Journal | None:
-        if not n.journal_path:
-            return None
-        path = Path(n.journal_path) if n.journal_path != 'auto' else \
-            Path(n.bag_dir).parent / 'log' / 'bakebot_executive' / 'journal.jsonl'
-        return Journal(path)
 
     def _log(self, level: str, text: str) -> None:
         # one call site per severity: rclpy refuses one site logging at several severities
@@ -129,7 +105,7 @@ class ExecutiveNode(Node):
 
     def bag_path(self, recipe_id: str) -> str:
         """<bag_dir>/<recipe_id>, where the recorder writes the recipe's bag."""
-        return str(Path(self.settings.node.bag_dir) / safe_bag_name(recipe_id)) if recipe_id else ''
+        return bag_path(self.settings.node.bag_dir, recipe_id)
 
     def _stamp(self) -> Any:
         return self.get_clock().now().to_msg()

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
+import importlib
 import threading
 import time
 from typing import Any, Callable
@@ -54,6 +55,16 @@ class Prepared:
 def signature(plan: AssembledPlan) -> tuple[str, ...]:
     """What must not change for a journaled recipe to resume: its steps, in order."""
     return tuple(f'{s.index}:{s.kind}:{s.baking.describe()}' for s in plan.steps)
+
+
+def load_inferencer(spec: str, weights: str = '') -> Any:
+    """'module:callable' (e.g. bakebot_executive.inference:PlanInferencer.load_default), called with the
+    weights file when one is given."""
+    module, _, attr = spec.partition(':')
+    obj: Any = importlib.import_module(module)
+    for part in attr.split('.') if attr else []:
+        obj = getattr(obj, part)
+    return obj(weights) if weights else obj()
 
 
 class _Silent(Exception):

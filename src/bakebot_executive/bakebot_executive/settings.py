@@ -9,7 +9,11 @@ No rclpy here.
 from __future__ import annotations
 
 from dataclasses import dataclass, field, fields
+from pathlib import Path
+import re
 from typing import Any
+
+_SAFE_ID = re.compile(r'[^A-Za-z0-9_.-]+')
 
 
 def param(default: Any, doc: str, rng: tuple | None = None, name: str = '') -> Any:
@@ -92,3 +96,20 @@ def build(values: dict[str, Any]) -> Settings:
     parts = {s: cls(**made[s]) for s, cls, _p in _sections()}
     execution = replace(parts['execution'], defaults=parts['defaults'])
     return Settings(parts['node'], execution, parts['timeouts'], parts['assembly'])
+
+
+def safe_bag_name(recipe_id: str) -> str:
+    """The recorder's directory name for a recipe id."""
+    return _SAFE_ID.sub('_', recipe_id).strip('._')[:120] or 'recipe'
+
+
+def bag_path(bag_dir: str, recipe_id: str) -> str:
+    """<bag_dir>/<recipe_id>, where the recorder writes the recipe's bag ('' without a recipe)."""
+    return str(Path(bag_dir) / safe_bag_name(recipe_id)) if recipe_id else ''
+
+
+def journal_file(node: NodeConfig) -> str:
+    """The journal's path ('' = no journal); auto: next to the bags, <bag_dir>/../log/bakebot_executive/."""
+    if node.journal_path != 'auto':
+        return node.journal_path
+    return str(Path(node.bag_dir).parent / 'log' / 'bakebot_executive' / 'journal.jsonl')
