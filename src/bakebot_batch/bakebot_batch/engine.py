@@ -119,14 +119,17 @@ class Engine:
     """Workers for one job: Ray actors or one in-process worker."""
 
     def __init__(self, job: str | type, options: dict, workers: int | None = None, address: str | None = None,
-                 timeout_s: float = 600.0, log: Callable[[str], None] | None = None, grace_s: float = 30.0) -> None:
-        """grace_s: past timeout_s per record, a Ray worker is killed (the job's own timeout comes first)."""
+                 timeout_s: float = 600.0, log: Callable[[str], None] | None = None, grace_s: float = 30.0,
+                 force_ray: bool = False) -> None:
+        """grace_s: past timeout_s per record, a Ray worker is killed (the job's own timeout comes first);
+        force_ray: Ray even for one local worker (the bench's 1-worker figure)."""
         self.job, self.options = job, options
         self.timeout_s, self.grace_s = float(timeout_s), float(grace_s)
         self._log = log or (lambda m: print(m, file=sys.stderr))
         n = workers or os.cpu_count() or 1
-        self.use_ray = (n > 1 or bool(address)) and ray_available()
-        if (n > 1 or address) and not self.use_ray:
+        wants_ray = n > 1 or bool(address) or force_ray
+        self.use_ray = wants_ray and ray_available()
+        if wants_ray and not self.use_ray:
             self._log('bakebot-batch: Ray is not installed: running in this process (pip install ray)')
         self.stats = RunStats('ray' if self.use_ray else 'in-process', n if self.use_ray else 1)
         self.on_started: Callable[[Any], None] | None = None   # called with each actor (tests, bench)
@@ -146,6 +149,7 @@ class Engine:
                 self._started_ray = True
             self._actor_cls = ray.remote(num_cpus=1, max_restarts=0)(JobWorker)
             self._actors = [self._new_actor() for _ in range(n)]
+            self.worker_info()   # wait until every worker has loaded its job: the run times the work only
         else:
             self._local = JobWorker(job, options)
 

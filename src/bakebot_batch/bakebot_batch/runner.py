@@ -13,7 +13,7 @@ __all__ = ['add_arguments', 'run_corpus', 'CorpusError']
 
 
 def add_arguments(ap: argparse.ArgumentParser, shard_size: int = 500, timeout_s: float = 120.0) -> None:
-    """--workers, --address, --shard-size, --resume, --timeout, --no-progress."""
+    """--workers, --address, --ray, --shard-size, --resume, --timeout, --no-progress."""
     g = ap.add_argument_group('corpus run (bakebot_batch engine)')
     g.add_argument('--workers', type=int, default=None,
                    help='parallel workers (default: all cores; 1 = in this process, without Ray)')
@@ -21,6 +21,7 @@ def add_arguments(ap: argparse.ArgumentParser, shard_size: int = 500, timeout_s:
                    help='join this Ray cluster (e.g. auto, or ray://head:10001) instead of a local Ray')
     g.add_argument('--shard-size', type=int, default=shard_size,
                    help=f'records per shard when one big JSONL is cut (default {shard_size})')
+    g.add_argument('--ray', action='store_true', help='use Ray even with --workers 1')
     g.add_argument('--resume', action='store_true', help='keep the finished shards of an earlier run of --out')
     g.add_argument('--timeout', type=float, default=timeout_s,
                    help=f'seconds per record before its worker is restarted and it is retried (default {timeout_s:g})')
@@ -41,7 +42,7 @@ def run_corpus(job: str, options: dict, corpus: Path, work: Path, args: argparse
     todo = store.open(args.resume)
     total = sum(s.count for s in shards)
     left = sum(s.count for s in todo)
-    engine = Engine(job, options, args.workers, args.address, args.timeout)
+    engine = Engine(job, options, args.workers, args.address, args.timeout, force_ray=getattr(args, 'ray', False))
     try:
         if on_engine is not None:
             on_engine(engine)
