@@ -688,6 +688,8 @@ def candidates(ctx: F.SentenceContext, state: K.KitchenState, frames: Sequence[F
     for combo in itertools.islice(itertools.product(*options), MAX_CANDIDATES):
         acts, verbs = compile_sentence(frames, combo, state, ctx, last_ingredient)
         decisions = tuple(f'{f.family}>{r}' for f, r in zip(frames, combo) if len(f.readings) > 1)
+        if any(d == 'pour>mix' for d in decisions) and not K.run(state, acts).unused:
+            decisions += ('mix:all_in',)       # "Add cornflakes last.": the last addition closes the mixing
         if not out:
             decisions += ('default',)
         key = tuple(a.signature() for a in acts)
@@ -724,6 +726,8 @@ def frame_features(frames: Sequence[Frame], with_akg: bool, ctx: F.SentenceConte
             feats.add('yield_or_note')
         if DESCRIPTIVE.search(ctx.text):
             feats.add('descriptive')
+        if re.search(r'\b(last|lastly|finally)\b', ctx.text, re.I):
+            feats.add('last_step_word')
         feats.add('w0=' + (re.findall(r'[A-Za-z]+', ctx.text) or [''])[0].lower())
     for k, f in enumerate(frames):
         feats.add('v=' + f.lemma)

@@ -226,3 +226,11 @@ def test_placing_on_top_of_the_food_in_the_dish_is_a_sprinkle():
     plan = plan_text('Mix the flour and water. Pour into a baking dish. Place the pecans on top.',
                      ingredients=['flour', 'water', 'pecans'])
     assert prims(plan, 2) == ['sprinkle'] and poured(plan, 2) == ['pecans']
+
+
+def test_the_last_addition_closes_the_mixing_as_in_bakebot_fig4():
+    plan = plan_text((__import__('pathlib').Path(__file__).resolve().parents[3] / 'recipes' /
+                      'afghan_biscuits.txt').read_text())
+    by_sentence = [[a.primitive for a in s.actions] for s in plan.sentences if s.actions]
+    assert by_sentence == [['pour', 'mix'], ['pour', 'mix'], ['pour', 'pour'], ['pour', 'mix'], ['scrape'],
+                           ['preheat', 'bake']]
