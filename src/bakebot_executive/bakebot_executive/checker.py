@@ -15,6 +15,7 @@ import re
 from dataclasses import dataclass
 from typing import Iterable, Sequence
 
+from . import grounding as G
 from . import kitchen as K
 from .inference import PlannedAction
 
@@ -72,7 +73,14 @@ def check(plan, listed: bool = True, texts: Iterable[str] = ()) -> list[Violatio
         all_text = ' '.join(s.text for s in plan.sentences) + ' ' + ' '.join(texts)
         for x in plan.ingredients:
             if x not in used and not _reserved(x, all_text):
-                where = next((s.index for s in plan.sentences if x in s.ingredients), -1)
+                where = next((s.index for s in plan.sentences if x in s.ingredients), None)
+                if where is None:          # named in a form the mention matcher missed: a word of its name
+                    words = [w for w in x.split('_') if len(w) >= 3]
+                    where = next((s.index for s in plan.sentences
+                                  if any(re.search(rf'\b{re.escape(w)}', s.text, re.I) for w in words)), None)
+                if where is None:          # not named at all: the sentence that refers to a group of ingredients
+                    where = next((s.index for s in plan.sentences if any(
+                        rx.search(s.text) for rx in (G.REF_ALL, G.REF_DRY, G.REF_WET, G.REF_FIRST))), -1)
                 out.append(Violation('unused_ingredient', where,
                                      f"listed ingredient '{x}' is never used by the plan", ingredient=x))
     return out

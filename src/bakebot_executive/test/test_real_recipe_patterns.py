@@ -234,3 +234,13 @@ def test_the_last_addition_closes_the_mixing_as_in_bakebot_fig4():
     by_sentence = [[a.primitive for a in s.actions] for s in plan.sentences if s.actions]
     assert by_sentence == [['pour', 'mix'], ['pour', 'mix'], ['pour', 'pour'], ['pour', 'mix'], ['scrape'],
                            ['preheat', 'bake']]
+
+
+def test_an_ingredient_no_sentence_names_goes_to_the_group_reference():
+    plan = plan_text('Cream the butter and sugar. Stir in the remaining ingredients.',
+                     ingredients=['butter', 'sugar', 'oats'])
+    plan.sentences[1].actions.clear()                # as if inference had left the oats out
+    plan.sentences[1].no_action_reason = 'nothing left to do'
+    fixed = checker.repair(plan, checker.check(plan, listed=True))
+    assert [(v.ingredient, v.sentence_index, v.repaired) for v in fixed] == [('oats', 1, True)]
+    assert prims(plan, 1) == ['human'] and checker.check(plan, listed=True) == []
