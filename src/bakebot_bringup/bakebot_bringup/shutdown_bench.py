@@ -93,14 +93,17 @@ class GraphClient:
         self._text = self.node.create_publisher(String, '/recipe/text',
                                                 QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
 
-    def wait_ready(self, timeout_s: float) -> list[str]:
-        """Spin until every configured server answers; the names still missing after the timeout."""
+    def wait_ready(self, timeout_s: float, died=lambda: '') -> list[str]:
+        """Spin until every configured server answers; the names still missing after the timeout or once
+        `died()` names a node that exited (it will not come back: the bench does not respawn)."""
         deadline = time.monotonic() + timeout_s
         while True:
             self._executor.spin_once(timeout_sec=0.1)
             missing = self._probe.missing()
             if not missing or time.monotonic() > deadline:
                 return missing
+            if died():
+                return missing + [f'{died()} exited while starting']
 
     def send_recipe(self, text: str) -> None:
         """Publish on /recipe/text (the executive then runs it) and let DDS deliver it."""
@@ -115,8 +118,13 @@ class GraphClient:
         self._rclpy.try_shutdown(context=self.context)
 
 
-def _pause_then_maybe_busy(client: GraphClient, rng: random.Random, busy: bool) -> None:
-    if busy:
+def _wait_then_pause(client: GraphClient, outcome: StopOutcome, rng: random.Random, ready_timeout_s: float,
+                     died) -> None:
+    """Wait for the graph, then stop it a random moment later: idle, or while a recipe runs."""
+    missing = client.wait_ready(ready_timeout_s, died)
+    if missing:
+        outcome.error = f'graph not ready after {ready_timeout_s:.0f} s: {missing}'
+    elif outcome.busy:
         client.send_recipe(BUSY_RECIPE)
         time.sleep(rng.uniform(1.5, 3.0))   # the executive is parsing, planning or moving when the stop comes
     else:
@@ -135,12 +143,13 @@ def stop_bakebot_up(workdir: Path, cfg: dict, rng: random.Random, busy: bool, ro
                                '--log-dir', str(log_dir), '--no-respawn'],
                               stdout=out, stderr=subprocess.STDOUT, start_new_session=True)
     client = GraphClient(cfg, {n['name'] for n in cfg['nodes'] if not n.get('optional')})
+
+    def died() -> str:
+        found = re.search(r'\] (\w+) exited with code', out_path.read_text(errors='replace'))
+        return found.group(1) if found else ''
+
     try:
-        missing = client.wait_ready(ready_timeout_s)
-        if missing:
-            outcome.error = f'graph not ready after {ready_timeout_s:.0f} s: {missing}'
-        else:
-            _pause_then_maybe_busy(client, rng, busy)
+        _wait_then_pause(client, outcome, rng, ready_timeout_s, died)
         t0 = time.monotonic()
         _sigint_twice(up.pid, rng.uniform(0.05, 0.5))
         try:
@@ -181,12 +190,12 @@ def stop_launch_group(workdir: Path, cfg: dict, config_dir: Path, rng: random.Ra
                                                 stdin=subprocess.DEVNULL, **kwargs)
         pgid = pgid or procs[spec.name].pid
     client = GraphClient(cfg, set(procs))
+
+    def died() -> str:
+        return next((n for n, p in procs.items() if p.poll() is not None), '')
+
     try:
-        missing = client.wait_ready(ready_timeout_s)
-        if missing:
-            outcome.error = f'graph not ready after {ready_timeout_s:.0f} s: {missing}'
-        else:
-            _pause_then_maybe_busy(client, rng, busy)
+        _wait_then_pause(client, outcome, rng, ready_timeout_s, died)
         t0 = time.monotonic()
         try:
             os.killpg(pgid, signal.SIGINT)          # the terminal's Ctrl-C reaches every node
