@@ -14,6 +14,9 @@ robot:
   table_base_xy: [-0.05, 0.0]     # nominal base pose in front of the preparation table
   oven_base_xy: [-0.25, 2.2]     # open-loop drive goal in front of the oven (servoed on the handle)
   oven_insert_base_x: -0.05      # closer in to slide the sheet in / out
+  fridge_torso_lift_m: 0.30      # as at the oven (same door)
+  fridge_base_xy: [-0.25, 2.95]  # in front of the fridge (servoed on its handle)
+  fridge_insert_base_x: -0.05
   base_speed_m_s: 0.6
   base_yaw_rad: 0.0
   arm_speed_rad_s: 1.5           # joint-space execution speed cap (below the URDF limits)
@@ -36,10 +39,16 @@ table:
   size_m: [0.8, 3.0]
   height_m: 0.72
 
-counter:                          # second surface, carries the toaster oven
-  center_xy: [0.85, 2.2]
-  size_m: [0.6, 0.9]
+counter:                          # second surface, beyond the table's left end: cooling rack, toaster oven, fridge
+  center_xy: [0.85, 2.375]
+  size_m: [0.6, 1.95]
   height_m: 0.72
+
+cooling_rack:                     # cool: the sheet rests here while the time passes
+  position_xy: [0.66, 1.70]
+  size_m: [0.26, 0.34]
+  height_m: 0.025
+  wires: 7
 
 particles:
   radius_m: 0.009
@@ -47,6 +56,14 @@ particles:
   per_bowl: 40
   lateral_friction: 0.5
   rolling_friction: 0.0005
+
+mixing:                          # "mixed" = the mixing index of the bowl's particles passed threshold (pr2_sim_bridge.mixing)
+  index: neighbour               # neighbour (k nearest neighbours of another ingredient vs a random mix) | lacey (cells)
+  threshold: 0.85                # 0 segregated, 1 random mixture; a mix passes at or above this (a pour leaves ~0.80)
+  neighbours: 6                  # k of the neighbour index
+  cell_m: 0.03                   # lacey: cubic cells in the bowl frame
+  min_per_cell: 3                # lacey: cells with fewer particles are left out
+  max_extra_rounds: 2            # more rounds of the same circles while the index is below the threshold
 
 ingredient_bowl:
   inner_radius_m: 0.055
@@ -131,7 +148,27 @@ oven:
   thermostat_hysteresis_c: 2.0
   bake_min_fraction_of_setpoint: 0.9
 
+# refrigerate: a counter-top fridge with a drop-down door (opened, loaded and shut like the oven)
+fridge:
+  front_x_m: 0.56
+  center_y_m: 2.95
+  outer_m: [0.40, 0.50, 0.30]
+  feet_m: 0.03
+  wall_m: 0.02
+  rack_m: 0.03
+  door_thickness_m: 0.02
+  door_mass_kg: 0.8
+  door_friction_nm: 0.6
+  door_open_min_rad: 1.2
+  door_closed_max_rad: 0.06
+  door_max_rad: 1.62
+  handle_height_m: 0.24
+  handle_offset_m: 0.04
+  handle_width_m: 0.28
+  inside_c: 4.0                  # reported temperature of what is inside (no thermal model)
+
 # cuttable ingredients are small solid bodies placed on the cutting board by mise_en_place
 solid_ingredient:
   size_m: [0.08, 0.06, 0.05]
+  board_offsets_y_m: [0.0, -0.09, 0.09]   # places on the board (y from its centre): every solid of a mise en place
   mass_kg: 0.15

@@ -8,6 +8,7 @@ Usage::
     pr2-bench sim  [...]     # delegated to pr2_sim_bridge.sim_bench (world half)
     pr2-bench tf   [--seconds 20] [--json]   # bridge CPU per second with and without /tf (node_bench)
     pr2-bench rtf  [--recipes ...] [--json]  # real-time factor of motion phases and waits on inferred plans
+    pr2-bench mixing [--recipe recipes/afghan_biscuits.txt] [--json]   # mixing index before/after each mix
 
 Each prints a progress bar (stderr), a table, and with ``--json`` the last line on stdout is one
 JSON object:
@@ -347,9 +348,11 @@ def build_parser() -> argparse.ArgumentParser:
     from .node_bench import add_tf_arguments
     add_tf_arguments(tf)
     rtf = sub.add_parser('rtf', help='real-time factor of motions and waits on inferred recipe plans')
-    from .plan_bench import add_rtf_arguments
+    from .plan_bench import add_mixing_arguments, add_rtf_arguments
     add_rtf_arguments(rtf)
-    for s in (ik, pl, sm, tf, rtf):
+    mx = sub.add_parser('mixing', help='mixing index before and after each mix of an inferred recipe plan')
+    add_mixing_arguments(mx)
+    for s in (ik, pl, sm, tf, rtf, mx):
         s.add_argument('--seed', type=int, default=0)
         s.add_argument('--json', action='store_true', help='last stdout line is one JSON object')
     for s in (ik, pl):
@@ -377,6 +380,9 @@ def main(argv=None) -> int:
         elif args.cmd == 'rtf':
             from .plan_bench import run_rtf
             out = run_rtf(args)
+        elif args.cmd == 'mixing':
+            from .plan_bench import run_mixing
+            out = run_mixing(args)
         elif args.cmd == 'tf':
             from .node_bench import run_tf
             out = run_tf(args)

@@ -54,6 +54,8 @@ def capture(world: World, prims=None) -> dict:
             if obj.kind == 'ingredient_bowl':
                 rec['slot'] = int(obj.geometry['slot'])
             if obj.kind == 'solid_ingredient':
+                rec['slot'] = int(obj.geometry.get('slot', 0))
+                rec['home_xy'] = _floats(obj.geometry.get('home_xy', pos[:2]))
                 rec['pieces'] = []
                 for b in obj.geometry['pieces']:
                     bpos, born = p.getBasePositionAndOrientation(b, physicsClientId=c)
@@ -76,6 +78,7 @@ def capture(world: World, prims=None) -> dict:
             'oven': {'temperature_c': w.oven.temperature_c, 'setpoint_c': w.oven.setpoint_c,
                      'heater_on': bool(w.oven.heater_on), 'bake_target_c': w.bake_target_c,
                      'door_angle_rad': w.door_angle()},
+            'doors': {k: w.door_angle(k) for k in w.door_bodies},
             'bake_log': dict(w.bake_log),
             'objects': objects, 'particles': particles,
             'held': {arm: name for arm, (_, name) in w.constraints.items()},
@@ -131,6 +134,9 @@ def _restore_locked(w: World, data: dict) -> None:
     w.oven.heater_on = bool(o['heater_on'])
     w.bake_target_c = float(o['bake_target_c'])
     p.resetJointState(w.oven_body, 0, float(o['door_angle_rad']), 0.0, physicsClientId=c)
+    for key, angle in data.get('doors', {}).items():   # the fridge's (older checkpoints: the oven's only)
+        if key in w.door_bodies:
+            p.resetJointState(w.door_bodies[key], 0, float(angle), 0.0, physicsClientId=c)
     w.bake_log.clear()
     w.bake_log.update({k: float(v) for k, v in data['bake_log'].items()})
     for rec in data['objects']:
@@ -183,7 +189,9 @@ def _object(w: World, rec: dict) -> WorldObject:
             w._knife_passes(b)
             pieces.append(b)
         obj = WorldObject(name, kind, pieces[0], {'size': list(w.cfg['solid_ingredient']['size_m']),
-                                                  'pieces': pieces})
+                                                  'pieces': pieces, 'slot': int(rec.get('slot', 0)),
+                                                  'home_xy': list(rec.get('home_xy')
+                                                                  or rec['pieces'][0]['position'][:2])})
         w.objects[name] = obj
         return obj
     raise CheckpointError(f'cannot restore object {name!r} of kind {kind!r}')

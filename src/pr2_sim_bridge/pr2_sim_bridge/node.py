@@ -55,7 +55,7 @@ from .primitives import Primitives, Settings
 from .tf_frames import FrameTree, object_transforms, optical_frame
 
 CAMERA_FRAME = 'head_camera_optical_frame'
-from .world import World, load_kitchen_config
+from .world import DOOR_APPLIANCES, World, load_kitchen_config
 
 
 def _pose(position, orientation) -> Pose:
@@ -204,10 +204,12 @@ class Pr2SimBridge(Node):
         self.js_pub.publish(msg)
         if self.publish_tf:
             base, poses = self.world.scene_snapshot()
-            door = {k: v for k, v in poses.items() if k == 'oven_door'}
+            doors = {f'{k}_door': k for k in DOOR_APPLIANCES}   # hinge frames: child of the appliance
             tfs = [self.frames.base_transform(*base)] + object_transforms(
-                self.world_frame, {k: v for k, v in poses.items() if k != 'oven_door'})
-            tfs += object_transforms('oven', door)
+                self.world_frame, {k: v for k, v in poses.items() if k not in doors})
+            for door, appliance in doors.items():
+                if door in poses:
+                    tfs += object_transforms(appliance, {door: poses[door]})
             if self.tf_robot_links:
                 tfs += self.frames.moving_transforms(names, pos)
             self.tf_pub.publish(TFMessage(transforms=_stamped(tfs, msg.header.stamp)))

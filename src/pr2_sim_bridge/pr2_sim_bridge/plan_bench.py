@@ -87,7 +87,9 @@ def run_recipe(ref: str, inferencer, senses, log=print) -> dict:
             s = world.sim_time
             r = prims.run(prim, target, dest, params)
             steps.append({'primitive': prim, 'target': target, 'outcome': r.outcome, 'sim_s': world.sim_time - s,
-                          'wall_s': time.perf_counter() - t, 'detail': r.detail or r.failure_reason})
+                          'wall_s': time.perf_counter() - t, 'detail': r.detail or r.failure_reason,
+                          'data': {k: v for k, v in r.data.items() if k.startswith('mixing_')
+                                   or k in ('extra_rounds', 'containment', 'placed_on')}})
             log(f'  {prim:14s} {target:14s} {"ok" if r.success else r.outcome:10s} sim {world.sim_time - s:7.1f} s '
                 f'wall {time.perf_counter() - t:6.2f} s')
         wall = time.perf_counter() - t_all
@@ -133,6 +135,38 @@ def run_rtf(args) -> dict:
     if args.out:
         Path(args.out).write_text(json.dumps(out, indent=1))
     return out
+
+
+def run_mixing(args) -> dict:
+    """``pr2-bench mixing``: the mixing index before and after each mix of a recipe's inferred plan."""
+    from bakebot_executive import inference
+    inferencer = inference.PlanInferencer.load_default()
+    senses, _ = inference.default_core_of()
+    r = run_recipe(args.recipe, inferencer, senses)
+    mixes = [dict(step['data'], outcome=step['outcome'], target=step['target'], n=k + 1)
+             for k, step in enumerate(s for s in r['steps'] if s['primitive'] == 'mix')]
+    threshold = next((m['mixing_threshold'] for m in mixes if 'mixing_threshold' in m), float('nan'))
+    print(f"{args.recipe}: {len(mixes)} mixes (mixed at index >= {threshold:.2f}, "
+          f"kitchen.yaml mixing.index / threshold)")
+    print(f"{'mix':>4s} {'before':>7s} {'after':>7s} {'extra rounds':>13s} {'outcome':>10s}  per ingredient after")
+
+    def fmt(v):
+        return '   -' if v is None else f'{v:7.3f}'
+    for m in mixes:
+        per = ', '.join(f'{k} {v:.2f}' for k, v in sorted((m.get('mixing_index_per_ingredient') or {}).items())
+                        if v is not None)
+        print(f"{m['n']:4d} {fmt(m.get('mixing_index_before'))} {fmt(m.get('mixing_index_after'))} "
+              f"{m.get('extra_rounds', 0):13d} {m['outcome']:>10s}  {per}")
+    out = {'recipe': args.recipe, 'mixes': mixes, 'threshold': threshold,
+           'steps_ok': r['ok'], 'steps': r['n'], 'load_1min': os.getloadavg()[0]}
+    print(f"steps ok {r['ok']}/{r['n']} (load {out['load_1min']:.1f})")
+    return out
+
+
+def add_mixing_arguments(parser) -> None:
+    """Options of ``pr2-bench mixing``."""
+    parser.add_argument('--recipe', default='recipes/afghan_biscuits.txt',
+                        help='recipe file (relative to the repository) or own/<annotated recipe>')
 
 
 def add_rtf_arguments(parser) -> None:

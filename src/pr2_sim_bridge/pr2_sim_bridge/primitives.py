@@ -21,13 +21,12 @@ import numpy as np
 
 from . import perception as P
 from .motion import Motion, MotionResult, quat_from_axes, quat_matrix
-from .world import World, normalize_name
+from .world import DOOR_APPLIANCES, World, normalize_name
 
 CLOCK = ('12', '3', '6', '9')
 # direction from the bowl centre to the rim point of each clock position (robot faces +x)
 CLOCK_DIR = {'12': (1.0, 0.0), '3': (0.0, -1.0), '6': (-1.0, 0.0), '9': (0.0, 1.0)}
 CUT_PRIMITIVES = ('cut', 'slice', 'dice', 'halve', 'quarter', 'julienne', 'chop', 'mince')
-BATTER_COLOUR = (0.62, 0.42, 0.25, 1)
 BAKED_COLOUR = (0.38, 0.22, 0.1, 1)
 # names the plan may use for the fixed objects (BakeBot: pour(butter, bowl), bake(pan, 20))
 ALIASES = {'bowl': 'mixing_bowl', 'mixing': 'mixing_bowl', 'pan': 'cookie_sheet', 'tray': 'cookie_sheet',
@@ -209,7 +208,8 @@ class Primitives:
         self._ok(self.m.drive_base(x, y, 0.0, speed=speed), 'base motion')
         self.w.base_location = location
         rc = self.w.cfg['robot']
-        torso = rc.get('oven_torso_lift_m', rc['torso_lift_m']) if location == 'oven' else rc['torso_lift_m']
+        torso = rc.get(f'{location}_torso_lift_m', rc['torso_lift_m']) if location in DOOR_APPLIANCES \
+            else rc['torso_lift_m']
         if abs(self.m.torso() - torso) > 0.005:
             self.m.set_torso(torso)
             self.w.step(int(0.2 / self.w.dt))
@@ -425,24 +425,23 @@ class Primitives:
             if k.startswith('consistency_'):
                 params['consistency_' + normalize_name(k[len('consistency_'):])] = params[k]
         bowls = [i for i in ingredients if params.get(f'consistency_{i}', 'powder') != 'solid']
+        solids = [i for i in ingredients if i not in bowls]
         if len(bowls) > slots:
             raise StepFailed(f'{len(bowls)} ingredient bowls do not fit the {slots} table slots')
+        board_slots = len(self.w.cfg['solid_ingredient'].get('board_offsets_y_m', [0.0]))
+        if len(solids) > board_slots:
+            raise StepFailed(f'{len(solids)} solid ingredients do not fit the {board_slots} places '
+                             'on the cutting board')
         self._plan_steps(3)
         self._step('reset_kitchen', 'mixing bowl, sheet, oven')
         self.w.reset()
         self.m.reset_planner()   # the checker mirrors the new bodies
         self.metrics = {k: [] for k in self.metrics}
         self._step('lay_out_bowls', ', '.join(ingredients))
-        slot = 0
-        solids = []
-        for ing in ingredients:
-            cons = str(params.get(f'consistency_{ing}', 'powder'))
-            if cons == 'solid' and not solids:
-                self.w.add_solid_ingredient(ing)
-                solids.append(ing)
-            else:
-                self.w.add_ingredient_bowl(ing, slot, consistency=cons)
-                slot += 1
+        for k, ing in enumerate(solids):
+            self.w.add_solid_ingredient(ing, k)
+        for slot, ing in enumerate(bowls):
+            self.w.add_ingredient_bowl(ing, slot, consistency=str(params.get(f'consistency_{ing}', 'powder')))
         for ing in bowls:
             self.w.wake(ing)
         self.w.step(int(0.4 / self.w.dt))
@@ -612,6 +611,7 @@ class Primitives:
         self.grasp_bowl('l', target, str(params.get('grasp_orientation', '9')))
         self.grasp_utensil('r', 'spatula')
         self.w.wake(target)
+        index_before = self.w.mixing_index(target)
         ids, pts0 = self.w.particle_positions()
         g = bowl.geometry
         sp = self.w.objects['spatula'].geometry
@@ -647,8 +647,18 @@ class Primitives:
             sp_pos, _ = self.w.pose('spatula')
             tips.append(sp_pos - np.array([0, 0, sp['length']]))
         self.m.step_cb = record
+        mc = self.w.cfg.get('mixing', {})
+        threshold = float(mc.get('threshold', 0.85))
+        extra = 0
         try:
             self._ok(self.m.follow_poses('r', way), f'{motion} mixing')
+            index_after = self.w.mixing_index(target)
+            # a cook looks and stirs on while it is not mixed yet
+            while not index_after.passed(threshold) and extra < int(mc.get('max_extra_rounds', 0)):
+                extra += 1
+                self._step(f'mix_{motion}_more', f'index {index_after.value:.2f} < {threshold:.2f}')
+                self._ok(self.m.follow_poses('r', way), f'{motion} mixing (round {extra + 1})')
+                index_after = self.w.mixing_index(target)
         finally:
             self.m.step_cb = None
         self._step('lift_spatula', '')
@@ -673,19 +683,30 @@ class Primitives:
         sel, pts = self.w.particle_positions()
         for pt, in_bowl in zip(sel, self.w.inside_bowl(target, pts)):
             if in_bowl:
-                pt.state = 'mixed'              # sticky batter from now on (set when it is woken)
-                self.w.set_particle_colour(pt, BATTER_COLOUR)
+                pt.state = 'mixed'   # sticky batter from now on (set when it is woken); keeps its colour
                 if pt.active:
                     self.w.set_batter_dynamics(pt)
-        bowl.state = 'mixed'
-        detail = f'{motion} x{reps} at {frac:.2f} of the radius; {n1}/{n0} particles stayed in {target} ' \
+        mixed = index_after.passed(threshold)
+        if mixed:
+            bowl.state = 'mixed'
+
+        def fmt(ix):
+            return '-' if ix.value is None else f'{ix.value:.2f}'
+        detail = f'{motion} x{reps}' + (f' + {extra} rounds' if extra else '') + \
+                 f' at {frac:.2f} of the radius; mixing index {fmt(index_before)} -> ' \
+                 f'{fmt(index_after)} (mixed at {threshold:.2f}); {n1}/{n0} particles stayed in {target} ' \
                  f'({contain * 100:.1f}%), {moved * 100:.0f}% of the grains moved, spatula tip inside the bowl ' \
                  f'{inside * 100:.0f}% of the time'
-        data = {'containment': contain, 'moved_fraction': moved, 'tip_inside': inside}
+        data = {'containment': contain, 'moved_fraction': moved, 'tip_inside': inside,
+                'mixing_index_before': index_before.value, 'mixing_index_after': index_after.value,
+                'mixing_index_per_ingredient': index_after.per_ingredient,
+                'mixing_threshold': threshold, 'extra_rounds': extra}
         if contain < self.s.min_mix_containment:
             return False, f'spilled while mixing: {detail}', data
         if inside < 0.9:
             return False, f'spatula left the bowl while mixing: {detail}', data
+        if not mixed:
+            return False, f'not mixed: {detail}', data
         return True, detail, data
 
     def arm_spatula(self) -> str:
@@ -805,12 +826,12 @@ class Primitives:
         return True, f'oven at {oven.temperature_c:.1f} degC (set {t_c:.0f}) after {self.w.sim_time - t0:.0f} s', \
             {'preheat_s': self.w.sim_time - t0}
 
-    def _oven_base(self) -> tuple[float, float]:
-        return tuple(self.w.cfg['robot']['oven_base_xy'])
+    def _oven_base(self, appliance: str = 'oven') -> tuple[float, float]:
+        return tuple(self.w.cfg['robot'][f'{appliance}_base_xy'])
 
-    def perceive_handle(self) -> np.ndarray:
-        """Locate the oven handle in the head camera's point cloud; sets the oven's perceived pose."""
-        oc = self.w.objects['oven'].geometry
+    def perceive_handle(self, appliance: str = 'oven') -> np.ndarray:
+        """Locate the oven's (or fridge's) handle in the head camera's point cloud; sets its perceived pose."""
+        oc = self.w.objects[appliance].geometry
         guess = np.array([oc['front_x'] - 0.05, oc['center_y'], oc['hinge_z'] + oc['handle_height']])
         self.m.point_head(guess)
         cap = self.cam.capture()
@@ -819,34 +840,34 @@ class Primitives:
         try:
             centre, info = P.locate_handle(cap['points_world'], lo, hi)
         except ValueError as exc:
-            raise StepFailed(f'perception: oven handle not found ({exc})') from exc
-        err = float(np.linalg.norm(centre - self.w.handle_position()))
-        self.perception_errors['oven_handle'] = err
-        self.w.objects['oven'].perceived_pose = (centre.tolist(), [0, 0, 0, 1])
+            raise StepFailed(f'perception: {appliance} handle not found ({exc})') from exc
+        err = float(np.linalg.norm(centre - self.w.handle_position(appliance)))
+        self.perception_errors[f'{appliance}_handle'] = err
+        self.w.objects[appliance].perceived_pose = (centre.tolist(), [0, 0, 0, 1])
         return centre
 
-    def _go_to_oven(self) -> np.ndarray:
-        """Drive to the oven (open loop), then servo the base on the detected handle."""
-        bx, by = self._oven_base()
-        self._drive(bx, by, 'oven')
-        h = self.perceive_handle()
-        oc = self.w.objects['oven'].geometry
+    def _go_to_oven(self, appliance: str = 'oven') -> np.ndarray:
+        """Drive to the oven or the fridge (open loop), then servo the base on the detected handle."""
+        bx, by = self._oven_base(appliance)
+        self._drive(bx, by, appliance)
+        h = self.perceive_handle(appliance)
+        oc = self.w.objects[appliance].geometry
         # servo: put the handle at its nominal place relative to the base (right shoulder in line)
         nominal = np.array([oc['front_x'] - oc['door_thickness'] - oc['handle_offset'] + 0.01 - bx,
                             oc['center_y'] - by - 0.19])
         dx = (h[0] - bx) - nominal[0]
         dy = (h[1] - by) - nominal[1]
         if abs(dx) > 0.005 or abs(dy) > 0.005:
-            self._drive(bx + dx, by + dy, 'oven')
-            h = self.perceive_handle()
+            self._drive(bx + dx, by + dy, appliance)
+            h = self.perceive_handle(appliance)
         return h
 
-    def open_door(self) -> None:
+    def open_door(self, appliance: str = 'oven') -> None:
         """Grasp the handle, pull it along the door arc, let go: the door falls fully open."""
-        oc = self.w.objects['oven'].geometry
-        if self.w.door_angle() >= self.w.cfg['oven']['door_open_min_rad']:
+        oc = self.w.objects[appliance].geometry
+        if self.w.door_angle(appliance) >= self.w.cfg[appliance]['door_open_min_rad']:
             return
-        h = self._go_to_oven()
+        h = self._go_to_oven(appliance)
         arm = 'r'
         quat = quat_from_axes([1, 0, 0], [0, 0, 1])
         self._step('grasp_handle', f'handle seen at ({h[0]:.2f}, {h[1]:.2f}, {h[2]:.2f})')
@@ -855,10 +876,10 @@ class Primitives:
         self._ok(self.m.move_cartesian(arm, h + [0.005, 0, 0], quat, step_m=0.01), 'approach the handle')
         self.m.set_gripper(arm, self.w.cfg['robot']['gripper_closed'])
         tool, _ = self.w.tool_pose(arm)
-        if np.linalg.norm(tool - self.w.handle_position()) > 0.025:
+        if np.linalg.norm(tool - self.w.handle_position(appliance)) > 0.025:
             self.m.set_gripper(arm, self.w.cfg['robot']['gripper_open'])
-            raise StepFailed(f'missed the oven handle by {np.linalg.norm(tool - self.w.handle_position()):.3f} m')
-        self.w.attach(arm, 'oven', p2p=True)
+            raise StepFailed(f'missed the {appliance} handle by {np.linalg.norm(tool - self.w.handle_position(appliance)):.3f} m')
+        self.w.attach(arm, appliance, p2p=True)
         self._step('open_door', 'pull along the door arc')
         hinge = np.array([oc['front_x'], h[1], oc['hinge_z']])
         rel = h - hinge
@@ -876,23 +897,23 @@ class Primitives:
         tp, tq = self.w.tool_pose(arm)
         self.m.move_cartesian(arm, tp + [-0.06, 0, 0.05], tq)
         self.w.step(int(1.0 / self.w.dt))
-        ang = self.w.door_angle()
+        ang = self.w.door_angle(appliance)
         self._home_arm(arm)
-        if ang < self.w.cfg['oven']['door_open_min_rad']:
-            raise StepFailed(f'oven door only opened to {math.degrees(ang):.0f} deg' +
+        if ang < self.w.cfg[appliance]['door_open_min_rad']:
+            raise StepFailed(f'{appliance} door only opened to {math.degrees(ang):.0f} deg' +
                              ('' if r.ok else f' ({r.reason})'))
 
-    def close_door(self, arm: str = 'r') -> None:
+    def close_door(self, arm: str = 'r', appliance: str = 'oven') -> None:
         """Take the handle of the open door again and lift it along the arc until the door is shut."""
-        oc = self.w.objects['oven'].geometry
+        oc = self.w.objects[appliance].geometry
         self._step('close_door', 'lift the door by its handle')
-        if self.w.door_angle() <= self.w.cfg['oven']['door_closed_max_rad']:
+        if self.w.door_angle(appliance) <= self.w.cfg[appliance]['door_closed_max_rad']:
             return
-        bx, by = self._oven_base()
-        self._drive(bx, oc['center_y'] + 0.19, 'oven')
-        ang = self.w.door_angle()
+        bx, by = self._oven_base(appliance)
+        self._drive(bx, oc['center_y'] + 0.19, appliance)
+        ang = self.w.door_angle(appliance)
         # the handle of the open door, from the perceived closed-door handle and the hinge model
-        hc = np.array(self.w.objects['oven'].perceived_pose[0]) if self.w.objects['oven'].perceived_pose \
+        hc = np.array(self.w.objects[appliance].perceived_pose[0]) if self.w.objects[appliance].perceived_pose \
             else np.array([oc['front_x'] - 0.05, oc['center_y'], oc['hinge_z'] + oc['handle_height']])
         hinge = np.array([oc['front_x'], hc[1], oc['hinge_z']])
         rel = hc - hinge
@@ -909,9 +930,9 @@ class Primitives:
         self._ok(self.m.move_cartesian(arm, h + [0.005, 0, 0], quat, step_m=0.01), 'approach the handle')
         self.m.set_gripper(arm, self.w.cfg['robot']['gripper_closed'])
         tool, _ = self.w.tool_pose(arm)
-        if np.linalg.norm(tool - self.w.handle_position()) > 0.03:
-            raise StepFailed(f'missed the open door handle by {np.linalg.norm(tool - self.w.handle_position()):.3f} m')
-        self.w.attach(arm, 'oven', p2p=True)
+        if np.linalg.norm(tool - self.w.handle_position(appliance)) > 0.03:
+            raise StepFailed(f'missed the open door handle by {np.linalg.norm(tool - self.w.handle_position(appliance)):.3f} m')
+        self.w.attach(arm, appliance, p2p=True)
         n = 16
         # aim a little past closed: the door stops against the frame (joint limit)
         way = [(handle_at(ang - (ang + 0.06) * k / n), quat) for k in range(1, n + 1)]
@@ -922,12 +943,12 @@ class Primitives:
         self.m.move_cartesian(arm, tp + [-0.08, 0, 0], tq)
         self.w.step(int(0.3 / self.w.dt))
         self._home_arm(arm)
-        ang = self.w.door_angle()
-        if ang > self.w.cfg['oven']['door_closed_max_rad']:
-            raise StepFailed(f'oven door still open at {math.degrees(ang):.0f} deg' +
+        ang = self.w.door_angle(appliance)
+        if ang > self.w.cfg[appliance]['door_closed_max_rad']:
+            raise StepFailed(f'{appliance} door still open at {math.degrees(ang):.0f} deg' +
                              ('' if r.ok else f' ({r.reason})'))
 
-    def _grasp_sheet(self, arm: str, centre, in_oven: bool = False) -> None:
+    def _grasp_sheet(self, arm: str, centre, in_oven: bool = False, appliance: str = 'oven') -> None:
         """Pinch the sheet's near lip (centre = perceived or known sheet centre)."""
         sg = self.w.objects['cookie_sheet'].geometry
         # pitched 0.2 rad down: keeps the wrist away from its straight (singular) configuration
@@ -937,7 +958,7 @@ class Primitives:
         if not in_oven:   # pre-grasp a little higher: the fingers clear the table
             self._ok(self.m.move_arm_to_pose(arm, lip + [-0.07, 0, 0.03], quat), 'reach the sheet')
         else:   # planned to a safe point in front of the cavity, then straight in over the open door
-            front = np.array([self.w.objects['oven'].geometry['front_x'] - 0.15, lip[1], lip[2] + 0.16])
+            front = np.array([self.w.objects[appliance].geometry['front_x'] - 0.15, lip[1], lip[2] + 0.16])
             self._ok(self.m.move_arm_to_pose(arm, front, quat), 'reach in front of the oven')
             self._ok(self.m.move_cartesian(arm, [front[0], lip[1], lip[2] + 0.02], quat), 'down to the cavity')
             self._ok(self.m.move_cartesian(arm, lip + [-0.07, 0, 0.02], quat), 'reach into the oven')
@@ -969,7 +990,6 @@ class Primitives:
         if not math.isfinite(t_c):
             raise StepFailed('the oven is not preheated and no temperature_c was given')
         self._plan_steps(16)
-        data = {}
         if abs(self.w.oven.setpoint_c - t_c) > 1 or self.w.oven.temperature_c < t_c - 5:
             ok, detail, _ = self._p_preheat('preheat', 'oven', '', {'temperature_c': t_c})
             if not ok:
@@ -980,53 +1000,10 @@ class Primitives:
             if pt.container == target and pt.state == 'raw':
                 pt.state = 'mixed'
         self.w.bake_log.pop(target, None)
-        # 1. open the door
-        self._step('drive_to_oven', 'open-loop, then servo on the handle')
-        self.open_door()
-        # 2. fetch the sheet
-        self._step('drive_to_table', '')
-        sy = (sheet.perceived_pose[0][1] if sheet.perceived_pose else sheet.geometry['home_xy'][1])
-        self._drive_for_arm('l', sy)
-        self.perceive([target])
-        self.w.wake(target)
-        sc = self._perceived(target)
-        self._grasp_sheet('l', sc)
-        self._step('lift_sheet', '')
-        tp, tq = self.w.tool_pose('l')
-        self._ok(self.m.move_cartesian('l', tp + [0, 0, 0.09], tq), 'lift the sheet')
-        oc = self.w.objects['oven'].geometry
-        self._step('carry_to_oven', '')
-        bx, by = self.w.base_xy
-        obx, oby = self._oven_base()
-        ix = float(self.w.cfg['robot']['oven_insert_base_x'])
-        self._drive(obx, oc['center_y'] - 0.19, 'oven')
-        # 3. insert: line up in front of the cavity, drive in, slide the sheet onto the oven floor
-        self._step('insert_sheet', '')
-        sg = sheet.geometry
-        tp, tq = self.w.tool_pose('l')
-        # tool targets: the lip just inside the door plane, the sheet 2 cm above the rack
-        z_in = oc['floor_z'] + 0.02 + sg['lip_z']
-        x_in = oc['front_x'] + 0.025
-        self._ok(self.m.move_cartesian('l', [tp[0], oc['center_y'], z_in + 0.02], tq), 'line up with the oven')
-        self._drive(ix, oc['center_y'] - 0.19, 'oven')
-        tp, tq = self.w.tool_pose('l')
-        self._ok(self.m.move_cartesian('l', [x_in, oc['center_y'], z_in + 0.02], tq, step_m=0.02), 'slide in')
-        self._ok(self.m.move_cartesian('l', [x_in, oc['center_y'], z_in], tq, step_m=0.01), 'set down')
-        self.release('l')
-        tp, tq = self.w.tool_pose('l')
-        self._ok(self.m.move_cartesian('l', tp + [-0.1, 0, 0.0], tq), 'withdraw')
-        self._drive(obx, oc['center_y'] - 0.19, 'oven')
-        self._home_arm('l')
-        self.w.step(int(0.3 / self.w.dt))
-        inside = self.w.objects_in_oven()
-        if target not in inside:
-            spos, _ = self.w.pose(target)
-            return False, ('the sheet is not inside the oven after inserting it (it is on '
-                           f'{self.w.support_of(target)} at {np.round(spos, 3).tolist()})'), {}
-        sheet.holder = 'oven'
-        self._drive(obx, oc['center_y'], 'oven')
-        self.close_door('r')
-        # 4. bake: time passes (the oven model regulates; nothing moves)
+        failed = self._sheet_into(target, 'oven')
+        if failed:
+            return False, failed, {}
+        # bake: time passes (the oven model regulates; nothing moves)
         self._step('bake', f'{duration:.0f} s at {t_c:.0f} degC')
         self.w.sleep()
         # the recipe time counts while the oven is closed and hot (it cooled a little with the door open)
@@ -1040,37 +1017,7 @@ class Primitives:
             if pt.container == target or pt.state == 'mixed':
                 pt.state = 'baked'
                 self.w.set_particle_colour(pt, BAKED_COLOUR)
-        # 5. take it out
-        self.open_door()
-        self._drive(obx, oc['center_y'] - 0.19, 'oven')
-        self._step('take_out', '')
-        spos, _ = self.w.pose(target)   # the sheet sits where the robot put it (checked above)
-        self.w.wake(target)
-        self._grasp_sheet('l', spos, in_oven=True)
-        tp, tq = self.w.tool_pose('l')
-        self._ok(self.m.move_cartesian('l', tp + [0, 0, 0.015], tq, step_m=0.01), 'lift off the oven floor')
-        self._ok(self.m.move_cartesian('l', tp + [-0.1, 0, 0.015], tq), 'pull the sheet out')
-        self._drive(obx, oc['center_y'] - 0.19, 'oven')
-        tp, tq = self.w.tool_pose('l')
-        self._ok(self.m.move_cartesian('l', tp + [-0.1, 0, 0.0], tq), 'clear the oven')
-        self._step('carry_to_table', '')
-        home = sheet.geometry['home_xy']
-        self._drive(self._table_x(), home[1] - 0.19, 'table')
-        tp, tq = self.w.tool_pose('l')
-        top = self.w.cfg['table']['height_m']
-        lip = np.array([home[0] + sg['lip_x'], home[1], top + sg['lip_z']])
-        self._ok(self.m.move_cartesian('l', lip + [0, 0, 0.04], tq), 'sheet over the table')
-        self._ok(self.m.move_cartesian('l', lip + [0, 0, 0.004], tq, step_m=0.01), 'set down')
-        self.release('l', retreat=[-0.06, 0, 0.03])
-        self._home_arm('l')
-        self.w.step(int(0.3 / self.w.dt))
-        n_after = sum(self.w.contents(target).values())
-        sheet.holder = self.w.support_of(target)
-        # back to the oven to shut the door (the sheet is safe on the table)
-        self._step('drive_to_oven', 'close the door')
-        self.close_door('r')
-        self._home_base()
-        sheet.holder = self.w.support_of(target)
+        n_after = self._sheet_out_of(target, 'oven')
         sheet.state = 'baked'
         detail = f'baked {baked:.0f} s of {duration:.0f} s at {t_c:.0f} degC; sheet back on the {sheet.holder} with ' \
                  f'{n_after}/{n_sheet} particles; door {math.degrees(self.w.door_angle()):.0f} deg'
@@ -1081,14 +1028,121 @@ class Primitives:
             return False, f'sheet not back on the table: {detail}', data
         return True, detail, data
 
+    def _fetch_sheet(self, target: str, put_at=None) -> None:
+        """Pick the sheet up by its lip (left arm) and lift it: from the table where perception
+        finds it, or from where the robot put it (``put_at``, e.g. the cooling rack)."""
+        sheet = self.w.objects[target]
+        if put_at is None:
+            sy = (sheet.perceived_pose[0][1] if sheet.perceived_pose else sheet.geometry['home_xy'][1])
+            self._drive_for_arm('l', sy)
+            self.perceive([target])
+            sc = self._perceived(target)
+        else:
+            self._drive(self._table_x(), put_at[1] - 0.19, 'table')
+            sc, _ = self.w.pose(target)
+        self.w.wake(target)
+        self._grasp_sheet('l', sc)
+        self._step('lift_sheet', '')
+        tp, tq = self.w.tool_pose('l')
+        self._ok(self.m.move_cartesian('l', tp + [0, 0, 0.09], tq), 'lift the sheet')
+
+    def _sheet_into(self, target: str, appliance: str) -> str:
+        """Open the appliance, carry the sheet from the table onto its floor, shut the door.
+        Returns why it failed ('' when the sheet is inside)."""
+        self._step(f'drive_to_{appliance}', 'open-loop, then servo on the handle')
+        self.open_door(appliance)
+        self._step('drive_to_table', '')
+        self._fetch_sheet(target)
+        oc = self.w.objects[appliance].geometry
+        self._step(f'carry_to_{appliance}', '')
+        obx, _ = self._oven_base(appliance)
+        ix = float(self.w.cfg['robot'][f'{appliance}_insert_base_x'])
+        self._drive(obx, oc['center_y'] - 0.19, appliance)
+        # insert: line up in front of the cavity, drive in, slide the sheet onto the floor
+        self._step('insert_sheet', '')
+        sg = self.w.objects[target].geometry
+        tp, tq = self.w.tool_pose('l')
+        # tool targets: the lip just inside the door plane, the sheet 2 cm above the rack
+        z_in = oc['floor_z'] + 0.02 + sg['lip_z']
+        x_in = oc['front_x'] + 0.025
+        self._ok(self.m.move_cartesian('l', [tp[0], oc['center_y'], z_in + 0.02], tq),
+                 f'line up with the {appliance}')
+        self._drive(ix, oc['center_y'] - 0.19, appliance)
+        tp, tq = self.w.tool_pose('l')
+        self._ok(self.m.move_cartesian('l', [x_in, oc['center_y'], z_in + 0.02], tq, step_m=0.02), 'slide in')
+        self._ok(self.m.move_cartesian('l', [x_in, oc['center_y'], z_in], tq, step_m=0.01), 'set down')
+        self.release('l')
+        tp, tq = self.w.tool_pose('l')
+        self._ok(self.m.move_cartesian('l', tp + [-0.1, 0, 0.0], tq), 'withdraw')
+        self._drive(obx, oc['center_y'] - 0.19, appliance)
+        self._home_arm('l')
+        self.w.step(int(0.3 / self.w.dt))
+        if target not in self.w.objects_in(appliance):
+            spos, sq = self.w.pose(target)
+            lo, hi = self.w.aabb(target)
+            return (f'the sheet is not inside the {appliance} after inserting it (it is on '
+                    f'{self.w.support_of(target)} at {np.round(spos, 3).tolist()}, tilted '
+                    f'{math.degrees(2 * math.acos(min(1.0, abs(sq[3])))):.1f} deg, box '
+                    f'{np.round(lo, 3).tolist()} - {np.round(hi, 3).tolist()})')
+        self.w.objects[target].holder = appliance
+        self._drive(obx, oc['center_y'], appliance)
+        self.close_door('r', appliance)
+        return ''
+
+    def _sheet_out_of(self, target: str, appliance: str) -> int:
+        """Open the appliance, take the sheet out, put it back in its place on the table, shut the
+        door; returns the particles still on the sheet."""
+        sheet = self.w.objects[target]
+        sg = sheet.geometry
+        obx, _ = self._oven_base(appliance)
+        oc = self.w.objects[appliance].geometry
+        self.open_door(appliance)
+        self._drive(obx, oc['center_y'] - 0.19, appliance)
+        self._step('take_out', '')
+        spos, _ = self.w.pose(target)   # the sheet sits where the robot put it (checked on the way in)
+        self.w.wake(target)
+        self._grasp_sheet('l', spos, in_oven=True, appliance=appliance)
+        tp, tq = self.w.tool_pose('l')
+        self._ok(self.m.move_cartesian('l', tp + [0, 0, 0.015], tq, step_m=0.01), f'lift off the {appliance} floor')
+        self._ok(self.m.move_cartesian('l', tp + [-0.1, 0, 0.015], tq), 'pull the sheet out')
+        self._drive(obx, oc['center_y'] - 0.19, appliance)
+        tp, tq = self.w.tool_pose('l')
+        self._ok(self.m.move_cartesian('l', tp + [-0.1, 0, 0.0], tq), f'clear the {appliance}')
+        self._step('carry_to_table', '')
+        self._set_sheet_down(target, sheet.geometry['home_xy'], self.w.cfg['table']['height_m'], 'table')
+        n_after = sum(self.w.contents(target).values())
+        # back to shut the door (the sheet is safe on the table)
+        self._step(f'drive_to_{appliance}', 'close the door')
+        self.close_door('r', appliance)
+        self._home_base()
+        sheet.holder = self.w.support_of(target)
+        return n_after
+
+    def _set_sheet_down(self, target: str, xy, top: float, location: str) -> None:
+        """Carry the held sheet (left arm, by its lip) over ``xy`` and set it down on a surface at
+        height ``top``; let go and tuck the arm."""
+        sg = self.w.objects[target].geometry
+        self._drive(self._table_x(), xy[1] - 0.19, location)
+        tp, tq = self.w.tool_pose('l')
+        lip = np.array([xy[0] + sg['lip_x'], xy[1], top + sg['lip_z']])
+        self._ok(self.m.move_cartesian('l', lip + [0, 0, 0.04], tq), f'sheet over the {location}')
+        self._ok(self.m.move_cartesian('l', lip + [0, 0, 0.004], tq, step_m=0.01), 'set down')
+        self.release('l', retreat=[-0.06, 0, 0.03])
+        self._home_arm('l')
+        self.w.step(int(0.3 / self.w.dt))
+        self.w.objects[target].holder = self.w.support_of(target)
+        self.w.objects[target].perceived_pose = None   # looked for afresh next time
+
     # ================================================================== waiting
-    def _p_wait(self, name, target, destination, params):
+    def _duration(self, name: str, params: dict) -> float:
         d = _num(params, 'duration', _num(params, 'duration_s', 60.0 if name != 'wait' else float('nan')))
         if not math.isfinite(d) or d < 0:
             raise StepFailed(f'{name} needs a non-negative duration (s)')
         if d > self.s.wait_max_s:
             raise StepFailed(f'{name} duration {d:.0f} s is longer than {self.s.wait_max_s:.0f} s')
-        self._plan_steps(1)
+        return d
+
+    def _let_time_pass(self, name: str, d: float) -> None:
         self._step(name, f'{d:.0f} s')
         self.w.sleep()
         t_end = self.w.sim_time + d
@@ -1096,13 +1150,74 @@ class Primitives:
             if self.canceled():
                 raise Canceled()
             self.w.advance_clock(min(30.0, t_end - self.w.sim_time))
-        obj = target if target in self.w.objects else ''
-        if obj and name in ('cool', 'refrigerate'):
-            self.w.objects[obj].state = 'cooled' if name == 'cool' else 'chilled'
-        return True, f'{name}: {d:.0f} s passed' + (f' ({obj} {self.w.objects[obj].state})' if obj else ''), {}
 
-    _p_cool = _p_wait
-    _p_refrigerate = _p_wait
+    def _p_wait(self, name, target, destination, params):
+        d = self._duration(name, params)
+        self._plan_steps(1)
+        self._let_time_pass(name, d)
+        return True, f'{name}: {d:.0f} s passed', {}
+
+    def _p_cool(self, name, target, destination, params):
+        """The sheet goes onto the cooling rack for the time, then back to its place; anything else
+        (a bowl of dough) cools where it stands."""
+        d = self._duration(name, params)
+        obj = target if target in self.w.objects else ''
+        if obj != 'cookie_sheet' or 'cooling_rack' not in self.w.objects:
+            self._plan_steps(1)
+            self._let_time_pass(name, d)
+            if obj:
+                self.w.objects[obj].state = 'cooled'
+            where = f' ({obj} cooled where it stands)' if obj else ''
+            return True, f'{name}: {d:.0f} s passed{where}', {'placed_on': self.w.support_of(obj) if obj else ''}
+        self._plan_steps(8)
+        n0 = sum(self.w.contents(obj).values())
+        rack = self.w.objects['cooling_rack'].geometry
+        self._home_base()
+        self._step('fetch_sheet', '')
+        self._fetch_sheet(obj)
+        self._step('carry_to_rack', '')
+        self._set_sheet_down(obj, rack['home_xy'], rack['top_z'], 'table')
+        on = self.w.support_of(obj)
+        if on != 'cooling_rack':
+            return False, f'the sheet did not land on the cooling rack (it is on {on})', {'placed_on': on}
+        self._let_time_pass(name, d)
+        self.w.objects[obj].state = 'cooled'
+        self._step('sheet_back', 'to its place on the table')
+        self._fetch_sheet(obj, put_at=rack['home_xy'])
+        self._set_sheet_down(obj, self.w.objects[obj].geometry['home_xy'], self.w.cfg['table']['height_m'],
+                             'table')
+        self._home_base()
+        n1 = sum(self.w.contents(obj).values())
+        detail = f'{name}: {d:.0f} s on the cooling rack, then back on the {self.w.objects[obj].holder}; ' \
+                 f'{n1}/{n0} particles kept'
+        return True, detail, {'placed_on': on, 'kept': n1 / max(1, n0)}
+
+    def _p_refrigerate(self, name, target, destination, params):
+        """The sheet goes into the fridge (door opened, loaded, shut) for the time, then back to the
+        table; a bowl chills where it stands (the fridge takes sheets)."""
+        d = self._duration(name, params)
+        obj = target if target in self.w.objects else ''
+        if obj != 'cookie_sheet' or 'fridge' not in self.w.objects:
+            self._plan_steps(1)
+            self._let_time_pass(name, d)
+            if obj:
+                self.w.objects[obj].state = 'chilled'
+            where = f' ({obj} chilled where it stands: the fridge takes sheets)' if obj else ''
+            return True, f'{name}: {d:.0f} s passed{where}', {'placed_on': self.w.support_of(obj) if obj else ''}
+        self._plan_steps(14)
+        n0 = sum(self.w.contents(obj).values())
+        failed = self._sheet_into(obj, 'fridge')
+        if failed:
+            return False, failed, {'placed_on': self.w.support_of(obj)}
+        self._let_time_pass(name, d)
+        self.w.objects[obj].state = 'chilled'
+        n1 = self._sheet_out_of(obj, 'fridge')
+        detail = f'{name}: {d:.0f} s in the fridge ({self.w.cfg["fridge"]["inside_c"]:.0f} degC), ' \
+                 f'door {math.degrees(self.w.door_angle("fridge")):.0f} deg; sheet back on the ' \
+                 f'{self.w.objects[obj].holder}, {n1}/{n0} particles kept'
+        if self.w.objects[obj].holder != 'table':
+            return False, f'sheet not back on the table: {detail}', {'placed_on': 'fridge'}
+        return True, detail, {'placed_on': 'fridge', 'kept': n1 / max(1, n0)}
 
     # ================================================================== cutting
     def _p_cut(self, name, target, destination, params):
@@ -1128,8 +1243,11 @@ class Primitives:
         # the ingredient: points above the board top, around the board
         top = board.geometry['top_z']
         pts = cap['points_world']
+        # only around the target's place: the other solids of the board lie beside it in y
+        ty = obj.geometry.get('home_xy', [bpos[0], bpos[1]])[1]
+        half_y = obj.geometry['size'][1] / 2 + 0.012
         m = (np.abs(pts[:, 0] - bpos[0]) < board.geometry['size'][0] / 2) & \
-            (np.abs(pts[:, 1] - bpos[1]) < board.geometry['size'][1] / 2) & (pts[:, 2] > top + 0.005)
+            (np.abs(pts[:, 1] - ty) < half_y) & (pts[:, 2] > top + 0.005)
         if np.count_nonzero(m) < 20:
             raise StepFailed(f"perception: nothing to cut on the cutting board")
         q = pts[m]

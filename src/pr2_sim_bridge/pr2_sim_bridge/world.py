@@ -151,7 +151,9 @@ class WorldObject:
 
 
 CONTAINER_KINDS = ('ingredient_bowl', 'mixing_bowl', 'cookie_sheet')
-FIXED_KINDS = ('table', 'counter', 'stand', 'bin', 'oven', 'cutting_board')   # static bodies (mass 0)
+FIXED_KINDS = ('table', 'counter', 'stand', 'bin', 'oven', 'cutting_board', 'fridge',
+               'cooling_rack')   # static bodies (mass 0)
+DOOR_APPLIANCES = ('oven', 'fridge')   # boxes with a drop-down door on a hinge (kitchen.yaml sections)
 
 
 @dataclass
@@ -219,6 +221,7 @@ class World:
         self._pb_urdf = Path(self._tmpdir.name) / 'pr2.urdf'
         self._pb_urdf.write_text(urdf_with_mesh_paths(self.urdf_path, ''), encoding='utf-8')
         self.objects: dict[str, WorldObject] = {}
+        self.door_bodies: dict[str, int] = {}          # oven / fridge -> body (door = link 0)
         self.particles: list[Particle] = []
         self._particle_col = -1
         self._particle_vis: dict[tuple, int] = {}
@@ -256,6 +259,7 @@ class World:
             if self.gui:
                 p.configureDebugVisualizer(p.COV_ENABLE_GUI, 0, physicsClientId=self.client)
             self.objects.clear()
+            self.door_bodies.clear()
             self.particles.clear()
             self._particle_col = -1
             self._particle_vis.clear()
@@ -263,7 +267,10 @@ class World:
             self.bake_log.clear()
             self._build_robot()
             self._build_furniture()
-            self._build_oven()
+            for key in DOOR_APPLIANCES:
+                if key in self.cfg:
+                    self._build_door_appliance(key)
+            self.oven_body = self.door_bodies['oven']
             self._build_fixed_objects()
             self._take_snapshot()
 
@@ -376,9 +383,30 @@ class World:
         b = self._compound(parts, [d['position_xy'][0], d['position_xy'][1], 0], 0.0, (0.2, 0.2, 0.2, 1))
         self.objects['discard_bin'] = WorldObject('discard_bin', 'bin', b, {'size': d['size_m'],
                                                                             'top_z': sz}, holder='floor')
+        if 'cooling_rack' in self.cfg:
+            self._build_cooling_rack()
 
-    def _build_oven(self) -> None:
-        o = self.cfg['oven']
+    def _build_cooling_rack(self) -> None:
+        """A wire rack on the counter: four feet and parallel wires the sheet rests on."""
+        r = self.cfg['cooling_rack']
+        sx, sy = r['size_m']
+        h, wire = float(r['height_m']), 0.003
+        n = int(r.get('wires', 7))
+        parts = [([0.006, 0.006, (h - wire) / 2], [fx * (sx / 2 - 0.01), fy * (sy / 2 - 0.01), (h - wire) / 2],
+                  (0, 0, 0, 1)) for fx in (-1, 1) for fy in (-1, 1)]
+        parts += [([sx / 2, wire, wire / 2], [0, -sy / 2 + sy * k / (n - 1), h - wire / 2], (0, 0, 0, 1))
+                  for k in range(n)]
+        parts += [([wire, sy / 2, wire / 2], [fx * (sx / 2 - wire), 0, h - wire / 2], (0, 0, 0, 1))
+                  for fx in (-1, 1)]
+        top = self.cfg['counter']['height_m']
+        x, y = r['position_xy']
+        b = self._compound(parts, [x, y, top], 0.0, (0.75, 0.75, 0.78, 1))
+        self.objects['cooling_rack'] = WorldObject('cooling_rack', 'cooling_rack', b, {
+            'size': [sx, sy], 'top_z': top + h, 'home_xy': [x, y]}, holder='counter')
+
+    def _build_door_appliance(self, key: str) -> None:
+        """The oven or the fridge: a box open at the front with a door hinged at its bottom edge."""
+        o = self.cfg[key]
         top = self.cfg['counter']['height_m'] + float(o.get('feet_m', 0.0))
         dx, dy, dz = o['outer_m']
         w = o['wall_m']
@@ -410,7 +438,7 @@ class World:
                                            physicsClientId=self.client)
         dvis = p.createVisualShapeArray([p.GEOM_BOX] * 4, halfExtents=dh, visualFramePositions=dpos,
                                         physicsClientId=self.client)
-        self.oven_body = p.createMultiBody(
+        body = p.createMultiBody(
             baseMass=0, baseCollisionShapeIndex=hcol, baseVisualShapeIndex=hvis,
             basePosition=[fx, cy, top], baseOrientation=[0, 0, 0, 1],
             linkMasses=[o['door_mass_kg']], linkCollisionShapeIndices=[dcol], linkVisualShapeIndices=[dvis],
@@ -418,13 +446,16 @@ class World:
             linkInertialFramePositions=[[-t / 2, 0, dz / 2]], linkInertialFrameOrientations=[[0, 0, 0, 1]],
             linkParentIndices=[0], linkJointTypes=[p.JOINT_REVOLUTE], linkJointAxis=[[0, -1, 0]],
             physicsClientId=self.client)
-        p.changeVisualShape(self.oven_body, -1, rgbaColor=[0.25, 0.25, 0.28, 1], physicsClientId=self.client)
-        p.changeVisualShape(self.oven_body, 0, rgbaColor=[0.6, 0.6, 0.65, 1], physicsClientId=self.client)
-        p.changeDynamics(self.oven_body, 0, jointLowerLimit=0.0, jointUpperLimit=o['door_max_rad'],
+        housing, door = ([0.25, 0.25, 0.28, 1], [0.6, 0.6, 0.65, 1]) if key == 'oven' else \
+            ([0.92, 0.93, 0.95, 1], [0.85, 0.88, 0.92, 1])
+        p.changeVisualShape(body, -1, rgbaColor=housing, physicsClientId=self.client)
+        p.changeVisualShape(body, 0, rgbaColor=door, physicsClientId=self.client)
+        p.changeDynamics(body, 0, jointLowerLimit=0.0, jointUpperLimit=o['door_max_rad'],
                          physicsClientId=self.client)
-        p.setJointMotorControl2(self.oven_body, 0, p.VELOCITY_CONTROL, targetVelocity=0,
+        p.setJointMotorControl2(body, 0, p.VELOCITY_CONTROL, targetVelocity=0,
                                 force=o['door_friction_nm'], physicsClientId=self.client)
-        self.objects['oven'] = WorldObject('oven', 'oven', self.oven_body, {
+        self.door_bodies[key] = body
+        self.objects[key] = WorldObject(key, key, body, {
             'front_x': fx, 'center_y': cy, 'floor_z': top + fl, 'outer': o['outer_m'], 'wall': w,
             'handle_height': hh, 'handle_offset': ho, 'door_thickness': t, 'hinge_z': top}, holder='counter')
 
@@ -694,17 +725,23 @@ class World:
         pt.colour = tuple(colour)
         p.changeVisualShape(pt.body, -1, rgbaColor=list(colour), physicsClientId=self.client)
 
-    def add_solid_ingredient(self, ingredient: str) -> WorldObject:
-        """A small solid body (e.g. an apple block) on the cutting board, to be cut."""
+    def add_solid_ingredient(self, ingredient: str, slot: int = 0) -> WorldObject:
+        """A small solid body (e.g. an apple block) on the cutting board, to be cut; ``slot`` is
+        its place on the board (``solid_ingredient.board_offsets_y_m``)."""
         name = normalize_name(ingredient)
         s = self.cfg['solid_ingredient']
+        offsets = s.get('board_offsets_y_m', [0.0])
+        if not 0 <= slot < len(offsets):
+            raise ValueError(f'only {len(offsets)} solid ingredients fit on the cutting board')
         board = self.objects['cutting_board']
         bpos, _ = p.getBasePositionAndOrientation(board.body, physicsClientId=self.client)
         half = [s['size_m'][0] / 2, s['size_m'][1] / 2, s['size_m'][2] / 2]
-        b = self._box(half, [bpos[0], bpos[1], board.geometry['top_z'] + half[2] + 0.001], s['mass_kg'],
-                      colour=(0.9, 0.2, 0.2, 1))
+        xy = [bpos[0], bpos[1] + float(offsets[slot])]
+        b = self._box(half, [xy[0], xy[1], board.geometry['top_z'] + half[2] + 0.001], s['mass_kg'],
+                      colour=INGREDIENT_COLOURS[(5 + slot) % len(INGREDIENT_COLOURS)])
         self._knife_passes(b)
-        obj = WorldObject(name, 'solid_ingredient', b, {'size': list(s['size_m'])}, holder='cutting_board',
+        obj = WorldObject(name, 'solid_ingredient', b, {'size': list(s['size_m']), 'home_xy': xy,
+                                                        'slot': slot}, holder='cutting_board',
                           ingredient=name, consistency='solid', state='whole')
         obj.geometry['pieces'] = [b]
         self.objects[name] = obj
@@ -773,7 +810,8 @@ class World:
                     lin, ang = p.getBaseVelocity(b, physicsClientId=self.client)
                     if max(map(abs, lin)) > lin_tol or max(map(abs, ang)) > ang_tol:
                         return False
-            return abs(p.getJointState(self.oven_body, 0, physicsClientId=self.client)[1]) <= ang_tol
+            return all(abs(p.getJointState(b, 0, physicsClientId=self.client)[1]) <= ang_tol
+                       for b in self.door_bodies.values())
 
     def tick_kinematic(self, n: int = 1) -> None:
         """``n`` physics periods pass for a robot moved kinematically while the world is quiet."""
@@ -824,9 +862,9 @@ class World:
             if obj.kind not in FIXED_KINDS:
                 pos, orn = p.getBasePositionAndOrientation(obj.body, physicsClientId=self.client)
                 poses[name] = (pos, orn)
-        if 'oven' in self.objects:
-            door = p.getJointState(self.oven_body, 0, physicsClientId=self.client)[0]
-            poses['oven_door'] = ((0.0, 0.0, 0.0), (0.0, -math.sin(door / 2), 0.0, math.cos(door / 2)))
+        for key, body in self.door_bodies.items():
+            door = p.getJointState(body, 0, physicsClientId=self.client)[0]
+            poses[f'{key}_door'] = ((0.0, 0.0, 0.0), (0.0, -math.sin(door / 2), 0.0, math.cos(door / 2)))
         scene = (self.base_xy[0], self.base_xy[1], self.base_yaw), poses
         with self._snapshot_lock:
             self._snapshot = snap
@@ -916,7 +954,7 @@ class World:
             link = self.link_index[f'{arm}_wrist_roll_link']
             ls = p.getLinkState(self.robot, link, computeForwardKinematics=True, physicsClientId=self.client)
             # constraint frames are relative to the centre-of-mass frames of parent and child
-            if obj.kind == 'oven':
+            if obj.kind in DOOR_APPLIANCES:
                 opos, oorn = p.getLinkState(obj.body, 0, computeForwardKinematics=True,
                                             physicsClientId=self.client)[0:2]
                 child_link = 0
@@ -940,7 +978,7 @@ class World:
             if obj.kind in ('spatula', 'knife'):
                 p.changeDynamics(obj.body, -1, mass=0.08, physicsClientId=self.client)
             self.constraints[arm] = (cid, name)
-            if obj.kind != 'oven':
+            if obj.kind not in DOOR_APPLIANCES:
                 obj.holder = f'{arm}_gripper'
 
     def detach(self, arm: str) -> str | None:
@@ -962,7 +1000,7 @@ class World:
                     obj.holder = 'stand'
                 else:
                     obj.holder = self.support_of(name)
-            elif obj is not None and obj.kind != 'oven':
+            elif obj is not None and obj.kind not in DOOR_APPLIANCES:
                 obj.holder = self.support_of(name)
             return name
 
@@ -978,16 +1016,17 @@ class World:
             pos, orn = p.getBasePositionAndOrientation(self.objects[name].body, physicsClientId=self.client)
         return np.array(pos), np.array(orn)
 
-    def door_angle(self) -> float:
-        """Oven door opening angle, 0 = closed (rad)."""
+    def door_angle(self, appliance: str = 'oven') -> float:
+        """Door opening angle of the oven (or the fridge), 0 = closed (rad)."""
         with self.lock:
-            return float(p.getJointState(self.oven_body, 0, physicsClientId=self.client)[0])
+            return float(p.getJointState(self.door_bodies[appliance], 0, physicsClientId=self.client)[0])
 
-    def handle_position(self) -> np.ndarray:
-        """Ground-truth centre of the oven handle bar."""
-        g = self.objects['oven'].geometry
+    def handle_position(self, appliance: str = 'oven') -> np.ndarray:
+        """Ground-truth centre of the oven's (or the fridge's) handle bar."""
+        g = self.objects[appliance].geometry
         with self.lock:
-            ls = p.getLinkState(self.oven_body, 0, computeForwardKinematics=True, physicsClientId=self.client)
+            ls = p.getLinkState(self.door_bodies[appliance], 0, computeForwardKinematics=True,
+                                physicsClientId=self.client)
         rot = np.array(p.getMatrixFromQuaternion(ls[5])).reshape(3, 3)
         local = np.array([-g['door_thickness'] - g['handle_offset'] + 0.01, 0, g['handle_height']])
         return np.array(ls[4]) + rot @ local
@@ -1029,9 +1068,37 @@ class World:
                 out[pt.ingredient] = out.get(pt.ingredient, 0) + 1
         return out
 
+    def mixing_index(self, name: str):
+        """Lacey's mixing index of what is inside bowl ``name`` (kitchen.yaml ``mixing``), from the
+        particles' ground-truth positions in the bowl's frame."""
+        from .mixing import lacey_index, neighbour_index
+        sel, pts = self.particle_positions()
+        mask = self.inside_bowl(name, pts)
+        pos, orn = self.pose(name)
+        rot = np.array(p.getMatrixFromQuaternion(orn)).reshape(3, 3)
+        local = (pts[mask] - pos) @ rot
+        labels = [pt.ingredient for pt, m in zip(sel, mask) if m]
+        mc = self.cfg.get('mixing', {})
+        if mc.get('index', 'lacey') == 'neighbour':
+            return neighbour_index(local, labels, int(mc.get('neighbours', 6)))
+        return lacey_index(local, labels, float(mc.get('cell_m', 0.03)),
+                           int(mc.get('min_per_cell', 3)))
+
     def objects_in_oven(self) -> list[str]:
         """Objects whose AABB lies inside the oven cavity."""
-        g = self.objects['oven'].geometry
+        return self.objects_in('oven')
+
+    def aabb(self, name: str) -> tuple[np.ndarray, np.ndarray]:
+        """Axis-aligned bounds of an object's body."""
+        with self.lock:
+            lo, hi = p.getAABB(self.objects[name].body, physicsClientId=self.client)
+        return np.array(lo), np.array(hi)
+
+    def objects_in(self, appliance: str) -> list[str]:
+        """Objects whose AABB lies inside the cavity of the oven or the fridge."""
+        if appliance not in self.objects:
+            return []
+        g = self.objects[appliance].geometry
         fx, cy = g['front_x'], g['center_y']
         dx, dy, dz = g['outer']
         lo = np.array([fx, cy - dy / 2, g['hinge_z']])
@@ -1045,10 +1112,19 @@ class World:
         return out
 
     def support_of(self, name: str) -> str:
-        """What object ``name`` rests on: 'table', 'counter', 'oven', 'discard_bin', 'floor' or 'air'."""
-        if name in self.objects_in_oven():
-            return 'oven'
+        """What object ``name`` rests on: 'table', 'counter', 'oven', 'fridge', 'cooling_rack',
+        'discard_bin', 'floor' or 'air'."""
+        for appliance in self.door_bodies:
+            if name in self.objects_in(appliance):
+                return appliance
         pos, _ = self.pose(name)
+        rack = self.objects.get('cooling_rack')
+        if rack is not None and name != 'cooling_rack':
+            rp, _ = self.pose('cooling_rack')
+            g = rack.geometry
+            if abs(pos[0] - rp[0]) <= g['size'][0] / 2 and abs(pos[1] - rp[1]) <= g['size'][1] / 2 \
+                    and abs(pos[2] - g['top_z']) < 0.05:
+                return 'cooling_rack'
         for k in ('table', 'counter'):
             g = self.objects[k].geometry
             if abs(pos[0] - g['center'][0]) <= g['size'][0] / 2 and abs(pos[1] - g['center'][1]) <= g['size'][1] / 2 \
@@ -1086,6 +1162,8 @@ class World:
                 'oven': {'temperature_c': self.oven.temperature_c, 'setpoint_c': self.oven.setpoint_c,
                          'heater_on': self.oven.heater_on, 'door_angle_rad': self.door_angle(),
                          'contents': self.objects_in_oven()},
+                'fridge': {'door_angle_rad': self.door_angle('fridge'), 'contents': self.objects_in('fridge')}
+                if 'fridge' in self.door_bodies else {},
                 'held': {arm: self.held(arm) for arm in ARMS},
             }
 

@@ -1,6 +1,7 @@
 """Baking primitives in the world (no ROS): bad input, oven, a real pour, checked in the world."""
 import math
 
+import numpy as np
 import pytest
 
 from pr2_sim_bridge.primitives import CANCELED, FAILED, SUPPORTED, UNSUPPORTED, Primitives
@@ -89,3 +90,49 @@ def test_halve_cuts_the_solid_in_the_world(prims):
     assert prims.w.objects['knife'].holder == 'stand'      # put back
     r = prims.run('slice', 'apple', '', {'tool': 'spoon'})
     assert not r.success and 'spoon' in r.failure_reason
+
+
+def test_every_solid_is_placed_and_cut_where_it_lies(prims):
+    solids = {'ingredients': ['apple', 'pear', 'carrot'], 'consistency_apple': 'solid',
+              'consistency_pear': 'solid', 'consistency_carrot': 'solid'}
+    r = prims.run('mise_en_place', '', '', solids)
+    assert r.success, r.failure_reason
+    ys = sorted(prims.w.pose(n)[0][1] for n in ('apple', 'pear', 'carrot'))
+    assert min(np.diff(ys)) > 0.07                          # side by side, not on top of each other
+    assert all(prims.w.objects[n].holder == 'cutting_board' for n in ('apple', 'pear', 'carrot'))
+    r = prims.run('halve', 'pear', '', {'repetitions': 1})
+    assert r.success, r.failure_reason
+    assert len(prims.w.objects['pear'].geometry['pieces']) == 2
+    assert len(prims.w.objects['apple'].geometry['pieces']) == 1   # its neighbour is untouched
+    too_many = dict(solids, ingredients=solids['ingredients'] + ['leek'], consistency_leek='solid')
+    r = prims.run('mise_en_place', '', '', too_many)
+    assert not r.success and 'cutting board' in r.failure_reason
+
+
+def test_mix_measures_the_index_and_cool_and_refrigerate_move_the_sheet(prims):
+    w = prims.w
+    r = prims.run('mise_en_place', '', '', {'ingredients': ['butter', 'sugar']})
+    assert r.success, r.failure_reason
+    for ing in ('butter', 'sugar'):
+        assert prims.run('pour', ing, 'mixing_bowl').success
+    r = prims.run('mix', 'mixing_bowl', '', {'repetitions': 2})
+    before, after = r.data['mixing_index_before'], r.data['mixing_index_after']
+    assert 0.0 <= before <= 1.0 and 0.0 <= after <= 1.0
+    threshold = w.cfg['mixing']['threshold']
+    assert r.data['mixing_threshold'] == threshold
+    assert r.success == (after >= threshold)
+    assert (w.objects['mixing_bowl'].state == 'mixed') == (after >= threshold)
+    assert w.mixing_index('mixing_bowl').value == pytest.approx(after, abs=0.05)
+    # the sheet: onto the rack, time passes, back; into the fridge behind its door, back
+    t0 = w.sim_time
+    r = prims.run('cool', 'cookie_sheet', '', {'duration': 300})
+    assert r.success, r.failure_reason
+    assert r.data['placed_on'] == 'cooling_rack' and w.sim_time - t0 >= 300
+    assert w.objects['cookie_sheet'].holder == 'table'
+    t0 = w.sim_time
+    r = prims.run('refrigerate', 'cookie_sheet', '', {'duration': 900})
+    assert r.success, r.failure_reason
+    assert r.data['placed_on'] == 'fridge' and w.sim_time - t0 >= 900
+    assert w.objects['cookie_sheet'].state == 'chilled'
+    assert w.door_angle('fridge') <= w.cfg['fridge']['door_closed_max_rad']
+    assert w.objects['cookie_sheet'].holder == 'table'
