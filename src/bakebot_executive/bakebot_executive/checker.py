@@ -109,6 +109,8 @@ def repair(plan, violations: Sequence[Violation]) -> list[Violation]:
             why = v.message if v.kind != 'unused_ingredient' else \
                 f"the sentence names '{v.ingredient}' but no robot step uses it: a person adds it as it says"
             s.actions.append(PlannedAction('human', dict(K.human(s.text, verb, why).arg)))
+            if v.ingredient and v.ingredient not in s.ingredients:
+                s.ingredients.append(v.ingredient)     # the person's step works with it
             s.no_action_reason = ''
             out.append(Violation(v.kind, v.sentence_index, v.message, True, v.ingredient))
         else:
