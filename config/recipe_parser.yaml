@@ -10,5 +10,6 @@ recipe_parser:
     share_conjoined_objects: true      # "Peel and core the apple": the apple for both verbs
     publish_verbs: true                # one ActionVerb per verb on /recipe/verbs
     qos_depth: 200                     # reliable keep-last depth of /recipe/text, /recipe/parsed, /recipe/verbs: a burst of 200 recipes is queued, not dropped
+    text_sub_depth: 1000               # reliable keep-last depth of the /recipe/text subscription: DDS's buffer in front of the intake (a text overwritten there leaves no trace)
     max_queued_texts: 200              # texts waiting for the parser; beyond it a text is dropped, answered ok=false and counted on /diagnostics
     diagnostics_period_s: 1.0          # s: /diagnostics with received, parsed, refused, dropped, queue depth, last error

@@ -36,7 +36,8 @@ from .parser import ParserConfig, RecipeParser
 from .shutdown import stop_on_signals
 
 _READ_ONLY = {'model', 'max_bytes', 'max_sentences', 'max_parse_time_s', 'spell_check',
-              'include_purpose_infinitives', 'share_conjoined_objects', 'qos_depth', 'max_queued_texts',
+              'include_purpose_infinitives', 'share_conjoined_objects', 'qos_depth', 'text_sub_depth',
+              'max_queued_texts',
               'diagnostics_period_s'}
 
 # the node's own parameters (the parser's are the fields of ParserConfig): name -> (default, description, read-only)
@@ -44,6 +45,8 @@ NODE_PARAMETERS = {
     'publish_verbs': (True, 'publish one ActionVerb per verb on /recipe/verbs', False),
     'qos_depth': (200, 'reliable keep-last depth of /recipe/text, /recipe/parsed, /recipe/verbs: a burst of '
                        'recipes is queued, not dropped', True),
+    'text_sub_depth': (1000, 'reliable keep-last depth of the /recipe/text subscription: DDS\'s buffer in front of the '
+                             'intake; a text overwritten there is lost without a trace, so it is far above a burst', True),
     'max_queued_texts': (200, 'texts waiting for the parser; beyond it a text is dropped, answered ok=false and '
                               'counted on /diagnostics', True),
     'diagnostics_period_s': (1.0, 'period of /diagnostics (received, parsed, refused, dropped, queue depth)', True),
@@ -96,7 +99,8 @@ class RecipeParserNode(Node):
         self._reported_dropped = 0
         # intake and service in their own groups: a long parse never stops the node taking texts from DDS
         events = SubscriptionEventCallbacks(message_lost=self._on_message_lost)
-        self.sub = self.create_subscription(String, '/recipe/text', self._on_text, qos,
+        text_qos = QoSProfile(depth=int(g('text_sub_depth').value), reliability=ReliabilityPolicy.RELIABLE)
+        self.sub = self.create_subscription(String, '/recipe/text', self._on_text, text_qos,
                                             callback_group=MutuallyExclusiveCallbackGroup(),
                                             event_callbacks=events)
         self.srv = self.create_service(ParseRecipe, '/recipe/parse', self._on_parse,
