@@ -348,7 +348,7 @@ def run_baselines(recipes: Sequence[C.Recipe]) -> dict:
     for name in ('verb_table', 'previous_model'):
         if name == 'verb_table' and nlp is None or name == 'previous_model' and isinstance(prev, str):
             continue
-        n = ok = rec_ok = nohuman = 0
+        n = ok = rec_ok = nohuman = gold_nohuman = 0
         for ri, r in enumerate(recipes):
             ctxs = recipe_contexts(r, None, False)
             golds = C.gold_plans(r, ctxs)
@@ -366,12 +366,13 @@ def run_baselines(recipes: Sequence[C.Recipe]) -> dict:
                 n += 1
                 ok += good
                 nohuman += not any(p[0] == 'human' for p in pred)
+                gold_nohuman += not any(a.primitive == 'human' for a in gold)
                 all_ok &= good
             rec_ok += all_ok
         out['baseline_' + name] = {'variant': 'baseline_' + name, 'sentences': n, 'sentence_exact_n': ok,
                                    'sentence_exact': ok / max(n, 1), 'recipes': len(recipes),
                                    'recipe_exact_n': rec_ok, 'recipe_exact': rec_ok / max(len(recipes), 1),
-                                   'no_human_share': nohuman / max(n, 1), 'gold_no_human_share': 0.0,
+                                   'no_human_share': nohuman / max(n, 1), 'gold_no_human_share': gold_nohuman / max(n, 1),
                                    'per_recipe': []}
     if isinstance(prev, str):
         print(f'baseline previous_model skipped: {prev}', file=sys.stderr)
