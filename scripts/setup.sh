@@ -99,4 +99,7 @@ if [ "$(cat "$STAMPS/colcon" 2>/dev/null)" != "$SRC_SHA" ] || [ ! -f "$ROOT/ros2
   ) || fail "colcon build (log: ros2_ws/build.log)" "fix the package named above; delete ros2_ws/build ros2_ws/install to start clean"
   echo "$SRC_SHA" > "$STAMPS/colcon"
 fi
+# --- 6. the web view's browser libraries (three.js, urdf-loader) from the npm registry ------
+"$ROOT/src/bakebot_web/web_vendor/install.sh" \
+  || fail "npm ci in src/bakebot_web/web_vendor" "check npm and the npm registry access, then re-run make setup"
 step "ready: source env.sh"

@@ -327,7 +327,9 @@ def start_coverage(processes, tmp_path: Path):
 def chrome(user_data_dir: Path):
     opts = webdriver.ChromeOptions()
     opts.binary_location = str(CHROMIUM)
-    for flag in ('--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+    # WebGL in software (SwiftShader): the robot view draws the PR2's meshes with three.js
+    for flag in ('--headless', '--no-sandbox', '--enable-unsafe-swiftshader', '--use-angle=swiftshader',
+                 '--disable-quic', '--no-first-run',
                  '--disable-background-networking', '--disable-component-update', '--disable-sync',
                  '--disable-dev-shm-usage', '--window-size=1280,2400', f'--user-data-dir={user_data_dir}'):
         opts.add_argument(flag)
@@ -340,6 +342,20 @@ def screenshot(driver, path: Path) -> None:
     driver.set_window_size(1280, min(max(int(height) + 40, 800), 8000))
     time.sleep(0.2)
     driver.save_screenshot(str(path))
+
+
+def robot_pixels(path: Path) -> None:
+    """The screenshot of the 3D view shows a robot: a large dark-and-light blob, not just the floor."""
+    from PIL import Image
+    img = Image.open(path).convert('RGB')
+    px = list(img.getdata())
+    background = (0xf4, 0xf1, 0xea)
+    off = [p for p in px if max(abs(a - b) for a, b in zip(p, background)) > 40]
+    dark = [p for p in px if max(p) < 60]            # the PR2's black arm and torso links
+    light = [p for p in px if min(p) > 225 and max(abs(a - b) for a, b in zip(p, background)) > 8]
+    assert len(off) > 0.05 * len(px), f'only {len(off)} of {len(px)} pixels differ from the background'
+    assert len(dark) > 0.02 * len(px) and len(light) > 0.005 * len(px), (len(dark), len(light))
+    keep(path)
 
 
 def keep(path: Path) -> None:
@@ -428,6 +444,13 @@ def test_page_runs_a_recipe_with_help_in_headless_chromium(rclpy_context, proces
         assert [b.text for b in card.find_elements(By.TAG_NAME, 'button')] == ['done', 'skip', 'abort']
         wait_until(lambda: int(find(By.ID, 'robot-canvas').get_attribute('data-segments') or 0) > 40, 10,
                    'PR2 drawn from /joint_states + /robot_description')
+        view = find(By.ID, 'robot-3d')
+        wait_until(lambda: view.get_attribute('data-state') == 'loaded', 30,
+                   'PR2 meshes loaded by three.js + urdf-loader from /robot_description')
+        assert int(view.get_attribute('data-meshes')) > 40 and int(view.get_attribute('data-links')) > 80
+        robot_png = tmp_path / 'web_robot_3d.png'
+        view.find_element(By.TAG_NAME, 'canvas').screenshot(str(robot_png))
+        robot_pixels(robot_png)
         camera = find(By.ID, 'camera')
         wait_until(lambda: camera.is_displayed()
                    and driver.execute_script('return arguments[0].naturalWidth', camera) == 64, 10,

@@ -8,9 +8,13 @@
 """
 from __future__ import annotations
 
+import base64
+import hashlib
 import json
 import logging
 import mimetypes
+import os
+import re
 import threading
 import time
 from dataclasses import dataclass, field
@@ -22,9 +26,24 @@ from bakebot_web import coverage, validation
 from bakebot_web.validation import InputError, Limits
 
 STATIC_DIR = Path(__file__).resolve().parent / 'static'
+# three.js and urdf-loader, installed from the npm registry by scripts/setup.sh (npm ci in web_vendor/)
+VENDOR_DIR = Path(os.environ.get('BAKEBOT_WEB_VENDOR') or
+                  Path(__file__).resolve().parents[1] / 'web_vendor' / 'node_modules')
+VENDOR_SERVED = ('three/build/', 'three/examples/jsm/', 'urdf-loader/src/')
 PAGES = {'/': 'index.html', '/index.html': 'index.html', '/coverage': 'coverage.html',
          '/coverage.html': 'coverage.html'}
-CSP = ("default-src 'self'; img-src 'self' data: blob:; style-src 'self'; script-src 'self'; "
+
+
+def _inline_script_hashes() -> str:
+    """CSP sources of the page's inline import map (the only inline script: bare module names)."""
+    page = STATIC_DIR / 'index.html'
+    html = page.read_text(encoding='utf-8') if page.is_file() else ''
+    return ' '.join("'sha256-" + base64.b64encode(hashlib.sha256(m.group(1).encode()).digest()).decode() + "'"
+                    for m in re.finditer(r'<script type="importmap">(.*?)</script>', html, re.S))
+
+
+CSP = ("default-src 'self'; img-src 'self' data: blob:; style-src 'self'; "
+       f"script-src 'self' {_inline_script_hashes()}; "
        "connect-src 'self'; frame-ancestors 'none'; base-uri 'none'; form-action 'none'")
 
 
@@ -121,6 +140,18 @@ class WebApp:
             return self.json(200, self.backend.run_snapshot())
         if route == '/api/robot':
             return self.json(200, {'frame': self.backend.robot_frame()})
+        if route == '/api/robot.urdf':
+            urdf = getattr(self.backend, 'robot_urdf', lambda: None)()
+            if urdf is None:
+                return self.json(404, {'error': 'no /robot_description yet'})
+            return 200, 'application/xml; charset=utf-8', urdf.encode(), {}
+        if route.startswith('/api/mesh/'):
+            mesh = getattr(self.backend, 'robot_mesh', lambda _n: None)(route[len('/api/mesh/'):])
+            if mesh is None:
+                return self.json(404, {'error': 'no such mesh in /robot_description'})
+            return 200, mesh[0], mesh[1], {}
+        if route.startswith('/vendor/'):
+            return self.vendor(unquote(route[len('/vendor/'):]))
         if route == '/api/camera.png':
             png = self.backend.camera_png()
             if png is None:
@@ -169,6 +200,18 @@ class WebApp:
         ctype = mimetypes.guess_type(path.name)[0] or 'application/octet-stream'
         if ctype.startswith('text/') or ctype in ('application/javascript', 'text/javascript'):
             ctype += '; charset=utf-8'
+        return 200, ctype, path.read_bytes(), {}
+
+    def vendor(self, rel: str):
+        """A file of the npm-installed browser libraries (three.js, urdf-loader), only under
+        ``VENDOR_SERVED`` and never outside ``VENDOR_DIR``."""
+        root = VENDOR_DIR.resolve()
+        path = (root / rel).resolve()
+        inside = root in path.parents and path.relative_to(root).as_posix().startswith(VENDOR_SERVED)
+        if not inside or not path.is_file():
+            return self.json(404, {'error': 'not found'})
+        ctype = 'text/javascript' if path.suffix in ('.js', '.mjs') else (
+            mimetypes.guess_type(path.name)[0] or 'application/octet-stream')
         return 200, ctype, path.read_bytes(), {}
 
     @staticmethod

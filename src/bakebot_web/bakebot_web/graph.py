@@ -19,6 +19,7 @@ from bakebot_interfaces.srv import PlanRecipe, WorldState
 
 from bakebot_web import convert, run_state
 from bakebot_web.images import image_to_png
+from bakebot_web.robot_meshes import MeshTable
 from bakebot_web.robot_view import RobotModel
 from bakebot_web.run_state import RunMeta
 
@@ -57,6 +58,7 @@ class RosGraphBackend:
         self._answers: dict[str, dict] = {}     # request_id -> answer given from the page (any run)
         self._model: RobotModel | None = None
         self._model_error = ''
+        self._meshes: MeshTable | None = None
         self._joints: dict[str, float] = {}
         self._joints_wall = 0.0
         self._frame: dict | None = None
@@ -89,8 +91,12 @@ class RosGraphBackend:
         except ValueError as exc:
             model, err = None, str(exc)
             self.node.get_logger().error(f'/robot_description unusable: {exc}')
+        meshes = MeshTable.from_urdf(msg.data) if model is not None else None
+        if meshes is not None and meshes.missing:
+            self.node.get_logger().warning(f'{len(meshes.missing)} meshes of /robot_description not found '
+                                           f'(e.g. {meshes.missing[0]}): the 3D view draws without them')
         with self._lock:
-            self._model, self._model_error, self._frame = model, err, None
+            self._model, self._model_error, self._frame, self._meshes = model, err, None, meshes
 
     def _on_joints(self, msg: JointState) -> None:
         pos = dict(zip(msg.name, (float(p) for p in msg.position)))
@@ -347,6 +353,7 @@ class RosGraphBackend:
         if model is None and world is None:
             return None
         frame = model.frame(joints) if model is not None else {'robot': '', 'root': '', 'segments': [], 'links': {}}
+        frame['joints'] = joints          # the 3D view sets these on the URDF it loaded
         frame['joint_states'] = bool(jwall)
         frame['stale'] = not jwall or now - jwall > self.settings.joint_states_stale_s
         frame['joint_count'] = len(joints)
@@ -354,6 +361,17 @@ class RosGraphBackend:
         with self._lock:
             self._frame, self._frame_wall = frame, now
         return frame
+
+    def robot_urdf(self) -> str | None:
+        """/robot_description with its meshes as /api/mesh/<i> URLs (None before it arrived)."""
+        with self._lock:
+            return self._meshes.urdf if self._meshes is not None else None
+
+    def robot_mesh(self, name: str) -> tuple[str, bytes] | None:
+        """A mesh named by /robot_description, by its index name (``3.stl``)."""
+        with self._lock:
+            meshes = self._meshes
+        return meshes.mesh(name) if meshes is not None else None
 
     def camera_png(self) -> bytes | None:
         """The latest camera image as PNG (re-encoded at most every camera_period_s)."""

@@ -301,6 +301,7 @@ function startCamera() {
 
 /* ---- the robot, drawn from the link origins (FK of /robot_description at /joint_states) ----- */
 function drawRobot(frame) {
+  if (window.bakebotRobot3d) window.bakebotRobot3d.update(frame);   // the meshes (robot3d.js)
   if (!frame.segments.length) { if (frame.world) drawKitchen(frame.world); return; }
   const cv = $('robot-canvas');
   const ctx = cv.getContext('2d');
