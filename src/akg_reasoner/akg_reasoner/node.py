@@ -4,6 +4,8 @@ The node only converts messages and wires parameters; the reasoning lives in akg
 """
 from __future__ import annotations
 
+import signal
+import threading
 import time
 from dataclasses import fields
 
@@ -14,6 +16,7 @@ from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescri
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
 from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor, SingleThreadedExecutor
 from rclpy.node import Node
+from rclpy.signals import SignalHandlerOptions
 
 from .reasoner import Reasoner, ReasonerConfig
 
@@ -148,23 +151,43 @@ class AkgReasonerNode(Node):
         return response
 
 
-def main(args=None) -> None:
-    """Run the akg_reasoner node."""
-    rclpy.init(args=args)
-    node = None
+def _stop_on_signals() -> threading.Event:
+    """The first SIGINT/SIGTERM sets the event; later ones are ignored (under `ros2 launch` Ctrl-C comes twice,
+    and Python restores the default handler while it exits, so a handled second signal would still end -2)."""
+    stop = threading.Event()
+
+    def request(_signum, _frame) -> None:
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            signal.signal(sig, signal.SIG_IGN)
+        stop.set()
+
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, request)
+    return stop
+
+
+def main(args=None) -> int:
+    """Run the akg_reasoner node until SIGINT/SIGTERM; any number of them during the stop still ends with 0."""
+    stop = _stop_on_signals()
+    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    node = executor = None
     try:
         node = AkgReasonerNode()
         executor = (SingleThreadedExecutor() if node.executor_threads <= 1
                     else MultiThreadedExecutor(num_threads=node.executor_threads))
         executor.add_node(node)
-        executor.spin()
-    except (KeyboardInterrupt, ExternalShutdownException):
+        while not stop.is_set():     # spun in the main thread: nothing is inside rclpy when Python exits
+            executor.spin_once(timeout_sec=0.2)
+    except ExternalShutdownException:
         pass
     finally:
+        if executor is not None:
+            executor.shutdown(timeout_sec=2.0)
         if node is not None:
             node.destroy_node()
         rclpy.try_shutdown()
+    return 0
 
 
 if __name__ == '__main__':
-    main()
+    raise SystemExit(main())
