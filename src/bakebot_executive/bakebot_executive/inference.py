@@ -375,6 +375,9 @@ def resolve_ingredients(parsed: dict, ingredients: Sequence[str] | None) -> list
     for s in parsed.get('sentences') or []:
         text, start = str(s.get('text', '')), int(s.get('start', 0))
         spans = [(int(v.get('start', -1)) - start, int(v.get('end', -1)) - start) for v in verbs]
+        # "beat to a cream", "until smooth": a condition or manner names no ingredient
+        spans += [(int(g.get('start', -1)) - start, int(g.get('end', -1)) - start) for v in verbs
+                  for g in v.get('arguments') or [] if g.get('role') in ('condition', 'manner', 'purpose')]
         for m in F.find_mentions(text, BASIC_INGREDIENTS):
             if m.kind != 'full' or m.start == 0 or any(a <= m.start < b for a, b in spans):
                 continue

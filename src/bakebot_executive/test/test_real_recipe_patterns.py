@@ -244,3 +244,8 @@ def test_an_ingredient_no_sentence_names_goes_to_the_group_reference():
     fixed = checker.repair(plan, checker.check(plan, listed=True))
     assert [(v.ingredient, v.sentence_index, v.repaired) for v in fixed] == [('oats', 1, True)]
     assert prims(plan, 1) == ['human'] and checker.check(plan, listed=True) == []
+
+
+def test_a_condition_names_no_ingredient_of_the_mise_en_place():
+    plan = plan_text('Soften butter. Add sugar and beat to a cream. Add flour and cocoa.')
+    assert 'cream' not in plan.ingredients and 'cream' not in poured(plan)
