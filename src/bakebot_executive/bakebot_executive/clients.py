@@ -16,8 +16,8 @@ import time
 from typing import Any, Callable, Sequence
 
 from .convert import param_from_msg, param_to_msg, parsed_from_msg, world_from_msg
-from .ports import (CallStatus, ParseOutcome, PrimitiveResult, PrimitiveStatus, Resolution,  # noqa: F401
-                    outcome_status)
+from .ports import (BRIDGE_SILENT, CallStatus, ParseOutcome, PrimitiveResult, PrimitiveStatus,  # noqa: F401
+                    Resolution, outcome_status)
 from .primitives import MotionPrimitive, WorldView
 from .settings import param
 
@@ -37,6 +37,9 @@ class ClientTimeouts:
     cancel_wait_s: float = param(5.0, 's to wait for the bridge to confirm a canceled goal', (0.1, 60.0),
                                  name='cancel_timeout_s')
     poll_period_s: float = 0.1
+    #: s a running goal is kept while the heartbeat is silent but no other bridge took over (a busy bridge
+    #: that stopped publishing, not a dead one: a dead one's respawn shows first, as a new heartbeat publisher)
+    stall_timeout_s: float = 20.0
 
 
 # ------------------------------------------------------------------------------------------
@@ -164,6 +167,7 @@ class RosBridgeClient:
         self._last_beat: float | None = None
         self._node = node
         self._instance_checked = (0.0, frozenset())
+        self._told_silent = False
         self.heartbeat_topic = heartbeat_topic
         if heartbeat_topic:
             from sensor_msgs.msg import JointState
@@ -189,17 +193,27 @@ class RosBridgeClient:
             self._instance_checked = (time.monotonic(), gids)
         return gids
 
-    def why_lost(self, instance: frozenset) -> str:
-        """'' while the bridge that took a goal is alive; else why the goal is lost (dead or restarted)."""
-        why = self.why_unavailable()
-        if why:
-            return why
+    def why_lost(self, instance: frozenset, on_silent: Callable[[str], None] | None = None) -> str:
+        """'' while the bridge that took a goal is alive; else why the goal is lost (dead or restarted).
+
+        A silent heartbeat alone does not lose the goal before stall_timeout_s: the bridge may be busy
+        (on_silent hears why, once per silence); a restart or a vanished action server loses it at once.
+        """
         # a dead bridge's endpoints stay in the graph until its DDS lease ends (~20 s), so a restart shows as a
         # new heartbeat publisher next to the old one
         current = self.bridge_instance()
         if instance and current - instance:
             return f'the bridge restarted (a new process publishes {self.heartbeat_topic}); its goal is lost'
-        return ''
+        why = self.why_unavailable()
+        age = self.heartbeat_age()
+        if why and self._action.server_is_ready() and age is not None and age <= self._t.stall_timeout_s:
+            if on_silent is not None and not self._told_silent:
+                self._told_silent = True
+                on_silent(why)
+            return ''
+        if not why:
+            self._told_silent = False
+        return why
 
     def why_unavailable(self) -> str:
         """'' when the bridge looks alive, else the reason."""
@@ -254,8 +268,13 @@ class RosBridgeClient:
                                    elapsed_s=time.monotonic() - t0)
         res_future = handle.get_result_async()
         instance = self.bridge_instance()
+        self._told_silent = False
+
+        def silent(why: str) -> None:
+            if on_feedback is not None:
+                on_feedback(-1, 0, BRIDGE_SILENT, why)
         why = _wait_future(res_future, self._t.primitive_timeout_s, cancel, self._t.poll_period_s,
-                           lambda: self.why_lost(instance))
+                           lambda: self.why_lost(instance, silent))
         if why == 'canceled':
             cf = handle.cancel_goal_async()
             _wait_future(cf, self._t.cancel_wait_s, poll_s=self._t.poll_period_s)

@@ -7,7 +7,8 @@ the message's fields:
 - ``parsed_from_msg(ParsedRecipe) -> dict`` (the ``recipe-parse --json`` dict + ``recipe_id``), and
   ``data_from_msg(ParsedRecipe) -> recipe_parser.data.ParsedRecipeData`` (the same, as dataclasses)
 - ``world_from_msg(WorldState.Response) -> WorldView`` (from the ObjectState list and the oven fields;
-  the response's ``debug_json`` is for people and tools, never read here)
+  the response's ``debug_json`` is for people and tools, read here only for each object's ``state``
+  (baked, mixed, ...), which ObjectState does not carry yet: an ObjectState ``state`` field wins)
 - ``param_from_msg(ActionParameter) -> Param`` and ``param_to_msg(Param) -> ActionParameter``
 - what the executive publishes: ``status_msg`` (ExecutionStatus), ``feedback_msg`` / ``result_msg``
   (ExecuteRecipe), ``help_msg`` (HelpRequest), ``plan_to_msgs`` (PlannedSentence), ``diagnostics_msg``
@@ -17,6 +18,7 @@ A new message field is one line here.
 """
 from __future__ import annotations
 
+import json
 from typing import Any
 
 from .ports import CallStatus
@@ -70,16 +72,27 @@ def data_from_msg(m: Any):
 # /pr2/world_state (WorldState, ObjectState)
 # ------------------------------------------------------------------------------------------
 
-def object_from_msg(o: Any) -> ObjectView:
-    """ObjectState -> ObjectView."""
-    return ObjectView(o.name, o.kind, tuple(o.contents), int(o.particle_count), o.holder)
+def object_from_msg(o: Any, state: str = '') -> ObjectView:
+    """ObjectState -> ObjectView (state: the object's state when the message does not carry it)."""
+    return ObjectView(o.name, o.kind, tuple(o.contents), int(o.particle_count), o.holder,
+                      str(getattr(o, 'state', '') or state))
+
+
+def _debug_states(debug_json: str) -> dict[str, str]:
+    """{object name: state} from WorldState.debug_json ({} when it has none or is not JSON)."""
+    try:
+        objects = json.loads(debug_json or '{}').get('objects') or []
+        return {str(d['name']): str(d.get('state') or '') for d in objects if isinstance(d, dict) and 'name' in d}
+    except (ValueError, AttributeError, KeyError, TypeError):
+        return {}
 
 
 def world_from_msg(resp: Any) -> WorldView:
     """WorldState.Response -> WorldView."""
+    states = _debug_states(getattr(resp, 'debug_json', ''))
     return WorldView(status=CallStatus.OK if resp.ok else CallStatus.ERROR, error=resp.error, sim_time_s=float(resp.sim_time_s),
                      base_location=resp.base_location,
-                     objects={o.name: object_from_msg(o) for o in resp.objects},
+                     objects={o.name: object_from_msg(o, states.get(o.name, '')) for o in resp.objects},
                      oven_temperature_c=float(resp.oven_temperature_c), oven_setpoint_c=float(resp.oven_setpoint_c),
                      oven_door_angle_rad=float(resp.oven_door_angle_rad), oven_contents=tuple(resp.oven_contents))
 

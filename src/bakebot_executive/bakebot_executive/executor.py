@@ -5,9 +5,11 @@ motion primitives from it, send them to /pr2/run_primitive; on failure read the 
 replan (next grasp orientation, a tighter mixing circle) up to ``max_attempts``, then ask a person.
 A missing bridge pauses the recipe (status ``paused`` with the reason) for up to
 ``unavailable_wait_s``. After any resume (the bridge back, or a restarted executive going on with a
-journaled recipe) the world is compared with the kitchen the plan expects (continuity.py); a
-difference is repaired by re-doing the done steps from fresh stock, else a person is asked.
-No rclpy here: the bridge and the help desk are ports, ``report`` receives every state change.
+journaled recipe) the executive first waits until the bridge is idle (a goal of the previous
+executive may still run), then compares the world with the kitchen the plan expects (continuity.py):
+a step the bridge finished meanwhile counts as done, a difference is repaired by re-doing the done
+steps from fresh stock, else a person is asked. At the end the dish in the world is compared with
+the plan's goal (verify.py): ``done`` only when they match. No rclpy here: the bridge and the help desk are ports, ``report`` receives every state change.
 """
 from __future__ import annotations
 
@@ -20,9 +22,10 @@ from typing import Any, Callable
 from . import kitchen as K
 from .continuity import describe, world_difference
 from .machine import MISE_EN_PLACE, ROBOT, AssembledPlan, Step, build_machine, effects, precondition
-from .ports import BridgePort, CallStatus, HelpPort, PrimitiveStatus
+from .ports import BRIDGE_SILENT, BridgePort, CallStatus, HelpPort, PrimitiveStatus
 from .primitives import HUMAN, Defaults, MotionPrimitive, Param, PlanContext, plan_motions, retry_context
 from .settings import param
+from .verify import step_effect_seen, verify
 
 # ExecutionStatus.state values (msg constants), plus 'paused' (appended to ExecutionStatus.msg).
 IDLE, PARSING, PLANNING, RUNNING = 'idle', 'parsing', 'planning', 'running'
@@ -94,7 +97,7 @@ class RunReport:
     steps: list[StepResult]
     machine_state: str = ''
     elapsed_s: float = 0.0
-    deviations: tuple[str, ...] = ()   # world differences a person chose to leave (skip) after a resume
+    deviations: tuple[str, ...] = ()   # how the run differs from the recipe (done_with_deviations lists them)
 
     @property
     def success(self) -> bool:
@@ -126,6 +129,8 @@ class _Listener:
 #: _robot's outcome when the bridge came back mid-step: compare the world, then run the step again.
 _RESUMED = 'resumed'
 _DONE_OK = (SUCCEEDED, HUMAN_DONE)
+#: The idle probe: a wait of 0 s, accepted only when no other goal runs (the bridge takes one at a time).
+IDLE_PROBE = MotionPrimitive('wait', parameters=(Param.number('duration', 0.0, 's', 'executive'),))
 
 
 class PlanExecutor:
@@ -159,11 +164,13 @@ class PlanExecutor:
     # -- public ---------------------------------------------------------------------------
     def run(self, plan: AssembledPlan, cancel: threading.Event | None = None,
             done: Mapping[int, StepResult] | None = None,
-            on_step: Callable[[StepResult], None] | None = None) -> RunReport:
+            on_step: Callable[[StepResult], None] | None = None,
+            conclude: Callable[[RunReport], RunReport] | None = None) -> RunReport:
         """Execute plan step by step; returns the per-step outcomes.
 
         done: steps finished before a restart (from the journal): not run again, and the world is
         compared with the kitchen they lead to before the next step. on_step: called per finished step.
+        conclude: adds the caller's deviations to a run that reached the end, before its one final status.
         """
         cancel = cancel or threading.Event()
         done = dict(done or {})
@@ -225,11 +232,30 @@ class PlanExecutor:
             human = sum(r.outcome == HUMAN_DONE for r in results)
             message = f'{len(results)} steps: {len(results) - skipped - human} by the robot, ' \
                       f'{human} by a person, {skipped} skipped'
+            deviations += self._verify_dish(plan, results, cancel)
         self.last_trail = listener.trail
-        final_state = {'done': DONE, 'canceled': CANCELED, 'aborted': FAILED, 'failed': FAILED}[outcome]
-        self._emit(plan, None, final_state, message, primitive='', parameters=(), level='recipe')
-        return RunReport(outcome, message, results, str(machine.current_state_value), time.monotonic() - t0,
-                         tuple(deviations))
+        report = RunReport(outcome, message, results, str(machine.current_state_value), time.monotonic() - t0,
+                           tuple(deviations))
+        if outcome == 'done' and conclude is not None:
+            report = conclude(report)
+        if report.outcome == 'done' and report.deviations:
+            report = replace(report, outcome=DONE_WITH_DEVIATIONS, message=f'{report.message}; deviations from the '
+                             f'recipe: ' + '; '.join(report.deviations))
+        final_state = {'done': DONE, DONE_WITH_DEVIATIONS: DONE_WITH_DEVIATIONS, 'canceled': CANCELED,
+                       'aborted': FAILED, 'failed': FAILED}[report.outcome]
+        self._emit(plan, None, final_state, report.message, primitive='', parameters=(), level='recipe')
+        return report
+
+    def _verify_dish(self, plan: AssembledPlan, results: list[StepResult], cancel: threading.Event) -> list[str]:
+        """Deviations of the dish in the world from the plan's goal (verify.py)."""
+        world = self.bridge.world_state()
+        if world.status is CallStatus.UNAVAILABLE and plan.steps and \
+                self._wait_for_bridge(plan, plan.steps[-1], f'reading the dish: {world.error}', cancel):
+            world = self.bridge.world_state()
+        found = verify(plan, [(r.step_index, r.outcome) for r in results], world)
+        for d in found:
+            self._log('warn', f'end of recipe {plan.recipe_id}: {d}')
+        return found
 
     # -- one step -------------------------------------------------------------------------
     def _run_step(self, plan: AssembledPlan, step: Step, machine: Any, state: K.KitchenState,
@@ -300,6 +326,10 @@ class PlanExecutor:
                 if res.status is PrimitiveStatus.UNSUPPORTED:
                     self.unsupported.add(motion.primitive)
                     return 'human', res.reason, attempts + 1
+                if res.status is PrimitiveStatus.REJECTED:
+                    # the bridge runs one goal at a time: one the executive gave up on (or a previous
+                    # executive's) still runs. Resume: wait until it ends, look at the world again; no try lost
+                    return _RESUMED, res.reason, attempts
                 history.append(f'{motion.describe()}: {res.status.value}: {res.reason}')
                 self._log('warn', f'step {step.index}: {motion.describe()} {res.status.value}: {res.reason}')
                 if res.status is PrimitiveStatus.UNAVAILABLE:
@@ -322,11 +352,39 @@ class PlanExecutor:
                    primitive=motion.primitive, parameters=motion.parameters, level='motion')
 
         def on_feedback(i: int, n: int, name: str, detail: str) -> None:
+            if name == BRIDGE_SILENT:
+                self._emit(plan, step, PAUSED, f'paused: {detail}; keeping the goal {motion.describe()} while no '
+                           f'other bridge takes over', primitive=motion.primitive, parameters=motion.parameters)
+                self._log('warn', f'step {step.index}: {detail}; waiting for the bridge')
+                return
             n = max(int(n), 1)
             self._emit(plan, step, RUNNING, f'attempt {attempts + 1}: {motion.describe()} motion '
                        f'{min(max(int(i), 0) + 1, n)}/{n}: {name}' + (f' ({detail})' if detail else ''),
                        primitive=motion.primitive, parameters=motion.parameters, level='motion')
         return self.bridge.run_primitive(motion, cancel, on_feedback)
+
+    def _bridge_idle(self, plan: AssembledPlan, step: Step, cancel: threading.Event) -> bool:
+        """Wait until the bridge takes a goal again (the idle probe succeeds): True, or False when
+        unavailable_wait_s passed or the recipe was canceled. A bridge without 'wait' counts as idle."""
+        deadline = time.monotonic() + self.cfg.unavailable_wait_s
+        told = False
+        while not cancel.is_set():
+            res = self.bridge.run_primitive(IDLE_PROBE, cancel)
+            if res.status is PrimitiveStatus.UNAVAILABLE:
+                if not self._wait_for_bridge(plan, step, f'unavailable: {res.reason}', cancel):
+                    return False
+                continue
+            if res.status is not PrimitiveStatus.REJECTED:
+                if told:
+                    self._emit(plan, step, RUNNING, 'resumed: the bridge is idle again')
+                return res.status is not PrimitiveStatus.CANCELED
+            if not told:
+                told = True
+                self._emit(plan, step, PAUSED, 'paused: the bridge still runs an earlier goal; waiting up to '
+                                               f'{self.cfg.unavailable_wait_s:g} s for it to end')
+            if time.monotonic() >= deadline or cancel.wait(self.cfg.availability_poll_s):
+                return False
+        return False
 
     def _gave_up(self, cancel: threading.Event, history: list[str], attempts: int) -> tuple[str, str, int]:
         if cancel.is_set():
@@ -360,11 +418,18 @@ class PlanExecutor:
             expected = plan.initial_state
             for s in redo:
                 expected = effects(s, expected)
+            if not self._bridge_idle(plan, step, cancel):
+                return self._result(step, *self._gave_up(cancel, ['the bridge did not become idle'], 0), False)
             world = self.bridge.world_state()
             if world.status is CallStatus.UNAVAILABLE:
                 if not self._wait_for_bridge(plan, step, f'unavailable: {world.error}', cancel):
                     return self._result(step, *self._gave_up(cancel, [world.error], 0), False)
                 continue
+            if step.kind == ROBOT and step_effect_seen(step, expected, world):
+                self._log('info', f'step {step.index} {step.baking.describe()}: done by the bridge before the '
+                                  f'restart (found in the world)')
+                return self._result(step, SUCCEEDED, 'done by the bridge before the restart (found in the world)',
+                                    1, True)
             diff = world_difference(expected, world) if world.ok else [f'world state error: {world.error}']
             if not diff:
                 return None

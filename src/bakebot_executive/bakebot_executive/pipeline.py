@@ -1,5 +1,5 @@
 """The recipe pipeline: parse -> resolve every verb's AKG sense -> infer the plan -> check -> assemble
--> execute -> compare with the recipe.
+-> execute -> compare with the recipe (one final status, after the comparison).
 
 :meth:`RecipeRunner.prepare` is everything before execution, and both :meth:`RecipeRunner.run`
 (the /bakebot/execute_recipe action and /recipe/parsed) and :meth:`RecipeRunner.preview`
@@ -17,8 +17,8 @@ import time
 from typing import Any, Callable
 
 from . import checker
-from .executor import CANCELED, DONE_WITH_DEVIATIONS, ERROR, FAILED, HUMAN_DONE, PARSING, PAUSED, PLANNING, \
-    SUCCEEDED, PlanExecutor, RunReport, StatusEvent, StepResult
+from .executor import CANCELED, ERROR, FAILED, HUMAN_DONE, PARSING, PAUSED, PLANNING, SUCCEEDED, PlanExecutor, \
+    RunReport, StatusEvent, StepResult
 from .machine import AssembledPlan, AssemblyConfig, assemble
 from .ports import CallStatus, ParserPort, ReasonerPort, Resolution
 from .primitives import HUMAN
@@ -120,8 +120,8 @@ class RecipeRunner:
                                  'reasoner or plan model changed)', FAILED, t0)
             if on_plan is not None:
                 on_plan(plan)
-            report = self.executor.run(plan, job.cancel, done=job.done, on_step=on_step)
-            return self._deviations(report, prep.plan, prep.violations, plan)
+            return self.executor.run(plan, job.cancel, done=job.done, on_step=on_step,
+                                     conclude=lambda rep: self._deviations(rep, prep.plan, prep.violations, plan))
         except Exception as exc:  # noqa: BLE001 - bad input must never crash the node
             self._log('error', f'recipe {job.recipe_id} crashed: {type(exc).__name__}: {exc}')
             return self._end('failed', f'internal error: {type(exc).__name__}: {exc}', ERROR, t0)
@@ -276,11 +276,10 @@ class RecipeRunner:
         return violations
 
     # -- after execution ----------------------------------------------------------------------
-    def _deviations(self, report: RunReport, plan: dict, violations: list,
-                    assembled: AssembledPlan) -> RunReport:
-        """`done` only when every sentence was executed and every ingredient reached the dish."""
-        if report.outcome != 'done':
-            return report
+    @staticmethod
+    def _deviations(report: RunReport, plan: dict, violations: list, assembled: AssembledPlan) -> RunReport:
+        """The recipe's deviations, before the executor's own: a sentence not executed (a skipped step), an
+        ingredient that never reached the dish, a plan violation left unrepaired."""
         done_ok = (SUCCEEDED, HUMAN_DONE)
         not_executed = sorted({r.sentence_index + 1 for r in report.steps
                                if r.sentence_index >= 0 and r.outcome not in done_ok})
@@ -301,14 +300,10 @@ class RecipeRunner:
                    (x in used_by_plan or any(v.kind == 'unused_ingredient' and f"'{x}'" in v.message
                                              for v in violations))]
         flagged = [v for v in violations if not v.repaired and v.kind != 'unused_ingredient']
-        if not (not_executed or missing or flagged or report.deviations):
-            return report
         parts = []
         if not_executed:
             parts.append('sentences not executed: ' + ', '.join(map(str, not_executed)))
         if missing:
             parts.append('ingredients that never reached the dish: ' + ', '.join(missing))
-        parts += [v.message for v in flagged] + list(report.deviations)
-        message = f'{report.message}; deviations from the recipe: ' + '; '.join(parts)
-        self._emit(DONE_WITH_DEVIATIONS, message)
-        return replace(report, outcome=DONE_WITH_DEVIATIONS, message=message)
+        parts += [v.message for v in flagged]
+        return replace(report, deviations=tuple(parts) + report.deviations)

@@ -96,6 +96,9 @@ def outcome_status(outcome: str) -> PrimitiveStatus:
 
 
 FeedbackSink = Callable[[int, int, str, str], None]   # (motion index, motion total, motion, detail)
+#: The motion name of a feedback that is no motion: the bridge running the goal went silent (detail: why).
+#: The goal is kept; it is lost only when another bridge takes over or the silence lasts.
+BRIDGE_SILENT = '(bridge silent)'
 
 
 class ParserPort(Protocol):

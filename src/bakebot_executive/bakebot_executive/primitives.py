@@ -153,6 +153,7 @@ class ObjectView:
     contents: tuple[str, ...] = ()
     particle_count: int = 0
     holder: str = ''
+    state: str = ''            # the bridge's word for it: raw, mixed, filled, baked, greased ... ('' = not told)
 
     @property
     def nonempty(self) -> bool:
@@ -178,6 +179,11 @@ class WorldView:
     def ok(self) -> bool:
         """True when the bridge answered with a world state."""
         return self.status is CallStatus.OK
+
+    @property
+    def reports_states(self) -> bool:
+        """True when the world says what state its objects are in (baked, mixed, ...)."""
+        return any(o.state for o in self.objects.values())
 
 
 @dataclass(frozen=True)

@@ -2,11 +2,13 @@
 
 /pr2/run_primitive (RunPrimitive): each goal takes --primitive-s seconds in 3 motion steps with
 feedback, honours cancel, fails as scripted (--fail pour:1 = the first pour fails), answers
-'unsupported primitive' for --unsupported names. /pr2/world_state (WorldState) from a tiny world
-model (the unit tests' FakeBridge). /joint_states at 50 Hz as the heartbeat. Prints one line per
+'unsupported primitive' for --unsupported names, reports a pour of --lose INGREDIENT done without
+doing it. /pr2/world_state (WorldState) from a tiny world model (the unit tests' FakeBridge; object
+states in debug_json, as the real bridge). /joint_states at 50 Hz as the heartbeat. Prints one line per
 event (GOAL, DONE, CANCELED) to stdout for the tests to read.
 """
 import argparse
+import json
 import sys
 import threading
 import time
@@ -66,6 +68,7 @@ class FakeBridgeNode(Node):
             m = ObjectState(name=o.name, kind=o.kind, contents=list(o.contents), particle_count=o.particle_count,
                             holder=o.holder)
             resp.objects.append(m)
+        resp.debug_json = json.dumps({'objects': [{'name': o.name, 'state': o.state} for o in w.objects.values()]})
         return resp
 
     def execute(self, gh):
@@ -92,7 +95,8 @@ class FakeBridgeNode(Node):
             gh.succeed()
             return res
         with self.lock:
-            r = self.world.run_primitive(goal)
+            lost = g.primitive == 'pour' and g.target == self.opts.lose
+            r = self.world.run_primitive(MotionPrimitive('wait') if lost else goal)
         res.outcome = r.status.value   # the fake's PrimitiveStatus: the same strings as the Result constants
         res.failure_reason = r.reason
         res.motion_steps_done = steps
@@ -108,6 +112,7 @@ def main():
     ap.add_argument('--fail', nargs='*', default=[])
     ap.add_argument('--unsupported', nargs='*', default=[])
     ap.add_argument('--no-heartbeat', action='store_true')
+    ap.add_argument('--lose', default='', help='a pour of this ingredient succeeds without moving it')
     ap.add_argument('--steps', type=int, default=3, help='motion steps per goal (cancel is checked between)')
     opts, rest = ap.parse_known_args()
     rclpy.init(args=rest)

@@ -6,6 +6,7 @@ is on sys.path (conftest.py); from elsewhere (tests/, bench/) add ``src/bakebot_
 """
 from __future__ import annotations
 
+from dataclasses import replace
 import threading
 from typing import Any, Callable, Mapping, Sequence
 
@@ -99,19 +100,21 @@ class FakeBridge:
             for p in g.parameters:
                 if p.name == 'ingredient':
                     objs[p.value] = ObjectView(p.value, 'ingredient_bowl', (p.value,), 10, 'table')
-            objs['mixing_bowl'] = ObjectView('mixing_bowl', 'mixing_bowl', (), 0, 'table')
-            objs['cookie_sheet'] = ObjectView('cookie_sheet', 'cookie_sheet', (), 0, 'table')
+            objs['mixing_bowl'] = ObjectView('mixing_bowl', 'mixing_bowl', (), 0, 'table', 'raw')
+            objs['cookie_sheet'] = ObjectView('cookie_sheet', 'cookie_sheet', (), 0, 'table', 'raw')
         elif g.primitive in ('pour', 'sprinkle') and g.target in objs:
             dst = objs.get(g.destination, ObjectView(g.destination))
-            objs[g.destination] = ObjectView(dst.name, dst.kind, dst.contents + (g.target,),
-                                             dst.particle_count + 10, dst.holder)
-            objs[g.target] = ObjectView(g.target, 'ingredient_bowl', (), 0, 'table')
+            objs[g.destination] = replace(dst, contents=dst.contents + (g.target,), particle_count=dst.particle_count + 10)
+            objs[g.target] = replace(objs[g.target], contents=(), particle_count=0)
         elif g.primitive == 'scrape' and g.target in objs:
             src = objs[g.target]
             dst = objs.get(g.destination, ObjectView(g.destination))
-            objs[g.destination] = ObjectView(dst.name, dst.kind, dst.contents + src.contents,
-                                             dst.particle_count + src.particle_count, dst.holder)
-            objs[g.target] = ObjectView(src.name, src.kind, (), 0, src.holder)
+            objs[g.destination] = replace(dst, contents=dst.contents + src.contents,
+                                          particle_count=dst.particle_count + src.particle_count)
+            objs[g.target] = replace(src, contents=(), particle_count=0)
+        elif g.primitive in ('mix', 'bake', 'grease') and g.target in objs:
+            state = {'mix': 'mixed', 'bake': 'baked', 'grease': 'greased'}[g.primitive]
+            objs[g.target] = replace(objs[g.target], state=state)
         elif g.primitive == 'preheat':
             p = g.param('temperature_c')
             self.oven_setpoint_c = p.numeric if p is not None and p.numeric is not None else 0.0

@@ -43,6 +43,20 @@ def test_world_from_the_object_state_list():
     w = world_from_msg(resp)
     assert w.ok and w.objects['butter'].contents == ('butter',) and w.objects['butter'].particle_count == 40
     assert w.oven_setpoint_c == 180.0 and w.oven_contents == ('cookie_sheet',)
+    assert w.objects['butter'].state == '' and not w.reports_states
+
+
+def test_object_states_come_from_the_debug_json_until_object_state_carries_them():
+    import json
+    from bakebot_interfaces.msg import ObjectState
+    from bakebot_interfaces.srv import WorldState
+    from bakebot_executive.convert import world_from_msg
+    resp = WorldState.Response(ok=True, debug_json=json.dumps({'objects': [{'name': 'cookie_sheet', 'state': 'baked'}]}))
+    resp.objects = [ObjectState(name='cookie_sheet', kind='cookie_sheet', holder='counter')]
+    w = world_from_msg(resp)
+    assert w.objects['cookie_sheet'].state == 'baked' and w.reports_states
+    resp.debug_json = 'not json'
+    assert world_from_msg(resp).objects['cookie_sheet'].state == ''
 
 
 def test_params_both_ways():

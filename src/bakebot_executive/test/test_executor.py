@@ -206,7 +206,9 @@ def test_after_a_bridge_restart_with_an_empty_kitchen_the_done_steps_are_redone_
     _restart_empty_during_the_second_mix(b)
     rep, events, person, _ = _run(b)
     assert rep.outcome == 'done' and not person.questions, rep.message
-    goals = [g.primitive for g in b.goals]
+    goals = [g.primitive for g in b.goals if g.primitive != 'wait']
+    # the bridge is probed for idleness (a 0 s wait) before the world is compared
+    assert [g.primitive for g in b.goals][5] == 'wait'
     # mise, pour butter, mix, pour sugar, mix (lost) -> fresh stock, the three done steps again, the mix, the rest
     assert goals[:11] == ['mise_en_place', 'pour', 'mix', 'pour', 'mix', 'mise_en_place', 'pour', 'mix', 'pour',
                           'mix', 'pour'], goals
@@ -223,4 +225,4 @@ def test_when_the_kitchen_cannot_be_redone_a_person_is_told_the_difference():
     assert person.questions and 'the mixing bowl should hold butter, sugar but holds nothing' in \
         person.questions[0].reason
     # the person left it as it is: the run goes on, the difference is a deviation
-    assert rep.outcome == 'done' and any('differed from the plan' in d for d in rep.deviations)
+    assert rep.outcome == 'done_with_deviations' and any('differed from the plan' in d for d in rep.deviations)

@@ -77,8 +77,9 @@ def test_a_restarted_executive_resumes_the_running_recipe_after_its_done_steps_t
         e2 = _executive(path, second, statuses)
         e2.start()
         assert wait_until(lambda: e2.counts.done == 2, 10), (e2.diagnostics(), statuses)
-        # r1's mise en place and pour were done before the restart: only the mix runs again, then r2
-        assert [g.primitive for g in second.goals] == ['mix', 'mise_en_place', 'pour']
+        # r1's mise en place and pour were done before the restart: the bridge is probed for idleness (a 0 s
+        # wait), only the mix runs again, then r2
+        assert [g.primitive for g in second.goals] == ['wait', 'mix', 'mise_en_place', 'pour']
         assert e2.counts.resumed == 2 and e2.diagnostics()['received'] == 2
         assert Journal(path).pending() == ([], [])
         e2.stop(2.0)
@@ -104,7 +105,7 @@ def test_a_resumed_recipe_whose_kitchen_is_gone_is_redone_from_fresh_stock(tmp_p
     e = _executive(path, fresh, statuses)
     e.start()
     assert wait_until(lambda: e.counts.done == 1, 10), statuses
-    assert [g.primitive for g in fresh.goals] == ['mise_en_place', 'pour', 'mix']
+    assert [g.primitive for g in fresh.goals] == ['wait', 'mise_en_place', 'pour', 'mix']
     assert fresh.objects['mixing_bowl'].contents == ('butter',)
     assert any('world differs from the plan (the mixing bowl should hold butter but holds nothing)' in m for _r, _s, m in statuses), statuses
     e.stop(2.0)

@@ -54,7 +54,9 @@ def test_recipe_with_help_skip_feedback_and_status(graph):
     assert result.steps[1].attempts == 2  # the scripted pour failure -> replanned with the next grasp
     assert result.bag_path.endswith(os.path.join('bags', 'node-help'))
     states = c.states('node-help')
-    assert states[0] == 'parsing' and 'waiting_for_help' in states and 'done' in states and states[-1] == 'done_with_deviations'
+    # one final status, after the end-of-recipe comparison
+    assert states[0] == 'parsing' and 'waiting_for_help' in states and 'done' not in states
+    assert states[-1] == 'done_with_deviations' and states.count('done_with_deviations') == 1
     assert len(c.feedback) >= 4 and {f.step_total for f in c.feedback} == {4}
     pours = [ln for ln in g.log('bridge').splitlines() if ln.startswith('GOAL pour')]
     assert 'grasp_orientation=12' in pours[0] and 'grasp_orientation=3' in pours[1]
@@ -62,6 +64,21 @@ def test_recipe_with_help_skip_feedback_and_status(graph):
     wavs = list((g.log_dir / 'log' / 'speech').glob('node-help_step2_*.wav'))  # spoken with espeak-ng (wav mode)
     assert wavs and wavs[0].read_bytes()[:4] == b'RIFF'
     print(f'MEASURED skip -> recipe done: {t_done - t_skip:.2f} s')
+
+
+def test_a_pour_that_never_reached_the_bowl_ends_done_with_deviations_naming_it(graph):
+    g, c = graph
+    g.start_bridge('--primitive-s', '0.05', '--lose', 'sugar')    # reports the sugar poured, but it is not
+    g.start_executive()
+    h = c.send('Add butter. Add sugar. Beat it.', 'node-verify')
+    assert h is not None and h.accepted, g.log('executive')
+    res = c.result(h, 30)
+    assert res is not None, g.log('executive')
+    r = res.result
+    assert [s.outcome for s in r.steps] == ['succeeded'] * 4, r.message
+    assert r.outcome == 'done_with_deviations' and 'the dish differs from the plan: the mixing bowl should hold ' \
+        'butter, sugar but holds butter' in r.message, r.message
+    assert c.states('node-verify')[-1] == 'done_with_deviations' and 'done' not in c.states('node-verify')
 
 
 def test_bridge_killed_mid_primitive_reports_within_10s_and_resumes(graph):
@@ -74,7 +91,8 @@ def test_bridge_killed_mid_primitive_reports_within_10s_and_resumes(graph):
     time.sleep(0.5)
     t_kill = time.monotonic()
     g.kill('bridge', signal.SIGKILL)
-    hit = wait_until(lambda: c.find_status(lambda m: m.state == 'paused' and 'step failure' in m.message), 15)
+    # the silence is reported at once; the goal is given up when another bridge takes over
+    hit = wait_until(lambda: c.find_status(lambda m: m.state == 'paused' and 'silent' in m.message), 15)
     assert hit, (c.states(), g.log('executive'))
     detect_s = hit[0] - t_kill
     assert detect_s < 10.0
