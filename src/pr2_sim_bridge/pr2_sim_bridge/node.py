@@ -433,7 +433,10 @@ def main(args=None) -> int:
         pass
     finally:
         if node is not None:
+            node.prims.stopping = True
             node._stop.set()            # a running primitive sees it as a cancel and returns
+            if node._busy.acquire(timeout=3.0):   # ... before the physics it steps is torn down
+                node._busy.release()
         executor.shutdown(timeout_sec=5.0)
         if node is not None:
             node.destroy_node()

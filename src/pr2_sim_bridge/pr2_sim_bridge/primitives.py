@@ -111,6 +111,9 @@ class Primitives:
         self.s = settings or Settings()
         self.feedback: Callable[[int, int, str, str], None] | None = None
         self.canceled: Callable[[], bool] = lambda: False
+        #: set when the process stops: a canceled primitive then leaves the arms where they are (no homing
+        #: motion that would still step the physics while the node is being torn down)
+        self.stopping = False
         self.perception_errors: dict[str, float] = {}
         self.metrics: dict[str, list] = {'pour_transfer': [], 'mix_containment': [], 'scrape_transfer': []}
         self._step_i = 0
@@ -146,10 +149,9 @@ class Primitives:
             ok, reason, detail, data = False, str(exc), str(exc), {}
         except Exception as exc:  # noqa: BLE001 - bad input or a sim error must not kill the bridge
             ok, reason, detail, data = False, f'{type(exc).__name__}: {exc}', '', {}
-            self._release_all()
         finally:
             self.m.canceled = lambda: False
-            if not ok:
+            if not ok and not self.stopping:
                 self._release_all()
             self._tidy()
         return PrimitiveResult(SUCCEEDED if ok else outcome, reason, detail, self.w.sim_time - t0, self._step_i, data)
