@@ -20,6 +20,12 @@ def _not(value):
     return PythonExpression(["'false' if '", value, "'.lower() == 'true' else 'true'"])
 
 
+def _if_recording(value, record):
+    """`value` when record:=true, else '' (the executive then names no bag it would not find)."""
+    from launch.substitutions import PythonExpression
+    return PythonExpression(["'", value, "' if '", record, "'.lower() == 'true' else ''"])
+
+
 def _robot_state_publisher(context):
     """robot_state_publisher on the URDF the bridge simulates (mesh paths made absolute, as it publishes)."""
     from launch_ros.actions import Node as ExternalNode   # ROS 2's own node, not one of bakebot-up's
@@ -62,7 +68,8 @@ def generate_launch_description():
              respawn=True, respawn_delay=1.0, output='screen'),
         OpaqueFunction(function=_robot_state_publisher, condition=IfCondition(use_rsp)),
         Node(package='bakebot_executive', executable='bakebot_executive', name='bakebot_executive',
-             parameters=[params('bakebot_executive'), {'bag_dir': bag_dir}], respawn=True, respawn_delay=1.0,
+             parameters=[params('bakebot_executive'), {'bag_dir': _if_recording(bag_dir, record)}],
+             respawn=True, respawn_delay=1.0,
              output='screen'),
         Node(package='bakebot_bringup', executable='bakebot-record', name='bakebot_recorder',
              parameters=[params('bakebot_recorder'), {'bag_dir': bag_dir}], respawn=True, respawn_delay=1.0,

@@ -104,8 +104,9 @@ def safe_bag_name(recipe_id: str) -> str:
 
 
 def bag_path(bag_dir: str, recipe_id: str) -> str:
-    """<bag_dir>/<recipe_id>, where the recorder writes the recipe's bag ('' without a recipe)."""
-    return str(Path(bag_dir) / safe_bag_name(recipe_id)) if recipe_id else ''
+    """<bag_dir>/<recipe_id>, where the recorder writes the recipe's bag ('' without a recipe, or when nothing
+    is recorded: an empty bag_dir)."""
+    return str(Path(bag_dir) / safe_bag_name(recipe_id)) if recipe_id and bag_dir else ''
 
 
 def journal_file(node: NodeConfig) -> str:
