@@ -192,7 +192,7 @@ def node_pids(domain: int, names) -> dict:
 
 def start_graph(tmp_path: Path, processes: Processes, client_name: str, timeout_s: float = 240.0):
     """`bakebot-up` with bags and logs under tmp_path, and a BakebotCommander once every server answers."""
-    from bakebot_bringup.commander import BakebotCommander
+    from bakebot_commander.commander import BakebotCommander
     up = processes.start('bakebot-up', [PYTHON, '-m', 'bakebot_bringup.up', '--bag-dir', str(tmp_path / 'bags'),
                                         '--log-dir', str(tmp_path / 'logs')])
     commander = BakebotCommander(client_name)

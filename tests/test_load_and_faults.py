@@ -66,7 +66,7 @@ def test_hundred_recipes_back_to_back_are_executed_in_order_or_refused(tmp_path,
         assert len(done) >= 1
         print(f'executed {len(done)} in {time.monotonic() - t_sent:.1f} s')
         # the action path: goals beyond the queue are rejected, the accepted ones all finish
-        from bakebot_bringup.commander import BakebotCommander
+        from bakebot_commander.commander import BakebotCommander
         clients = [BakebotCommander(f'load_goal_{k}') for k in range(6)]
         try:
             accepted = [c.execute(QUICK_RECIPE) for c in clients]

@@ -27,8 +27,6 @@ setup(
     entry_points={
         'console_scripts': [
             'bakebot-up = bakebot_bringup.up:main',
-            'bakebot-send = bakebot_bringup.send:main',
-            'bakebot-run = bakebot_bringup.run:main',
             'bakebot-record = bakebot_bringup.recorder:main',
             'bakebot-demo = bakebot_bringup.demo:main',
             'bakebot-bag-info = bakebot_bringup.bag_tools:info_main',

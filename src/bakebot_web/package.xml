@@ -11,7 +11,7 @@
   <exec_depend>std_msgs</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>bakebot_interfaces</exec_depend>
-  <exec_depend>bakebot_bringup</exec_depend>
+  <exec_depend>bakebot_commander</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-defusedxml</exec_depend>
   <exec_depend>python3-pil</exec_depend>

@@ -39,8 +39,8 @@ def main(argv: list[str] | None = None) -> int:
     console.rule(f'[bold]BakeBot-AKG demo: {recipe_file.name}')
     console.print(f'starting the graph (logs in {log_dir}/) ...')
     up = subprocess.Popen(cmd, start_new_session=True)
-    from bakebot_bringup.commander import BakebotCommander
-    from bakebot_bringup.run import run_recipe
+    from bakebot_commander.commander import BakebotCommander
+    from bakebot_commander.run import run_recipe
     commander = BakebotCommander('bakebot_demo')
     code = 1
     try:

@@ -104,7 +104,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def default_recipes_dir() -> str:
-    """The project's recipes/ (bakebot_bringup.paths), or '' when not found."""
+    """The project's recipes/ (bakebot_bringup.paths, when installed: an optional dependency), or '' when not found."""
     try:
         from bakebot_bringup import paths
         return str(paths.recipes_dir())
@@ -117,7 +117,7 @@ def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv if argv is None else [sys.argv[0]] + list(argv))
     args = build_parser().parse_args(remove_ros_args(argv)[1:])
     rclpy.init(args=argv)
-    from bakebot_bringup.commander import BakebotCommander
+    from bakebot_commander.commander import BakebotCommander
     commander = BakebotCommander('bakebot_web')
     node = commander.node
     server = None

@@ -5,7 +5,7 @@ import argparse
 import sys
 import time
 
-from bakebot_bringup.cli_common import add_recipe_args, read_recipe
+from bakebot_commander.cli_common import add_recipe_args, read_recipe
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -13,7 +13,7 @@ from rich.console import Console
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.table import Table
 
-from bakebot_bringup.cli_common import add_recipe_args, read_recipe
+from bakebot_commander.cli_common import add_recipe_args, read_recipe
 
 ANSWERS = ('done', 'skip', 'abort')
 
@@ -95,7 +95,7 @@ def main(argv: list[str] | None = None) -> int:
     opts = parser.parse_args(argv)
     text = read_recipe(opts, parser)
     help_answer = opts.help_answer or ('ask' if sys.stdin.isatty() else 'skip')
-    from bakebot_bringup.commander import BakebotCommander
+    from bakebot_commander.commander import BakebotCommander
     console = Console()
     commander = BakebotCommander('bakebot_run')
     try:

@@ -1,0 +1,20 @@
+<?xml version="1.0"?>
+<?xml-model href="http://download.ros.org/schema/package_format3.xsd" schematypens="http://www.w3.org/2001/XMLSchema"?>
+<package format="3">
+  <name>bakebot_commander</name>
+  <version>0.1.0</version>
+  <description>Python API over the BakeBot-AKG graph's actions, services and topics (like nav2_simple_commander), and the bakebot-send and bakebot-run clients. Depends only on the interfaces.</description>
+  <maintainer email="dev@bakebot-akg.invalid">BakeBot-AKG developers</maintainer>
+  <license>Apache-2.0</license>
+
+  <exec_depend>rclpy</exec_depend>
+  <exec_depend>std_msgs</exec_depend>
+  <exec_depend>bakebot_interfaces</exec_depend>
+  <exec_depend>python3-rich</exec_depend>
+
+  <test_depend>python3-pytest</test_depend>
+
+  <export>
+    <build_type>ament_python</build_type>
+  </export>
+</package>

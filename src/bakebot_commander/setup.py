@@ -1,0 +1,26 @@
+"""Packaging of bakebot_commander (ament_python)."""
+from setuptools import find_packages, setup
+
+package_name = 'bakebot_commander'
+
+setup(
+    name=package_name,
+    version='0.1.0',
+    packages=find_packages(exclude=['test']),
+    data_files=[
+        ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
+        ('share/' + package_name, ['package.xml']),
+    ],
+    install_requires=['setuptools'],
+    zip_safe=False,
+    maintainer='BakeBot-AKG developers',
+    maintainer_email='dev@bakebot-akg.invalid',
+    description=open('package.xml').read().split('<description>')[1].split('</description>')[0],
+    license='Apache-2.0',
+    entry_points={
+        'console_scripts': [
+            'bakebot-send = bakebot_commander.send:main',
+            'bakebot-run = bakebot_commander.run:main',
+        ],
+    },
+)
