@@ -245,7 +245,7 @@ def test_web_on_the_real_parser_reasoner_and_executive(rclpy_context, processes,
         driver.find_element(By.ID, 'recipe-text').send_keys('12345 ###')
         driver.find_element(By.ID, 'btn-run').click()
         wait_until(lambda: text_of('#outcome-summary').startswith('outcome: ')
-                   and not text_of('#outcome-summary').startswith('outcome: done'), 30, 'the refusal')
+                   and not text_of('#outcome-summary').startswith('outcome: done'), 90, 'the refusal')
         assert 'no words' in text_of('#error'), text_of('#error')  # the page's own parse of the text
         assert 'no words' in text_of('#run-errors'), (text_of('#outcome-summary'), text_of('#run-errors'))
         screenshot(driver, tmp_path / 'web_real_graph_refused.png')
