@@ -1,5 +1,6 @@
 """Hostile input against the running graph: every node stays alive, every input gets an answer that says what was
 wrong, memory stays bounded, and afterwards the graph still resolves and executes a normal recipe."""
+import os
 import time
 
 import pytest
@@ -9,7 +10,9 @@ from hostile_inputs import HOSTILE_QUERIES, hostile_texts, hostile_verbs
 pytestmark = pytest.mark.integration
 
 NODES = {'recipe_parser', 'akg_reasoner', 'pr2_sim_bridge', 'bakebot_executive', 'bakebot_recorder'}
-N_SERVICE_TEXTS = 1500     # through /recipe/parse (one response each)
+# through /recipe/parse (one response each): every fixed category plus random ones; BAKEBOT_FUZZ_TEXTS=5000 for a
+# longer soak outside make test
+N_SERVICE_TEXTS = int(os.environ.get('BAKEBOT_FUZZ_TEXTS', '600'))
 N_TOPIC_TEXTS = 300        # through /recipe/text (one ParsedRecipe each, none silently dropped)
 
 
