@@ -114,18 +114,22 @@ class OvenPrimitives(ApplianceHandling):
         self._let_time_pass(name, d)
         return True, f'{name}: {d:.0f} s passed', {}
 
+    def _time_in_place(self, name: str, d: float, obj: str, state: str, note: str):
+        """Cool or chill ``obj`` (if any) where it stands: only time passes, then its state is ``state``."""
+        self._plan_steps(1)
+        self._let_time_pass(name, d)
+        if obj:
+            self.w.objects[obj].state = state
+        where = f' ({obj} {note})' if obj else ''
+        return True, f'{name}: {d:.0f} s passed{where}', {'placed_on': self.w.support_of(obj) if obj else ''}
+
     def _p_cool(self, name, target, destination, params):
         """The sheet goes onto the cooling rack for the time, then back to its place; anything else
         (a bowl of dough) cools where it stands."""
         d = self._duration(name, params)
         obj = target if target in self.w.objects else ''
         if obj != 'cookie_sheet' or 'cooling_rack' not in self.w.objects:
-            self._plan_steps(1)
-            self._let_time_pass(name, d)
-            if obj:
-                self.w.objects[obj].state = 'cooled'
-            where = f' ({obj} cooled where it stands)' if obj else ''
-            return True, f'{name}: {d:.0f} s passed{where}', {'placed_on': self.w.support_of(obj) if obj else ''}
+            return self._time_in_place(name, d, obj, 'cooled', 'cooled where it stands')
         self._plan_steps(8)
         n0 = sum(self.w.contents(obj).values())
         rack = self.w.objects['cooling_rack'].geometry
@@ -155,12 +159,7 @@ class OvenPrimitives(ApplianceHandling):
         d = self._duration(name, params)
         obj = target if target in self.w.objects else ''
         if obj != 'cookie_sheet' or 'fridge' not in self.w.objects:
-            self._plan_steps(1)
-            self._let_time_pass(name, d)
-            if obj:
-                self.w.objects[obj].state = 'chilled'
-            where = f' ({obj} chilled where it stands: the fridge takes sheets)' if obj else ''
-            return True, f'{name}: {d:.0f} s passed{where}', {'placed_on': self.w.support_of(obj) if obj else ''}
+            return self._time_in_place(name, d, obj, 'chilled', 'chilled where it stands: the fridge takes sheets')
         self._plan_steps(14)
         n0 = sum(self.w.contents(obj).values())
         failed = self._sheet_into(obj, 'fridge')
