@@ -38,14 +38,13 @@ def test_hundred_recipes_back_to_back_are_executed_in_order_or_refused(tmp_path,
         def fate():
             done, refused = {}, {}
             for order, s in enumerate(list(commander.statuses)):
-                # an executed recipe ends in a terminal state under its own id (error included: it says why)
-                if s.state in TERMINAL_STATES and s.recipe_id in id_set:
-                    done.setdefault(s.recipe_id, order)
-                # a refused recipe's status names it in the message (its recipe_id field stays empty while
-                # another recipe runs, so the recorder does not cut that one's bag)
+                # a refused recipe's status names it in the message
                 match = re.match(r'refused (\S+): ', s.message) if s.state == 'error' else None
                 if match and match.group(1) in id_set:
                     refused[match.group(1)] = s.message
+                # an executed recipe ends in a terminal state under its own id (error included: it says why)
+                elif s.state in TERMINAL_STATES and s.recipe_id in id_set:
+                    done.setdefault(s.recipe_id, order)
             return done, refused
         try:
             wait_until(lambda: sum(map(len, fate())) >= n, 400, 'every recipe executed or refused', interval_s=0.5)
