@@ -27,7 +27,7 @@ bakebot_executive:
     primitive_timeout_s: 600.0      # s for one /pr2/run_primitive result
     bridge_heartbeat_topic: /joint_states   # the bridge publishes it at >= 50 Hz
     bridge_liveness_timeout_s: 3.0  # s of heartbeat silence -> bridge lost mid-primitive
-    cancel_timeout_s: 5.0           # s to wait for the bridge to confirm a cancel
+    cancel_timeout_s: 1.5           # s to wait for the bridge to confirm a cancel (at most twice: a stop fits 5 s)
     # human help
     help_timeout_s: 120.0           # s to wait for /bakebot/help_response (0 = forever)
     help_default: skip              # applied on timeout: done | skip | abort

@@ -34,8 +34,8 @@ class ClientTimeouts:
     primitive_timeout_s: float = param(600.0, 's for one /pr2/run_primitive result', (1.0, 86400.0))
     liveness_timeout_s: float = param(3.0, 's of heartbeat silence after which the bridge counts as lost',
                                       (0.1, 60.0), name='bridge_liveness_timeout_s')
-    cancel_wait_s: float = param(5.0, 's to wait for the bridge to confirm a canceled goal', (0.1, 60.0),
-                                 name='cancel_timeout_s')
+    cancel_wait_s: float = param(1.5, 's to wait for the bridge to confirm a canceled goal (at most twice, so a '
+                                      "stop fits launch's 5 s)", (0.1, 60.0), name='cancel_timeout_s')
     poll_period_s: float = 0.1
     #: s a running goal is kept while the heartbeat is silent but no other bridge took over (a busy bridge
     #: that stopped publishing, not a dead one: a dead one's respawn shows first, as a new heartbeat publisher)
