@@ -363,28 +363,29 @@ class PlanExecutor:
                        primitive=motion.primitive, parameters=motion.parameters, level='motion')
         return self.bridge.run_primitive(motion, cancel, on_feedback)
 
-    def _bridge_idle(self, plan: AssembledPlan, step: Step, cancel: threading.Event) -> bool:
-        """Wait until the bridge takes a goal again (the idle probe succeeds): True, or False when
-        unavailable_wait_s passed or the recipe was canceled. A bridge without 'wait' counts as idle."""
+    def _bridge_idle(self, plan: AssembledPlan, step: Step, cancel: threading.Event) -> tuple[bool, bool]:
+        """Wait until the bridge takes a goal again (the idle probe succeeds): (idle, an earlier goal ran to
+        its end meanwhile); idle is False when unavailable_wait_s passed or the recipe was canceled. A bridge
+        without 'wait' counts as idle."""
         deadline = time.monotonic() + self.cfg.unavailable_wait_s
         told = False
         while not cancel.is_set():
             res = self.bridge.run_primitive(IDLE_PROBE, cancel)
             if res.status is PrimitiveStatus.UNAVAILABLE:
                 if not self._wait_for_bridge(plan, step, f'unavailable: {res.reason}', cancel):
-                    return False
+                    return False, told
                 continue
             if res.status is not PrimitiveStatus.REJECTED:
                 if told:
                     self._emit(plan, step, RUNNING, 'resumed: the bridge is idle again')
-                return res.status is not PrimitiveStatus.CANCELED
+                return res.status is not PrimitiveStatus.CANCELED, told
             if not told:
                 told = True
                 self._emit(plan, step, PAUSED, 'paused: the bridge still runs an earlier goal; waiting up to '
                                                f'{self.cfg.unavailable_wait_s:g} s for it to end')
             if time.monotonic() >= deadline or cancel.wait(self.cfg.availability_poll_s):
-                return False
-        return False
+                return False, told
+        return False, told
 
     def _gave_up(self, cancel: threading.Event, history: list[str], attempts: int) -> tuple[str, str, int]:
         if cancel.is_set():
@@ -418,14 +419,15 @@ class PlanExecutor:
             expected = plan.initial_state
             for s in redo:
                 expected = effects(s, expected)
-            if not self._bridge_idle(plan, step, cancel):
+            idle, ran_on = self._bridge_idle(plan, step, cancel)
+            if not idle:
                 return self._result(step, *self._gave_up(cancel, ['the bridge did not become idle'], 0), False)
             world = self.bridge.world_state()
             if world.status is CallStatus.UNAVAILABLE:
                 if not self._wait_for_bridge(plan, step, f'unavailable: {world.error}', cancel):
                     return self._result(step, *self._gave_up(cancel, [world.error], 0), False)
                 continue
-            if step.kind == ROBOT and step_effect_seen(step, expected, world):
+            if step.kind == ROBOT and step_effect_seen(step, expected, world, ran_on):
                 self._log('info', f'step {step.index} {step.baking.describe()}: done by the bridge before the '
                                   f'restart (found in the world)')
                 return self._result(step, SUCCEEDED, 'done by the bridge before the restart (found in the world)',

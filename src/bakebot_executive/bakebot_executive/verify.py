@@ -129,13 +129,18 @@ def verify(plan: AssembledPlan, outcomes: Sequence[tuple[int, str]], world: Worl
     return out + [f'the dish differs from the plan: {d}' for d in differences(goal_state(plan, by_person), world)]
 
 
-def step_effect_seen(step: Step, before: K.KitchenState, world: WorldView) -> bool:
+def step_effect_seen(step: Step, before: K.KitchenState, world: WorldView, ran_on: bool = False) -> bool:
     """True when the world already shows step's effect on before (a step the bridge finished while the
-    executive was down). Only for steps that cannot simply run again: pour, sprinkle, scrape, bake."""
+    executive was down). For the steps that cannot simply run again: pour, sprinkle, scrape, bake; and a
+    mix when the bridge was still running a goal at the resume (ran_on: the step's own, in flight) and
+    left the bowl mixed (mixing a mixed bowl again may unmix it below the bridge's threshold)."""
     after = effects(step, before)
     if after == before or not world.ok:
         return False
     want, have = dish_of(after), dish_in_world(world)
+    if step.primitive == 'mix':
+        bowl = world.objects.get(K.MIXING_BOWL)
+        return ran_on and bowl is not None and bowl.state == 'mixed' 
     if step.primitive in ('pour', 'sprinkle'):
         ing = norm_name(step.args.get('ingredient') or '')
         return bool(ing) and (ing in have.bowl or ing in have.sheet)

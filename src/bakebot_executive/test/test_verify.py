@@ -150,6 +150,29 @@ def test_a_pour_the_bridge_finished_while_the_executive_was_down_is_not_poured_a
     assert rep.steps[3].detail == 'done by the bridge before the restart (found in the world)'
 
 
+def test_a_mix_still_running_when_the_executive_came_back_is_not_mixed_again():
+    plan = _plan()
+    b = FakeBridge(script={'wait': [PrimitiveStatus.REJECTED] * 2})    # the old executive's mix(butter) still runs
+    b.objects = {i: ObjectView(i, 'ingredient_bowl', () if i == 'butter' else (i,), 0, 'table', 'raw')
+                 for i in AFGHAN_DISH}
+    b.objects['mixing_bowl'] = ObjectView('mixing_bowl', 'mixing_bowl', ('butter',), 10, 'table', 'mixed')
+    b.objects['cookie_sheet'] = ObjectView('cookie_sheet', 'cookie_sheet', (), 0, 'table', 'raw')
+    ex, asked, _ = _executor(b)
+    rep = ex.run(plan, done=_done_until(plan, 2))
+    assert [g.primitive for g in b.goals][:4] == ['wait', 'wait', 'wait', 'pour'], rep.message
+    assert rep.outcome == 'done' and rep.steps[2].detail.startswith('done by the bridge before the restart')
+    # without a goal running at the resume, a mixed bowl proves nothing (mixed before the last pour): mix again
+    b2 = FakeBridge()
+    b2.objects = dict(b.objects)
+    b2.objects['mixing_bowl'] = ObjectView('mixing_bowl', 'mixing_bowl', ('butter',), 10, 'table', 'mixed')
+    b2.objects['butter'] = ObjectView('butter', 'ingredient_bowl', (), 0, 'table', 'raw')
+    for i in AFGHAN_DISH[1:]:
+        b2.objects[i] = ObjectView(i, 'ingredient_bowl', (i,), 10, 'table', 'raw')
+    ex2, _a, _e = _executor(b2)
+    ex2.run(plan, done=_done_until(plan, 2))
+    assert [g.primitive for g in b2.goals][:2] == ['wait', 'mix']
+
+
 def test_a_busy_bridge_is_waited_for_without_losing_a_try():
     b = FakeBridge(script={'mix': [PrimitiveStatus.REJECTED], 'wait': [PrimitiveStatus.REJECTED] * 3})
     ex, asked, events = _executor(b)
