@@ -63,7 +63,7 @@ mixing:                          # "mixed" = the mixing index of the bowl's part
   neighbours: 6                  # k of the neighbour index
   cell_m: 0.03                   # lacey: cubic cells in the bowl frame
   min_per_cell: 3                # lacey: cells with fewer particles are left out
-  max_extra_rounds: 2            # more rounds of the same circles while the index is below the threshold
+  max_extra_rounds: 4            # more rounds of the same circles while the index is below the threshold
 
 ingredient_bowl:
   inner_radius_m: 0.055
