@@ -1,17 +1,10 @@
 """The real pr2_sim_bridge node as a subprocess: topics, services, action with feedback and cancel."""
-import os
-import subprocess
-import sys
-import threading
 import time
-from pathlib import Path
 
 import pytest
 
 rclpy = pytest.importorskip('rclpy')
 from rclpy.action import ActionClient  # noqa: E402
-from rclpy.executors import SingleThreadedExecutor  # noqa: E402
-from rclpy.node import Node  # noqa: E402
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy  # noqa: E402
 
 from action_msgs.msg import GoalStatus  # noqa: E402
@@ -22,9 +15,9 @@ from sensor_msgs.msg import JointState  # noqa: E402
 from std_msgs.msg import String  # noqa: E402
 from std_srvs.srv import Trigger  # noqa: E402
 
+from bridge_testing import probe_and_bridge, start_bridge  # noqa: E402
+
 DOMAIN = '143'
-ROOT = Path(__file__).resolve().parents[3]
-PARAMS = ROOT / 'config' / 'pr2_sim_bridge.yaml'
 
 
 def _wait(fn, timeout, what):
@@ -38,36 +31,9 @@ def _wait(fn, timeout, what):
 
 @pytest.fixture(scope='module')
 def bridge(tmp_path_factory):
-    env = dict(os.environ, ROS_DOMAIN_ID=DOMAIN, ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST',
-               PYTHONUNBUFFERED='1')
-    ckpt = tmp_path_factory.mktemp('bridge') / 'world.json'     # a fresh kitchen, whatever ran before
-    proc = subprocess.Popen([sys.executable, '-m', 'pr2_sim_bridge.node', '--ros-args', '--params-file',
-                             str(PARAMS), '-p', f'checkpoint_path:={ckpt}'], env=env, stdout=subprocess.PIPE,
-                            stderr=subprocess.STDOUT)
-    os.environ['ROS_DOMAIN_ID'] = DOMAIN
-    os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
-    rclpy.init()
-    node = Node('pr2_sim_bridge_probe')
-    ex = SingleThreadedExecutor()
-    ex.add_node(node)
-    stop = threading.Event()
-    spin = threading.Thread(target=lambda: [ex.spin_once(timeout_sec=0.05) for _ in iter(stop.is_set, True)],
-                            daemon=True)
-    spin.start()
-    try:
+    proc = start_bridge(DOMAIN, tmp_path_factory.mktemp('bridge') / 'world.json')   # a fresh kitchen
+    with probe_and_bridge(DOMAIN, proc, 'pr2_sim_bridge_probe') as node:
         yield node, proc
-    finally:
-        stop.set()
-        spin.join(timeout=2)
-        node.destroy_node()
-        rclpy.try_shutdown()
-        proc.terminate()
-        try:
-            rc = proc.wait(timeout=15)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            rc = proc.wait(timeout=5)
-        assert rc in (0, -15), proc.stdout.read().decode(errors='replace')[-2000:]
 
 
 def _call(node, srv_type, name, req, timeout=20.0):

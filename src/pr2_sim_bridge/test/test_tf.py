@@ -1,9 +1,5 @@
 """/tf and /tf_static of the real bridge node: composed from odom to every link they equal Pinocchio FK."""
 import json
-import os
-import subprocess
-import sys
-import threading
 import time
 from pathlib import Path
 
@@ -12,8 +8,6 @@ import pytest
 
 rclpy = pytest.importorskip('rclpy')
 pin = pytest.importorskip('pinocchio')
-from rclpy.executors import SingleThreadedExecutor  # noqa: E402
-from rclpy.node import Node  # noqa: E402
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy  # noqa: E402
 from sensor_msgs.msg import JointState  # noqa: E402
 from tf2_msgs.msg import TFMessage  # noqa: E402
@@ -22,9 +16,10 @@ from bakebot_interfaces.srv import WorldState  # noqa: E402
 from pr2_sim_bridge.tf_frames import FrameTree, Transform, compose, frame_id, optical_frame  # noqa: E402
 from pr2_sim_bridge.world import find_pr2_urdf  # noqa: E402
 
+from bridge_testing import probe_and_bridge, start_bridge  # noqa: E402
+
 DOMAIN = '147'
 ROOT = Path(__file__).resolve().parents[3]
-PARAMS = ROOT / 'config' / 'pr2_sim_bridge.yaml'
 # RIHS01 hash of tf2_msgs/msg/TFMessage in ROS 2 Jazzy: what RViz, Foxglove and tf2_ros match on
 JAZZY_TFMESSAGE_HASH = 'RIHS01_e369d0f05a23ae52508854b66f6aa0437f3449d652e8cbf22d5abe85d020f087'
 
@@ -84,27 +79,14 @@ def test_frame_tree_covers_every_link_once():
 
 @pytest.mark.integration   # starts the node process (DDS)
 def test_tf_composed_from_odom_matches_pinocchio_fk(tmp_path):
-    env = dict(os.environ, ROS_DOMAIN_ID=DOMAIN, ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST', PYTHONUNBUFFERED='1')
-    proc = subprocess.Popen([sys.executable, '-m', 'pr2_sim_bridge.node', '--ros-args', '--params-file',
-                             str(PARAMS), '-p', f'checkpoint_path:={tmp_path / "world.json"}'],
-                            env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
-    os.environ['ROS_DOMAIN_ID'] = DOMAIN
-    os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
-    rclpy.init()
-    node = Node('tf_probe')
-    ex = SingleThreadedExecutor()
-    ex.add_node(node)
-    stop = threading.Event()
-    spin = threading.Thread(target=lambda: [ex.spin_once(timeout_sec=0.05) for _ in iter(stop.is_set, True)],
-                            daemon=True)
-    spin.start()
-    tf, static, js = [], [], {}
-    latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL, reliability=ReliabilityPolicy.RELIABLE)
-    node.create_subscription(TFMessage, '/tf', tf.append, 100)
-    node.create_subscription(TFMessage, '/tf_static', static.append, latched)
-    node.create_subscription(JointState, '/joint_states',
-                             lambda m: js.__setitem__((m.header.stamp.sec, m.header.stamp.nanosec), m), 100)
-    try:
+    proc = start_bridge(DOMAIN, tmp_path / 'world.json')
+    with probe_and_bridge(DOMAIN, proc, 'tf_probe') as node:
+        tf, static, js = [], [], {}
+        latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL, reliability=ReliabilityPolicy.RELIABLE)
+        node.create_subscription(TFMessage, '/tf', tf.append, 100)
+        node.create_subscription(TFMessage, '/tf_static', static.append, latched)
+        node.create_subscription(JointState, '/joint_states',
+                                 lambda m: js.__setitem__((m.header.stamp.sec, m.header.stamp.nanosec), m), 100)
         _wait(lambda: static and len(tf) >= 60, 90.0, '/tf and /tf_static')
         stamps = [(m.transforms[0].header.stamp.sec, m.transforms[0].header.stamp.nanosec) for m in tf]
         t = [s + ns * 1e-9 for s, ns in stamps]
@@ -136,15 +118,3 @@ def test_tf_composed_from_odom_matches_pinocchio_fk(tmp_path):
         compose(transforms, 'oven_door', 'odom')      # the door hangs on the oven, the oven on odom
         compose(transforms, 'table', 'odom')
         compose(transforms, 'head_camera_optical_frame', 'odom')   # the frame of the camera images
-    finally:
-        stop.set()
-        spin.join(timeout=2)
-        node.destroy_node()
-        rclpy.try_shutdown()
-        proc.terminate()
-        try:
-            rc = proc.wait(timeout=15)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            rc = proc.wait(timeout=5)
-        assert rc in (0, -15), proc.stdout.read().decode(errors='replace')[-2000:]
