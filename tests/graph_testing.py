@@ -75,8 +75,9 @@ class DomainLease:
         self._fd = fd
 
     def release(self) -> None:
-        """Give the domain back."""
+        """Give the domain back (its lock file's mtime says when: see QUIET_S)."""
         if self._fd >= 0:
+            os.utime(self._fd)
             os.close(self._fd)
             self._fd = -1
 
@@ -87,12 +88,28 @@ class DomainLease:
         self.release()
 
 
+#: how long a given-back domain rests before it is leased again, if another is free (s)
+QUIET_S = 120.0
+
+
+def _released_at(domain: int) -> float:
+    """When the domain was last given back (its lock file's mtime; 0 for never)."""
+    try:
+        return (_LOCK_DIR / f'{domain}.lock').stat().st_mtime
+    except OSError:
+        return 0.0
+
+
 def lease_domain() -> DomainLease:
     """A free ROS domain of TEST_DOMAINS, held until the lease is released."""
     _LOCK_DIR.mkdir(exist_ok=True)
     used = _domains_in_use()
     candidates = [d for d in TEST_DOMAINS if d not in used] or list(TEST_DOMAINS)
     random.Random(os.getpid() * 7919 + time.monotonic_ns()).shuffle(candidates)
+    # domains given back in the last QUIET_S last: a SIGKILLed node of the last test there may still be
+    # announced (its DDS lease has not run out), and a new test would discover its servers
+    now = time.time()
+    candidates.sort(key=lambda d: now - _released_at(d) < QUIET_S)
     for domain in candidates:
         fd = os.open(_LOCK_DIR / f'{domain}.lock', os.O_RDWR | os.O_CREAT, 0o666)
         try:

@@ -39,6 +39,7 @@ class FakeBridgeNode(Node):
         for item in opts.fail:
             name, _, n = item.partition(':')
             self.fails[name] = int(n or 1)
+        self.slow = {name: float(s) for name, _, s in (item.partition(':') for item in opts.slow)}
         self.world = FakeBridge(unsupported=opts.unsupported)
         self.lock = threading.Lock()
         group = ReentrantCallbackGroup()
@@ -71,6 +72,10 @@ class FakeBridgeNode(Node):
         resp.debug_json = json.dumps({'objects': [{'name': o.name, 'state': o.state} for o in w.objects.values()]})
         return resp
 
+    def duration(self, primitive):
+        """--slow PRIMITIVE:S overrides --primitive-s for one primitive (a kill then lands inside it)."""
+        return self.slow.get(primitive, self.opts.primitive_s)
+
     def execute(self, gh):
         g = gh.request
         print(f'GOAL {g.primitive} {g.target} {g.destination} '
@@ -86,7 +91,7 @@ class FakeBridgeNode(Node):
                 return res
             fb = RunPrimitive.Feedback(motion_index=i, motion_total=steps, motion=f'{g.primitive}_{i}')
             gh.publish_feedback(fb)
-            time.sleep(self.opts.primitive_s / steps)
+            time.sleep(self.duration(g.primitive) / steps)
         if self.fails.get(g.primitive, 0) > 0:
             self.fails[g.primitive] -= 1
             res.outcome = RunPrimitive.Result.FAILED
@@ -100,7 +105,7 @@ class FakeBridgeNode(Node):
         res.outcome = r.status.value   # the fake's PrimitiveStatus: the same strings as the Result constants
         res.failure_reason = r.reason
         res.motion_steps_done = steps
-        res.sim_duration_s = self.opts.primitive_s
+        res.sim_duration_s = self.duration(g.primitive)
         print(f'DONE {g.primitive} {r.ok}', flush=True)
         gh.succeed()
         return res
@@ -112,6 +117,7 @@ def main():
     ap.add_argument('--fail', nargs='*', default=[])
     ap.add_argument('--unsupported', nargs='*', default=[])
     ap.add_argument('--no-heartbeat', action='store_true')
+    ap.add_argument('--slow', nargs='*', default=[], help='PRIMITIVE:SECONDS, e.g. mix:8')
     ap.add_argument('--lose', default='', help='a pour of this ingredient succeeds without moving it')
     ap.add_argument('--steps', type=int, default=3, help='motion steps per goal (cancel is checked between)')
     opts, rest = ap.parse_known_args()

@@ -186,7 +186,7 @@ def test_parsed_topic_queue_and_parse_errors(graph):
 
 def test_a_sigkilled_executive_resumes_its_recipe_after_the_done_steps_and_reports_diagnostics(graph):
     g, c = graph
-    g.start_bridge('--primitive-s', '1.0')
+    g.start_bridge('--primitive-s', '1.0', '--slow', 'mix:8')    # the kill lands inside the mix
     g.start_executive('unavailable_wait_s:=30.0')
     h = c.send('Add butter. Beat it. Add sugar.', 'node-resume')
     assert h is not None and h.accepted
