@@ -23,4 +23,5 @@ test-integration: setup
 	@source env.sh && python -m pytest -m integration $(PYTEST_ARGS)
 
 clean:
-	rm -rf ros2_ws/build ros2_ws/install ros2_ws/log .setup-stamps
+	rm -rf ros2_ws/build ros2_ws/install ros2_ws/log ros2_ws/build.log .setup-stamps
+	rmdir ros2_ws/src ros2_ws 2>/dev/null || true

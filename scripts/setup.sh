@@ -83,17 +83,27 @@ PYEOF
     || fail "NLTK cannot read WordNet from $WN_DST" "check that wordnet-base is installed"
 fi
 
-# --- 5. colcon build (interfaces + the ament_python packages, symlink install) -------------
-SRC_SHA="$( (cd "$ROOT" && find ros2_ws/src src -type f \( -name '*.msg' -o -name '*.srv' -o -name '*.action' \
+# --- 5. colcon build of src/ (interfaces + the ament_python packages, symlink install) -----
+SRC_SHA="$( (cd "$ROOT" && find src -type f \( -name '*.msg' -o -name '*.srv' -o -name '*.action' \
   -o -name 'CMakeLists.txt' -o -name 'package.xml' -o -name 'setup.py' -o -name 'setup.cfg' -o -path '*/launch/*' \
   -o -path '*/resource/*' \) -print | LC_ALL=C sort | xargs sha256sum) | sha)"
 if [ "$(cat "$STAMPS/colcon" 2>/dev/null)" != "$SRC_SHA" ] || [ ! -f "$ROOT/ros2_ws/install/setup.bash" ]; then
-  step "colcon build (ros2_ws)"
+  step "colcon build (src -> ros2_ws/install)"
   (
-    cd "$ROOT/ros2_ws"
+    cd "$ROOT"
+    mkdir -p ros2_ws
     export PATH="$VENV/bin:$PATH" AMENT_PREFIX_PATH="$VENV" CMAKE_PREFIX_PATH="$VENV"
     unset COLCON_PREFIX_PATH
-    colcon --log-base log build --symlink-install --base-paths src ../src \
+    # A CMake cache of a package whose source moved (the interfaces were once under ros2_ws/src) is stale.
+    for c in ros2_ws/build/*/CMakeCache.txt; do
+      [ -f "$c" ] || continue
+      home="$(sed -n 's/^CMAKE_HOME_DIRECTORY:INTERNAL=//p' "$c")"
+      [ -d "$home" ] || rm -rf "$c" "$(dirname "$c")/CMakeFiles"
+    done
+    # One base path: every package (the two ament_cmake interface packages and the ament_python ones) is in
+    # src/. The ament_python packages are built as today: symlink install, i.e. editable (`setup.py develop`).
+    colcon --log-base ros2_ws/log build --symlink-install --base-paths src \
+      --build-base ros2_ws/build --install-base ros2_ws/install \
       --event-handlers console_cohesion- summary+ status- > "$ROOT/ros2_ws/build.log" 2>&1 \
       || { tail -40 "$ROOT/ros2_ws/build.log" >&2; exit 1; }
   ) || fail "colcon build (log: ros2_ws/build.log)" "fix the package named above; delete ros2_ws/build ros2_ws/install to start clean"

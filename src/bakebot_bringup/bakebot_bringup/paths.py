@@ -56,7 +56,7 @@ def interface_dirs() -> list[Path]:
     share = _share('bakebot_interfaces')
     if share:
         dirs.append(share)
-    src = project_root() / 'ros2_ws' / 'src' / 'bakebot_interfaces'
+    src = project_root() / 'src' / 'bakebot_interfaces'
     if src.is_dir():
         dirs.append(src)
     return dirs

@@ -46,7 +46,7 @@ def test_every_node_has_an_entry_point_and_a_params_file_keyed_by_its_name(cfg):
 
 
 def test_every_package_xml_is_format_3_and_names_its_folder():
-    for xml in list((ROOT / 'src').glob('*/package.xml')) + list((ROOT / 'ros2_ws' / 'src').glob('*/package.xml')):
+    for xml in (ROOT / 'src').glob('*/package.xml'):
         text = xml.read_text()
         assert '<package format="3">' in text, xml
         assert f'<name>{xml.parent.name}</name>' in text, xml

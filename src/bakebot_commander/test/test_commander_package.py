@@ -100,7 +100,8 @@ def _manifest_deps(package_xml: Path) -> set[str]:
 
 def test_commander_and_web_depend_on_no_node_package():
     """Like nav2_simple_commander: the API needs the interfaces, never a node package (nor the bring-up)."""
-    node_packages = {ET.parse(p).getroot().findtext('name') for p in SRC.glob('*/package.xml')}
+    node_packages = {ET.parse(p).getroot().findtext('name') for p in SRC.glob('*/package.xml')
+                     if (p.parent / 'setup.py').is_file()}   # the ament_python ones, not the interfaces
     node_packages -= {'bakebot_commander', 'bakebot_web'}
     assert 'bakebot_bringup' in node_packages
     for user in ('bakebot_commander', 'bakebot_web'):
