@@ -599,8 +599,11 @@ def compile_frame(frame: Frame, reading: str, state: K.KitchenState, ctx: F.Sent
             emit(K.place(K.MIXING_BOWL, K.TABLE))
         return out
     if reading == 'remove':
-        if frame.dest in ('oven', 'fridge') or OVEN.search(ctx.text) and st.sheet_baked or not frame.has_object:
-            return []                          # 'Remove from the oven', 'Remove and let stand'
+        if frame.dest in ('oven', 'fridge'):
+            return []                          # 'Remove from the oven': the bake took it out
+        if frame.dest not in ('oven_vessel', 'work_vessel', 'elsewhere') and \
+                (OVEN.search(ctx.text) and st.sheet_baked or not frame.has_object):
+            return []                          # 'Remove and let stand'; not 'Remove the tarts from the molds'
         return person(f"'{frame.lemma}': taking food out of a pan is done by a person")
     if reading == 'sprinkle':
         for x in ings:

@@ -222,6 +222,13 @@ def test_remove_asks_nothing_unless_a_person_takes_food_out():
     assert prims(plan, 3) == ['wait'] and prims(plan, 4) == ['human']
 
 
+def test_taking_baked_food_out_of_its_molds_is_a_persons_step_even_when_the_oven_is_named():
+    plan = plan_text('Mix the flour and water. Pour into the molds. Bake for 20 minutes. Remove the tarts from '
+                     'the molds as soon as they come out of the oven. Remove the pan from the oven.',
+                     ingredients=['flour', 'water'])
+    assert prims(plan, 3) == ['human'] and prims(plan, 4) == []
+
+
 def test_placing_on_top_of_the_food_in_the_dish_is_a_sprinkle():
     plan = plan_text('Mix the flour and water. Pour into a baking dish. Place the pecans on top.',
                      ingredients=['flour', 'water', 'pecans'])
