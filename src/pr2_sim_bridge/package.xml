@@ -12,6 +12,8 @@
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>bakebot_interfaces</exec_depend>
+  <exec_depend>diagnostic_msgs</exec_depend>
+  <exec_depend>recipe_parser</exec_depend>   <!-- recipe_parser.diagnostics: the /diagnostics helper -->
 
   <exec_depend>std_srvs</exec_depend>
   <exec_depend>python3-numpy</exec_depend>

@@ -1,6 +1,8 @@
 """akg_reasoner node: /akg/resolve_action (ResolveAction) and /akg/query (QueryGraph) over the AKG.
 
 The node only converts messages and wires parameters; the reasoning lives in akg_reasoner.reasoner.
+``/diagnostics`` (diagnostic_msgs/DiagnosticArray) every ``diagnostics_period_s``: requests received, answered,
+refused and failed, the last error (akg_reasoner.diagnostics).
 """
 from __future__ import annotations
 
@@ -10,6 +12,7 @@ import time
 from dataclasses import fields
 
 import rclpy
+from diagnostic_msgs.msg import DiagnosticArray
 from bakebot_interfaces.msg import ActionParameter, QueryRow
 from bakebot_interfaces.srv import QueryGraph, ResolveAction
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor, SetParametersResult
@@ -18,6 +21,9 @@ from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor, Si
 from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
 
+from recipe_parser.diagnostics import diagnostic_array
+
+from .diagnostics import ReasonerDiagnostics
 from .reasoner import Reasoner, ReasonerConfig
 
 DESCRIPTIONS = {
@@ -90,6 +96,10 @@ class AkgReasonerNode(Node):
             description='1: single-threaded executor (lowest latency; a query may delay resolves up to '
                         'query_timeout_s); >1: resolve and query served in parallel', read_only=True,
             integer_range=[IntegerRange(from_value=1, to_value=8)])).value)
+        diag_period = float(self.declare_parameter('diagnostics_period_s', 1.0, ParameterDescriptor(
+            description='period of /diagnostics (s); 0 disables', read_only=True,
+            floating_point_range=[FloatingPointRange(from_value=0.0, to_value=60.0)])).value)
+        self.diag = ReasonerDiagnostics()
         t0 = time.perf_counter()
         try:
             self.reasoner = Reasoner.from_default_graph(**values)
@@ -104,6 +114,9 @@ class AkgReasonerNode(Node):
         self._query_group = MutuallyExclusiveCallbackGroup()
         self.create_service(ResolveAction, '/akg/resolve_action', self._on_resolve, callback_group=self._resolve_group)
         self.create_service(QueryGraph, '/akg/query', self._on_query, callback_group=self._query_group)
+        self._diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
+        if diag_period > 0:
+            self.create_timer(diag_period, self._publish_diagnostics)
         self.get_logger().info(
             f'AKG loaded: {self.reasoner.graph_size()} triples, {len(self.reasoner.index.groups)} action groups, '
             f'{len(self.reasoner.index.lexicon)} verbs; embedding backend '
@@ -125,11 +138,18 @@ class AkgReasonerNode(Node):
                 self.reasoner._cache.clear()
                 self.get_logger().info(f'{p.name} = {p.value}')
 
+    def _publish_diagnostics(self) -> None:
+        level, message = self.diag.level()
+        self._diag_pub.publish(diagnostic_array(self.get_clock().now().to_msg(), f'{self.get_name()}: requests',
+                                                level, message, self.diag.values(), hardware_id='akg'))
+
     def _on_resolve(self, request, response):
+        self.diag.received('resolve')
         try:
             res = self.reasoner.resolve(request.verb, request.object, request.context)
         except Exception as exc:  # noqa: BLE001 - the service must answer, whatever happens
             self.get_logger().error(f'resolve failed: {exc!r}')
+            self.diag.failed('resolve', repr(exc))
             response.ok = False
             response.match_kind = 'none'
             response.error = f'internal error: {exc}'
@@ -137,10 +157,20 @@ class AkgReasonerNode(Node):
             return response
         if res.match_kind == 'none':
             self.get_logger().debug(f'unplaced verb {res.input_verb!r}: {res.explanation}')
+        self.diag.answered('resolve', bool(res.ok), res.error)
         return resolution_to_response(res, response)
 
     def _on_query(self, request, response):
-        qr = self.reasoner.query(request.query, int(request.max_rows), float(request.timeout_s))
+        self.diag.received('query')
+        try:
+            qr = self.reasoner.query(request.query, int(request.max_rows), float(request.timeout_s))
+        except Exception as exc:  # noqa: BLE001 - the service must answer, whatever happens
+            self.get_logger().error(f'query failed: {exc!r}')
+            self.diag.failed('query', repr(exc))
+            response.ok = False
+            response.error = f'internal error: {exc}'
+            return response
+        self.diag.answered('query', bool(qr.ok), qr.error)
         response.ok = qr.ok
         response.error = qr.error
         response.columns = qr.columns

@@ -97,6 +97,35 @@ def test_services(node_proc):
     assert proc.poll() is None, 'node died'
 
 
+def test_diagnostics_count_requests(node_proc):
+    """/diagnostics at 1 Hz: requests received, answered, refused, failed and the last error."""
+    from diagnostic_msgs.msg import DiagnosticArray
+    proc, probe = node_proc
+    got = []
+    probe.create_subscription(DiagnosticArray, '/diagnostics', lambda m: got.extend(
+        (time.monotonic(), {kv.key: kv.value for kv in s.values}) for s in m.status
+        if s.name == 'akg_reasoner: requests'), 10)
+    resolve = probe.create_client(ResolveAction, '/akg/resolve_action')
+    assert resolve.wait_for_service(timeout_sec=60.0), 'node did not come up'
+    deadline = time.monotonic() + 20.0
+    while not got and time.monotonic() < deadline:
+        rclpy.spin_once(probe, timeout_sec=0.1)
+    assert got, 'no /diagnostics from akg_reasoner'
+    before = got[-1][1]
+    assert _call(probe, resolve, ResolveAction.Request(verb='stir')).ok
+    assert not _call(probe, resolve, ResolveAction.Request(verb='')).ok
+    t = time.monotonic()
+    while (got[-1][0] < t + 0.1) and time.monotonic() < t + 5.0:
+        rclpy.spin_once(probe, timeout_sec=0.1)
+    after = got[-1][1]
+    assert {'received', 'answered', 'refused', 'failed', 'last_error', 'resolve_received', 'query_received'} <= set(after)
+    assert int(after['resolve_received']) - int(before['resolve_received']) == 2
+    assert int(after['answered']) - int(before['answered']) == 1
+    assert int(after['refused']) - int(before['refused']) == 1
+    assert after['last_error'].startswith('resolve refused:') and after['failed'] == before['failed']
+    assert proc.poll() is None, 'node died'
+
+
 def test_knowledge_over_the_query_service(node_proc):
     """akg-ask --ros: the fixed templates go over the real node's /akg/query; answers match the in-process graph."""
     from akg_reasoner.ask import RosQuery, ask

@@ -12,6 +12,9 @@ Wires the world core (``world``, ``motion``, ``perception``, ``primitives``) to:
 * world continuity: after every completed primitive the world is checkpointed atomically to
   ``checkpoint_path`` (default ``<ROS log dir>/pr2_sim_bridge/world_domain<ROS_DOMAIN_ID>.json``); a respawned
   bridge restores it, ``/pr2/reset`` clears it (``checkpoint``);
+* ``/diagnostics`` (diagnostic_msgs/DiagnosticArray) every ``diagnostics_period_s``: goals received, done,
+  refused, failed and canceled, the last error, and the real-time factor over the last window and over the
+  motion phases (``diagnostics``);
 * head camera topics ``/head_camera/rgb/image_raw``, ``/head_camera/depth/image_raw`` (32FC1, m),
   ``/head_camera/rgb/camera_info`` and ``/head_camera/points`` (PointCloud2 in ``world_frame``) at
   ``camera_rate_hz`` (low by default: rendering costs CPU).
@@ -34,6 +37,7 @@ import rclpy
 from bakebot_interfaces.action import RunPrimitive
 from bakebot_interfaces.msg import ObjectState
 from bakebot_interfaces.srv import WorldState
+from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import Pose
 from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor
 from rclpy.action import ActionServer, CancelResponse, GoalResponse
@@ -47,8 +51,10 @@ from std_msgs.msg import String
 from std_srvs.srv import Trigger
 from tf2_msgs.msg import TFMessage
 from geometry_msgs.msg import TransformStamped
+from recipe_parser.diagnostics import diagnostic_array
 
 from . import checkpoint
+from .diagnostics import BridgeDiagnostics
 from .motion import Motion
 from .perception import HeadCamera
 from .primitives import Primitives, Settings
@@ -120,6 +126,9 @@ class Pr2SimBridge(Node):
                                 'robot links on /tf(_static); false when robot_state_publisher publishes them')
         self.checkpoint_path = Path(d('checkpoint_path', '', 'world checkpoint file ("" = under the ROS log dir)')
                                     or default_checkpoint_path())
+        diag_period = d('diagnostics_period_s', 1.0, 'period of /diagnostics (s); 0 disables', (0.0, 60.0))
+        diag_window = d('rtf_window_s', 10.0, 'wall-time window of the real-time factor on /diagnostics (s)',
+                        (1.0, 600.0))
         defaults = Settings()
         settings = {}
         for name, val in vars(defaults).items():
@@ -134,6 +143,8 @@ class Pr2SimBridge(Node):
         self.prims = Primitives(self.world, self.motion, self.camera, Settings(**settings))
         self._busy = threading.Lock()
         self._restore_checkpoint()
+        self.diag = BridgeDiagnostics(lambda: self.world.sim_time, window_s=diag_window)
+        self.world.advance_clock = self.diag.timed_wait(self.world.advance_clock)   # waits apart, as pr2-bench rtf
 
         latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL,
                              reliability=ReliabilityPolicy.RELIABLE)
@@ -160,6 +171,10 @@ class Pr2SimBridge(Node):
         self._js_thread.start()
         if self.cam_rate > 0:
             self.create_timer(1.0 / self.cam_rate, self._publish_camera, callback_group=self.cam_group)
+        self.diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
+        if diag_period > 0:
+            self.diag.sample()
+            self.create_timer(diag_period, self._publish_diagnostics, callback_group=self.fast_group)
         self.create_service(WorldState, '/pr2/world_state', self._world_state, callback_group=self.fast_group)
         self.create_service(Trigger, '/pr2/reset', self._reset, callback_group=self.fast_group)
         self.action = ActionServer(self, RunPrimitive, '/pr2/run_primitive', self._execute,
@@ -264,6 +279,12 @@ class Pr2SimBridge(Node):
             cloud.data = np.ascontiguousarray(pts).tobytes()
             self.cloud_pub.publish(cloud)
 
+    def _publish_diagnostics(self) -> None:
+        self.diag.sample()
+        level, message = self.diag.level()
+        self.diag_pub.publish(diagnostic_array(self.get_clock().now().to_msg(), f'{self.get_name()}: primitives',
+                                               level, message, self.diag.values(), hardware_id='pr2_sim'))
+
     # ------------------------------------------------------------------ services
     def _world_state(self, request, response):
         try:
@@ -319,8 +340,10 @@ class Pr2SimBridge(Node):
 
     # ------------------------------------------------------------------ action
     def _goal(self, goal_request) -> GoalResponse:
+        self.diag.goal_received()
         if self._busy.locked():
             self.get_logger().warn(f'rejecting {goal_request.primitive}: busy')
+            self.diag.goal_refused(goal_request.primitive, 'busy')
             return GoalResponse.REJECT
         return GoalResponse.ACCEPT
 
@@ -333,8 +356,11 @@ class Pr2SimBridge(Node):
         if not self._busy.acquire(blocking=False):
             result.outcome = RunPrimitive.Result.UNAVAILABLE
             result.failure_reason = 'busy: another primitive is running'
+            self.diag.goal_refused(goal.primitive, 'busy')
             goal_handle.abort()
             return result
+        self.diag.goal_started(goal.primitive)
+        res = None
         try:
             self.get_logger().info(f'primitive {goal.primitive}({goal.target} -> {goal.destination})')
 
@@ -350,12 +376,17 @@ class Pr2SimBridge(Node):
                 self._save_checkpoint()
         finally:
             self._busy.release()
+            if res is None:   # run() raised
+                self.diag.goal_ended(goal.primitive, 'failed', 'internal error')
         result.outcome = res.outcome
         result.failure_reason = res.failure_reason
         result.detail = res.detail
         result.sim_duration_s = float(res.sim_duration_s)
         result.motion_steps_done = int(res.motion_steps_done)
-        if goal_handle.is_cancel_requested and not res.success:
+        canceled = goal_handle.is_cancel_requested and not res.success
+        self.diag.goal_ended(goal.primitive, RunPrimitive.Result.CANCELED if canceled else res.outcome,
+                             res.failure_reason)
+        if canceled:
             result.outcome = RunPrimitive.Result.CANCELED
             goal_handle.canceled()
             self.get_logger().info(f'{goal.primitive} canceled')

@@ -142,3 +142,34 @@ def test_params_to_dict_collects_repeated_ingredients():
                         ActionParameter(name='ingredient', value='brown sugar'),
                         ActionParameter(name='repetitions', value='3', has_numeric=True, numeric_value=3.0)])
     assert d == {'ingredients': ['butter', 'brown sugar'], 'repetitions': 3.0}
+
+
+@pytest.mark.integration   # starts the node process (DDS)
+def test_diagnostics_count_goals_and_carry_the_real_time_factor(bridge):
+    from diagnostic_msgs.msg import DiagnosticArray
+    node, _ = bridge
+    got = []
+    node.create_subscription(DiagnosticArray, '/diagnostics', lambda m: got.extend(
+        (time.monotonic(), {kv.key: kv.value for kv in s.values}) for s in m.status
+        if s.name == 'pr2_sim_bridge: primitives'), 10)
+    _wait(lambda: got, 20.0, 'a first /diagnostics from the bridge')
+    before = got[-1][1]
+    client = ActionClient(node, RunPrimitive, '/pr2/run_primitive')
+    assert client.wait_for_server(timeout_sec=20.0)
+    _, res = _run(client, _goal('juggle', 'egg'))
+    assert res.result.outcome == RunPrimitive.Result.UNSUPPORTED
+    for goal in (_goal('mise_en_place', ingredient='sugar'), _goal('pour', 'sugar', 'mixing_bowl')):
+        _, res = _run(client, goal)
+        assert res.result.outcome == RunPrimitive.Result.SUCCEEDED, res.result.failure_reason
+    t = time.monotonic()
+    _wait(lambda: got[-1][0] > t + 0.1, 5.0, '/diagnostics after the goals')
+    after = got[-1][1]
+    assert {'goals_received', 'goals_done', 'goals_refused', 'goals_failed', 'last_error', 'rtf_window',
+            'rtf_motion', 'sim_time_s'} <= set(after)
+    assert int(after['goals_received']) - int(before['goals_received']) == 3
+    assert int(after['goals_done']) - int(before['goals_done']) == 2
+    assert int(after['goals_failed']) - int(before['goals_failed']) == 1
+    assert after['last_error'].startswith('juggle unsupported')
+    assert float(after['rtf_motion']) > 0 and float(after['rtf_window_s']) > 0
+    gaps = [b[0] - a[0] for a, b in zip(got, got[1:])]
+    assert 0.5 < sorted(gaps)[len(gaps) // 2] < 2.0, gaps      # 1 Hz
