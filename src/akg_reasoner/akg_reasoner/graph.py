@@ -18,7 +18,8 @@ AKG = Namespace('http://bakebot-akg.invalid/akg#')
 PROV = Namespace('http://www.w3.org/ns/prov#')
 
 DATA_DIR = Path(__file__).resolve().parent / 'data'
-DEFAULT_GRAPH_FILES = ('akg_schema.ttl', 'action_cores.ttl', 'cutting.ttl', 'mixing.ttl', 'food.ttl', 'produce.ttl')
+DEFAULT_GRAPH_FILES = ('akg_schema.ttl', 'action_cores.ttl', 'cutting.ttl', 'mixing.ttl', 'food.ttl', 'produce.ttl',
+                      'published_links.ttl')
 
 
 @dataclass(frozen=True)
@@ -118,20 +119,23 @@ def format_number(x: float) -> str:
 class AkgGraph:
     """The AKG: an rdflib graph loaded from Turtle files plus indexes built from it."""
 
-    def __init__(self, graph: rdflib.Graph):
+    def __init__(self, graph: rdflib.Graph, materialised: int = 0):
         self.graph = graph
+        self.materialised = materialised     # triples added by the links to the published graphs
         self.index = self._build_index()
 
     # ------------------------------------------------------------------ loading
     @classmethod
     def load(cls, files: Optional[Sequence[Path]] = None) -> 'AkgGraph':
-        """Parse the Turtle files (default: the package's data/*.ttl) into one graph."""
+        """Parse the Turtle files (default: the package's data/*.ttl) into one graph, then materialise
+        what the links to the published cutting and mixing graphs entail (akg_reasoner.published)."""
         g = rdflib.Graph()
         g.bind('akg', AKG)
         g.bind('prov', PROV)
         for f in files or [DATA_DIR / name for name in DEFAULT_GRAPH_FILES]:
             g.parse(str(f), format='turtle')
-        return cls(g)
+        from .published import materialise
+        return cls(g, materialise(g))
 
     # ------------------------------------------------------------------ helpers
     def label(self, node) -> str:

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import ctypes
+import re
 import threading
 import time
 from dataclasses import dataclass, field
@@ -10,6 +11,8 @@ from typing import List, Mapping, Optional
 import rdflib
 from rdflib.plugins.sparql import prepareQuery
 from rdflib.plugins.sparql.parserutils import CompValue
+
+from .published import PUBLISHED_PREFIXES
 
 MAX_QUERY_CHARS = 20000
 
@@ -56,6 +59,19 @@ def _contains(node, names) -> bool:
     return False
 
 
+_PREFIX_DECL = re.compile(r'(?i)\bPREFIX\s+([A-Za-z][\w.-]*)?\s*:')
+
+
+def _with_published_prefixes(text: str) -> str:
+    """Declare the published graphs' prefixes (cut:, soma:, foodon:/obo:, mix:...) the query does not declare
+    itself, so a query written for the published cutting graph's notebooks (no PREFIX lines) runs as is."""
+    declared = {m.group(1) or '' for m in _PREFIX_DECL.finditer(text)}
+    # only the prefixes the text uses: rdflib keeps one prefix per namespace (foodon: and obo: are one)
+    head = ''.join(f'PREFIX {k}: <{v}>\n' for k, v in PUBLISHED_PREFIXES.items()
+                   if k not in declared and re.search(rf'(?<![\w.-]){k}:', text))
+    return head + text
+
+
 def check_select(text: str):
     """Parse text as a SPARQL query; return the prepared query or raise ValueError why not allowed."""
     if not isinstance(text, str) or not text.strip():
@@ -63,7 +79,7 @@ def check_select(text: str):
     if len(text) > MAX_QUERY_CHARS:
         raise ValueError(f'query is too long ({len(text)} > {MAX_QUERY_CHARS} characters)')
     try:
-        q = prepareQuery(text)
+        q = prepareQuery(_with_published_prefixes(text))
     except Exception as exc:  # noqa: BLE001 - rdflib raises many parse error types
         msg = str(exc).splitlines()[0][:200]
         raise ValueError(f'not a read-only SPARQL query (updates, LOAD, CLEAR... are refused): {msg}') from exc
