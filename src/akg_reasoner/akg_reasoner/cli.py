@@ -1,4 +1,8 @@
-"""akg-resolve VERB [--object X] [--context S] [--json]: what a verb means for the robot."""
+"""akg-resolve VERB [--object X] [--context S] [--json]: what a verb means for the robot.
+
+Besides the resolution (core, group, parameters), the output holds what the graph knows of the task and
+the object: the task's inputs and results, its tool for the object's food and the tool that peels that
+food ('knowledge'; each answer comes from the graph through the /akg/query path, found=False if unknown)."""
 from __future__ import annotations
 
 import argparse
@@ -16,6 +20,9 @@ def format_resolution(d: dict) -> str:
         lines.append(f"  {p['name']:22s} {p['value'] or '(from recipe)'}{unit}")
     if d['prior_tasks']:
         lines.append(f"  prior tasks: {' -> '.join(d['prior_tasks'])}")
+    for key, ans in d.get('knowledge', {}).items():
+        if ans['found']:
+            lines.append(f"  {key.replace('_', ' ') + ':':22s} {ans['text']}")
     lines.append(f"  {d['explanation']}")
     return '\n'.join(lines)
 
@@ -34,6 +41,9 @@ def main(argv=None) -> int:
     reasoner = Reasoner.from_default_graph(**({} if args.no_config else load_config()))
     res = reasoner.resolve(' '.join(args.verb), object=args.object, context=args.context)
     d = res.to_dict()
+    if res.placed:
+        from .knowledge import Knowledge
+        d['knowledge'] = Knowledge.local(reasoner.akg).for_action(res.action_group, res.object)
     print(json.dumps(d, indent=1) if args.json else format_resolution(d))
     if not res.ok:
         return 2

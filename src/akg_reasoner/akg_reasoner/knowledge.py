@@ -452,6 +452,17 @@ class Knowledge:
                         else f'{_article(tool).capitalize()} peels {_article(ans.food)}.')
         return ans
 
+    def for_action(self, task: str, food: str = '') -> Dict[str, dict]:
+        """What akg-resolve adds to a resolution: the task's inputs and results, its tool for the food and
+        the tool that peels the food, each an Answer dict from the graph (found=False when it does not know)."""
+        out = {'inputs': self.task_inputs(task), 'results': self.task_results(task),
+               'tool': self.tools(task, food) if food and self.find('food', food) else self.tools(task)}
+        if food:
+            out['peeling_tool'] = self.peeling_tool(food)
+        else:
+            out['peeling_tool'] = Answer('peeling_tool', False, 'No food was given.', task=str(task))
+        return {k: v.to_dict() for k, v in out.items()}
+
     # ------------------------------------------------------------------ food parts
     def parts(self, food: str, eaten: Optional[bool] = None, part: str = '') -> Answer:
         """A food's parts and their edibility; eaten=True/False keeps only the parts that are (not) eaten.

@@ -22,6 +22,40 @@ def test_resolve_json(capsys):
     assert d['explanation']
 
 
+def _graph_objects(reasoner, pattern: str):
+    """Symbols of ?o in the pattern, straight from the graph (akg:symbol, else the label made symbolic)."""
+    r = reasoner.query(f'SELECT DISTINCT ?s WHERE {{ {pattern} ?o rdfs:label ?l OPTIONAL {{ ?o akg:symbol ?y }} '
+                       f'BIND(COALESCE(?y, REPLACE(LCASE(?l), " ", "_")) AS ?s) }}')
+    assert r.ok, r.error
+    return sorted(row[0].strip('"') for row in r.rows)
+
+
+@pytest.mark.parametrize('verb,food,key', [('quarter', 'the apple', 'Apple'), ('peel', 'a ripe banana', 'Banana'),
+                                           ('dice', 'the carrots', 'Carrot')])
+def test_resolve_json_has_inputs_results_tool_and_peeling_tool(reasoner, capsys, verb, food, key):
+    assert cli.main([verb, '--object', food, '--json']) == 0
+    d = json.loads(capsys.readouterr().out)
+    k = d['knowledge']
+    group = f"akg:{d['action_group']}"
+    # every answer is the graph's: the same facts as a direct query of the task and the food
+    assert k['inputs']['found'] and sorted(k['inputs']['symbols']) == _graph_objects(reasoner, f'{group} akg:hasInputObject ?o .')
+    assert k['results']['found']
+    assert set(_graph_objects(reasoner, f'{group} akg:hasResultObject ?o .')) <= set(k['results']['symbols'])
+    food_tool = _graph_objects(reasoner, f'{group} akg:toolFromFood ?p . akg:{key} ?p ?o .')
+    assert k['tool']['found'] and k['tool']['symbols'][0] == (food_tool or ['knife'])[0]
+    assert k['peeling_tool']['found'] and [k['peeling_tool']['symbols'][0]] == _graph_objects(reasoner, f'akg:{key} akg:peelWith ?o .')
+    assert k['peeling_tool']['food'] and k['tool']['query']
+
+
+def test_resolve_json_says_what_the_graph_does_not_know(capsys):
+    assert cli.main(['quarter', '--object', 'the widget', '--json']) == 0
+    k = json.loads(capsys.readouterr().out)['knowledge']
+    assert k['inputs']['found'] and not k['peeling_tool']['found'] and 'not a food' in k['peeling_tool']['text']
+    assert cli.main(['stir', '--json']) == 0
+    k = json.loads(capsys.readouterr().out)['knowledge']
+    assert not k['peeling_tool']['found'] and not k['inputs']['found']
+
+
 def test_resolve_text_and_exit_codes(capsys):
     assert cli.main(['set', 'aside']) == 0
     assert 'Pick and place / Placing' in capsys.readouterr().out
