@@ -17,7 +17,7 @@ sentences:
   - {text: "Stir together sugar, flour, cocoa, baking powder, baking soda and salt in a large bowl.", plan: "pour(sugar); pour(flour); pour(cocoa); pour(baking_powder); pour(baking_soda); pour(salt); mix"}
   - {text: "Add eggs, milk, oil and vanilla; beat on medium speed for 2 minutes.", plan: "pour(eggs); pour(milk); pour(vegetable_oil); pour(vanilla_extract); mix"}
   - {text: "Stir in the boiling water.", plan: "pour(water); mix"}
-  - {text: "The batter will be thin.", plan: ""}
+  - {text: "The batter will be thin.", plan: "", reason: description}
   - {text: "Pour into the prepared pans.", plan: "scrape"}
   - {text: "Bake 30 to 35 minutes.", plan: "bake(30m)"}
-  - {text: "Cool 10 minutes and remove from the pans.", plan: "cool(10m)"}
+  - {text: "Cool 10 minutes and remove from the pans.", plan: "cool(10m); human"}

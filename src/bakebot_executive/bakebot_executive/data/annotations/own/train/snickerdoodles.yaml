@@ -14,4 +14,4 @@ sentences:
   - {text: "Shape the dough into balls and arrange on an ungreased baking sheet.", plan: "human; scrape"}
   - {text: "Sprinkle with cinnamon.", plan: "sprinkle(cinnamon)"}
   - {text: "Bake 8 to 10 minutes.", plan: "bake(8m)"}
-  - {text: "Immediately remove to a wire rack to cool.", plan: "cool"}
+  - {text: "Immediately remove to a wire rack to cool.", plan: "human; cool"}

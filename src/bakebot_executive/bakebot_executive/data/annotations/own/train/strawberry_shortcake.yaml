@@ -7,7 +7,7 @@ ingredients:
   - "1/3 cup butter"
   - "3/4 cup milk"
 sentences:
-  - {text: "Hull and halve the strawberries.", plan: "halve(strawberries)"}
+  - {text: "Hull and halve the strawberries.", plan: "human; halve(strawberries)"}
   - {text: "Set the strawberries aside on the cutting board.", plan: "place(strawberries, cutting_board)"}
   - {text: "Heat the oven to 425°F.", plan: "preheat(425F)"}
   - {text: "Mix the flour, sugar and baking powder.", plan: "pour(flour); pour(sugar); pour(baking_powder); mix"}

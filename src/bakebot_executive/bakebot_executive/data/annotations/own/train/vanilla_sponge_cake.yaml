@@ -13,6 +13,6 @@ sentences:
   - {text: "Add the eggs, one at a time, beating after each.", plan: "pour(eggs); mix"}
   - {text: "Fold in the flour.", plan: "pour(self_raising_flour); mix"}
   - {text: "Stir in the milk and vanilla extract.", plan: "pour(milk); pour(vanilla_extract); mix"}
-  - {text: "Spoon the mixture into the tin and smooth the top.", plan: "scrape"}
+  - {text: "Spoon the mixture into the tin and smooth the top.", plan: "scrape; human"}
   - {text: "Bake for 25 minutes until golden and springy.", plan: "bake(25m)"}
   - {text: "Leave to cool in the tin for 10 minutes.", plan: "cool(10m)"}

@@ -6,7 +6,8 @@ ingredients:
 sentences:
 - span: [3, 52]
   sha: 86cb78b959
-  plan: human
+  plan: ''
+  reason: combining verb with an empty vessel (the eight ingredients are not named in the text)
 - span: [56, 98]
   sha: 7b58b379a0
   plan: pour(chicken); human

@@ -24,7 +24,7 @@ sentences:
   plan: human
 - span: [168, 189]
   sha: 8aae8c6080
-  plan: human; place(mixing_bowl)
+  plan: human
 - span: [193, 233]
   sha: 884dd44d1d
   plan: pour(butter)

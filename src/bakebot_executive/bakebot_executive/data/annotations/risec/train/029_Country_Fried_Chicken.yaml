@@ -15,10 +15,10 @@ sentences:
   plan: pour(egg); pour(milk); mix
 - span: [122, 184]
   sha: '2898887540'
-  plan: pour(chicken); human
+  plan: pour(chicken); mix
 - span: [188, 255]
   sha: a30e3005cf
-  plan: human
+  plan: human; mix
 - span: [259, 303]
   sha: 2b0d996a1a
   plan: human; wait(5m)

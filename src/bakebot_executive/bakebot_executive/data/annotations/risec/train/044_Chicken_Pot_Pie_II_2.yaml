@@ -16,7 +16,7 @@ ingredients:
 sentences:
 - span: [3, 94]
   sha: e73208612f
-  plan: human
+  plan: human; pour(chicken_breasts)
 - span: [98, 141]
   sha: ab1a0fae24
   plan: pour(salt); pour(pepper); pour(garlic_powder)
@@ -55,7 +55,7 @@ sentences:
   plan: pour(potatoes)
 - span: [704, 787]
   sha: a0b434087a
-  plan: human; pour(chicken_breasts)
+  plan: human
 - span: [792, 821]
   sha: 56bc7c903c
   plan: ''

@@ -18,7 +18,7 @@ sentences:
   plan: pour(egg_yolks); mix; human
 - span: [149, 223]
   sha: 158168821c
-  plan: human; cool; refrigerate(8h)
+  plan: human; cool; refrigerate; refrigerate(8h)
 - span: [227, 317]
   sha: bb2e7d9f57
   plan: pour(vanilla); pour(cream); pour(dark_rum); pour(scotch); pour(vanilla_ice_cream); mix

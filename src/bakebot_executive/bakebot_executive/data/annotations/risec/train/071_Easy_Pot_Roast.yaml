@@ -27,4 +27,4 @@ sentences:
   plan: preheat(300F)
 - span: [353, 432]
   sha: 31448ce3ba
-  plan: bake(90m)
+  plan: bake(90m); human

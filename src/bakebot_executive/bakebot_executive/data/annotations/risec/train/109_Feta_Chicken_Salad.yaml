@@ -25,4 +25,4 @@ sentences:
   plan: human; sprinkle(salt); sprinkle(pepper)
 - span: [268, 316]
   sha: f4e5a75247
-  plan: human
+  plan: human; refrigerate

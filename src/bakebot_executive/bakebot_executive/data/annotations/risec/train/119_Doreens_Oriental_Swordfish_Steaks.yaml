@@ -19,7 +19,7 @@ sentences:
   plan: pour(swordfish_steaks); mix
 - span: [218, 299]
   sha: 5b149e1ce1
-  plan: refrigerate(4h)
+  plan: refrigerate; human
 - span: [303, 364]
   sha: 59e8b943cb
   plan: human
