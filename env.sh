@@ -40,5 +40,6 @@ unset _bb_v _bb_in _bb_out _bb_e
 export RMW_IMPLEMENTATION="${RMW_IMPLEMENTATION:-rmw_fastrtps_cpp}"
 export ROS_AUTOMATIC_DISCOVERY_RANGE="${ROS_AUTOMATIC_DISCOVERY_RANGE:-LOCALHOST}"
 export NLTK_DATA="$VIRTUAL_ENV/nltk_data"
-export BAKEBOT_CONFIG_DIR="${BAKEBOT_CONFIG_DIR:-$BAKEBOT_ROOT/config}"
+# A params file is its package's own (src/<package>/config); BAKEBOT_CONFIG_DIR, if you set it, is a directory of
+# edited copies used first (bakebot_config.find_config).
 export PYTHONUNBUFFERED=1

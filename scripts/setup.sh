@@ -86,7 +86,7 @@ fi
 # --- 5. colcon build of src/ (interfaces + the ament_python packages, symlink install) -----
 SRC_SHA="$( (cd "$ROOT" && find src -type f \( -name '*.msg' -o -name '*.srv' -o -name '*.action' \
   -o -name 'CMakeLists.txt' -o -name 'package.xml' -o -name 'setup.py' -o -name 'setup.cfg' -o -path '*/launch/*' \
-  -o -path '*/resource/*' \) -print | LC_ALL=C sort | xargs sha256sum) | sha)"
+  -o -path '*/resource/*' -o -path 'src/*/config/*' \) -print | LC_ALL=C sort | xargs sha256sum) | sha)"
 if [ "$(cat "$STAMPS/colcon" 2>/dev/null)" != "$SRC_SHA" ] || [ ! -f "$ROOT/ros2_ws/install/setup.bash" ]; then
   step "colcon build (src -> ros2_ws/install)"
   (
@@ -100,6 +100,8 @@ if [ "$(cat "$STAMPS/colcon" 2>/dev/null)" != "$SRC_SHA" ] || [ ! -f "$ROOT/ros2
       home="$(sed -n 's/^CMAKE_HOME_DIRECTORY:INTERNAL=//p' "$c")"
       [ -d "$home" ] || rm -rf "$c" "$(dirname "$c")/CMakeFiles"
     done
+    # A symlink-install link to a file that moved or went (a package's config/ file) would be installed again.
+    [ -d ros2_ws/build ] && find ros2_ws/build ros2_ws/install -xtype l -delete 2>/dev/null || true
     # One base path: every package (the two ament_cmake interface packages and the ament_python ones) is in
     # src/. The ament_python packages are built as today: symlink install, i.e. editable (`setup.py develop`).
     colcon --log-base ros2_ws/log build --symlink-install --base-paths src \

@@ -9,7 +9,6 @@ import random
 
 import pytest
 
-from bakebot_bringup import paths
 from bakebot_bringup.shutdown_bench import stop_bakebot_up, stop_launch_group
 from bakebot_bringup.up import load_config
 
@@ -18,7 +17,7 @@ pytestmark = pytest.mark.integration
 
 @pytest.mark.parametrize('mode,busy', [('bakebot-up', False), ('launch-group', False), ('launch-group', True)])
 def test_the_whole_graph_stops_cleanly(tmp_path, ros_domain, mode, busy):
-    config_dir = paths.config_dir()
+    config_dir = None   # each node's params file from its own package (bakebot_config.find_config)
     cfg = load_config(config_dir)
     rng = random.Random(7)
     if mode == 'bakebot-up':

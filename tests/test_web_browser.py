@@ -25,6 +25,7 @@ from pathlib import Path
 
 import pytest
 
+from bakebot_config import find_config
 from graph_testing import ROOT, wait_until
 
 CHROMIUM = Path('/usr/bin/chromium')
@@ -371,7 +372,8 @@ def test_page_runs_a_recipe_with_help_in_headless_chromium(rclpy_context, proces
     cov_proc, cov = start_coverage(processes, tmp_path)
     web = processes.start('bakebot_web', [sys.executable, '-m', 'bakebot_web.server', '--coverage-dir', str(cov),
                                           '--camera-topic', '/fake_head_camera/image',
-                                          '--ros-args', '--params-file', str(ROOT / 'config' / 'bakebot_web.yaml'),
+                                          '--ros-args', '--params-file',
+                                          str(find_config('bakebot_web', 'bakebot_web.yaml')),
                                           '-p', f'port:={port}'])
     base = f'http://127.0.0.1:{port}'
     driver = None

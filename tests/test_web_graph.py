@@ -29,6 +29,7 @@ import urllib.request
 
 import pytest
 
+from bakebot_config import find_config
 from graph_testing import ROOT, wait_until
 
 ARTIFACTS = ROOT / 'artifacts'
@@ -134,13 +135,14 @@ def call(base: str, path: str, body=None):
 
 def start_web(processes, port: int, *extra: str):
     return processes.start('bakebot_web', [sys.executable, '-m', 'bakebot_web.server', '--ros-args',
-                                           '--params-file', str(ROOT / 'config' / 'bakebot_web.yaml'),
+                                           '--params-file', str(find_config('bakebot_web', 'bakebot_web.yaml')),
                                            '-p', f'port:={port}', *extra])
 
 
 def test_web_on_the_real_parser_reasoner_and_executive(rclpy_context, processes, tmp_path):
     parser = processes.start('recipe_parser', [sys.executable, '-m', 'recipe_parser.node', '--ros-args',
-                                               '--params-file', str(ROOT / 'config' / 'recipe_parser.yaml')])
+                                               '--params-file',
+                                               str(find_config('recipe_parser', 'recipe_parser.yaml'))])
     port = free_port()
     web = start_web(processes, port, '-p', 'goal_timeout_s:=1.0')
     base = f'http://127.0.0.1:{port}'
@@ -179,7 +181,7 @@ def test_web_on_the_real_parser_reasoner_and_executive(rclpy_context, processes,
 
     # the real reasoner joins: action cores, groups, match kinds and parameters with units from the AKG
     reasoner = processes.start('akg_reasoner', [sys.executable, '-m', 'akg_reasoner.node', '--ros-args',
-                                                '--params-file', str(ROOT / 'config' / 'akg_reasoner.yaml')])
+                                                '--params-file', str(find_config('akg_reasoner', 'akg_reasoner.yaml'))])
 
     def reasoner_seen():
         if reasoner.poll() is not None:
@@ -200,7 +202,7 @@ def test_web_on_the_real_parser_reasoner_and_executive(rclpy_context, processes,
     bridge = FakeBridgeNode(rclpy_context, pr2_urdf_path().read_text())
     executive = processes.start('bakebot_executive', [
         sys.executable, '-m', 'bakebot_executive.node', '--ros-args',
-        '--params-file', str(ROOT / 'config' / 'bakebot_executive.yaml'), '-p', "speech_mode:='off'"])
+        '--params-file', str(find_config('bakebot_executive', 'bakebot_executive.yaml')), '-p', "speech_mode:='off'"])
     driver = None
     try:
         def graph_ready():

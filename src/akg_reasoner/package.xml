@@ -11,6 +11,7 @@
   <exec_depend>bakebot_interfaces</exec_depend>
   <exec_depend>diagnostic_msgs</exec_depend>
   <exec_depend>recipe_parser</exec_depend>   <!-- recipe_parser.diagnostics: the /diagnostics helper -->
+  <exec_depend>bakebot_config</exec_depend>
   <exec_depend>python3-rdflib</exec_depend>
   <exec_depend>python3-nltk</exec_depend>
   <exec_depend>python3-numpy</exec_depend>

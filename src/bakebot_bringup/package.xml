@@ -12,6 +12,7 @@
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>diagnostic_msgs</exec_depend>
   <exec_depend>bakebot_interfaces</exec_depend>
+  <exec_depend>bakebot_config</exec_depend>
   <exec_depend>bakebot_commander</exec_depend>
   <exec_depend>recipe_parser</exec_depend>
   <exec_depend>akg_reasoner</exec_depend>

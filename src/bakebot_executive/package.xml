@@ -10,6 +10,7 @@
   <exec_depend>rclpy</exec_depend>
   <exec_depend>std_msgs</exec_depend>
   <exec_depend>bakebot_interfaces</exec_depend>
+  <test_depend>bakebot_config</test_depend>
 
   <exec_depend>rcl_interfaces</exec_depend>
   <exec_depend>recipe_parser</exec_depend>

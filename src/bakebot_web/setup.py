@@ -1,4 +1,6 @@
 """Packaging of bakebot_web (ament_python)."""
+from glob import glob
+
 from setuptools import find_packages, setup
 
 package_name = 'bakebot_web'
@@ -10,6 +12,7 @@ setup(
     data_files=[
         ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
         ('share/' + package_name, ['package.xml']),
+        ('share/' + package_name + '/config', glob('config/*.yaml')),
     ],
     package_data={package_name: ['static/*']},
     include_package_data=True,

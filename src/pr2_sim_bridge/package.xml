@@ -14,6 +14,7 @@
   <exec_depend>bakebot_interfaces</exec_depend>
   <exec_depend>diagnostic_msgs</exec_depend>
   <exec_depend>recipe_parser</exec_depend>   <!-- recipe_parser.diagnostics: the /diagnostics helper -->
+  <exec_depend>bakebot_config</exec_depend>
 
   <exec_depend>std_srvs</exec_depend>
   <exec_depend>python3-numpy</exec_depend>

@@ -11,6 +11,7 @@
   <exec_depend>std_msgs</exec_depend>
   <exec_depend>diagnostic_msgs</exec_depend>
   <exec_depend>bakebot_interfaces</exec_depend>
+  <exec_depend>bakebot_config</exec_depend>
   <exec_depend>python3-spacy</exec_depend>
 
   <exec_depend>python3-rich</exec_depend>

@@ -1,10 +1,11 @@
-"""Read the reasoner's parameters from config/akg_reasoner.yaml (the node's params file) for the CLIs."""
+"""Read the reasoner's parameters from akg_reasoner/config/akg_reasoner.yaml (the node's params file) for the CLIs."""
 from __future__ import annotations
 
-import os
 from dataclasses import fields
 from pathlib import Path
 from typing import Optional
+
+from bakebot_config import find_config
 
 from .reasoner import ReasonerConfig
 
@@ -12,19 +13,8 @@ NODE_NAME = 'akg_reasoner'
 
 
 def config_path() -> Optional[Path]:
-    """Return the params file: $BAKEBOT_CONFIG_DIR/akg_reasoner.yaml, else $BAKEBOT_ROOT/config/..., else None."""
-    for env, sub in (('BAKEBOT_CONFIG_DIR', ''), ('BAKEBOT_ROOT', 'config')):
-        base = os.environ.get(env)
-        if base:
-            p = Path(base) / sub / f'{NODE_NAME}.yaml'
-            if p.is_file():
-                return p
-    here = Path(__file__).resolve()
-    for parent in here.parents:
-        p = parent / 'config' / f'{NODE_NAME}.yaml'
-        if p.is_file():
-            return p
-    return None
+    """Return the params file (akg_reasoner/config/akg_reasoner.yaml, see bakebot_config.find_config), else None."""
+    return find_config('akg_reasoner', f'{NODE_NAME}.yaml', required=False)
 
 
 def load_config(path: Optional[Path] = None) -> dict:

@@ -1,7 +1,7 @@
-"""Where the project's configuration, recipes and interface definitions live.
+"""Where the project's recipes and interface definitions live (a package's params files: bakebot_config).
 
-Order: an explicit environment variable, the installed share directory (ament index), then the source tree
-this module sits in. No absolute paths of any machine are baked in.
+Order: an explicit environment variable, the source tree this module sits in, then the installed share
+directory (ament index). No absolute paths of any machine are baked in.
 """
 from __future__ import annotations
 
@@ -23,20 +23,6 @@ def project_root() -> Path:
     """Repository root (BAKEBOT_ROOT when set, else the source tree of this file)."""
     env = os.environ.get('BAKEBOT_ROOT')
     return Path(env) if env else _SOURCE_ROOT
-
-
-def config_dir() -> Path:
-    """Directory of the ROS 2 params files (`config/*.yaml`)."""
-    env = os.environ.get('BAKEBOT_CONFIG_DIR')
-    if env and Path(env).is_dir():
-        return Path(env)
-    candidate = project_root() / 'config'
-    if candidate.is_dir():
-        return candidate
-    share = _share('bakebot_bringup')
-    if share and (share / 'config').is_dir():
-        return share / 'config'
-    raise FileNotFoundError('config directory not found: set BAKEBOT_CONFIG_DIR or source env.sh')
 
 
 def recipes_dir() -> Path:

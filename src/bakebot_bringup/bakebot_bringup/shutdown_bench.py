@@ -21,7 +21,6 @@ import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
-from bakebot_bringup import paths
 from bakebot_bringup.up import build_specs, load_config, parse_exit_codes
 
 MODES = ('bakebot-up', 'launch-group')
@@ -174,7 +173,7 @@ def stop_bakebot_up(workdir: Path, cfg: dict, rng: random.Random, busy: bool, ro
     return outcome
 
 
-def stop_launch_group(workdir: Path, cfg: dict, config_dir: Path, rng: random.Random, busy: bool, round_no: int,
+def stop_launch_group(workdir: Path, cfg: dict, config_dir: Path | None, rng: random.Random, busy: bool, round_no: int,
                       ready_timeout_s: float = 180.0) -> StopOutcome:
     """Run the nodes as `ros2 launch` does (one process group), Ctrl-C the group, then SIGINT each node."""
     outcome = StopOutcome('launch-group', round_no, busy)
@@ -247,7 +246,7 @@ def _wait_like_launch(procs: dict[str, subprocess.Popen]) -> tuple[dict, list]:
 def run_bench(rounds: int, workdir: Path, *, modes=MODES, seed: int = 0, busy_every: int = 2,
               on_outcome=None) -> list[StopOutcome]:
     """`rounds` stops per mode, alternating the modes; every `busy_every`-th round stops a running recipe."""
-    config_dir = paths.config_dir()
+    config_dir = None   # each node's params file from its own package
     cfg = load_config(config_dir)
     rng = random.Random(seed)
     outcomes = []

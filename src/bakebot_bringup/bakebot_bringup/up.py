@@ -1,7 +1,7 @@
 """`bakebot-up`: start the whole BakeBot-AKG graph, each node its own process.
 
-Reads config/bringup.yaml (the same nodes and params files as launch/bakebot.launch.py), respawns a node that
-dies (back-off as launch's `respawn`), reports when every server answers, and on Ctrl-C/SIGTERM stops all
+Reads config/bringup.yaml of this package (the same nodes and params files as launch/bakebot.launch.py), respawns
+a node that dies (back-off as launch's `respawn`), reports when every server answers, and on Ctrl-C/SIGTERM stops all
 children cleanly (SIGINT, then SIGKILL after a timeout), in the configured order. No orphans: children die with
 the runner. Further Ctrl-Cs during the stop are ignored; it prints every node's exit code and exits 0 when all
 exited 0 (1 otherwise).
@@ -17,14 +17,15 @@ from pathlib import Path
 
 import yaml
 
-from bakebot_bringup import paths
+from bakebot_config import find_config
+
 from bakebot_bringup.supervisor import BackoffPolicy, ProcessSpec, Supervisor
 from recipe_parser.shutdown import stop_on_signals
 
 
-def load_config(config_dir: Path) -> dict:
-    """The `bakebot_up` section of config/bringup.yaml."""
-    with open(config_dir / 'bringup.yaml', encoding='utf-8') as fh:
+def load_config(config_dir: Path | None = None) -> dict:
+    """The `bakebot_up` section of bringup.yaml (``config_dir``'s copy if it has one, else bakebot_bringup's)."""
+    with open(find_config('bakebot_bringup', 'bringup.yaml', override=config_dir), encoding='utf-8') as fh:
         return yaml.safe_load(fh)['bakebot_up']
 
 
@@ -44,10 +45,14 @@ def executable_path(package: str, executable: str) -> list[str]:
                             'run `make setup` and `source env.sh`')
 
 
-def build_specs(cfg: dict, config_dir: Path, *, record: bool = True, gui: bool = False,
+def build_specs(cfg: dict, config_dir: Path | None = None, *, record: bool = True, gui: bool = False,
                 bag_dir: str | None = None, only: list[str] | None = None,
                 respawn: bool | None = None, options: set[str] | None = None) -> list[ProcessSpec]:
-    """ProcessSpecs for the configured nodes, with command-line overrides applied as ROS parameters."""
+    """ProcessSpecs for the configured nodes, with command-line overrides applied as ROS parameters.
+
+    A node's params file is its package's own (``find_config(package, params_file)``), or the copy in
+    ``config_dir`` when that directory has one.
+    """
     specs = []
     for node in cfg['nodes']:
         name = node['name']
@@ -58,8 +63,8 @@ def build_specs(cfg: dict, config_dir: Path, *, record: bool = True, gui: bool =
         if node.get('optional') and node['optional'] not in (options or set()):
             continue
         argv = executable_path(node['package'], node['executable']) + ['--ros-args', '-r', f'__node:={name}']
-        params = config_dir / node['params_file']
-        if params.exists():
+        params = find_config(node['package'], node['params_file'], override=config_dir, required=False)
+        if params is not None:
             argv += ['--params-file', str(params)]
         if name == 'pr2_sim_bridge' and gui:
             argv += ['-p', 'gui:=true']
@@ -101,7 +106,8 @@ def main(argv: list[str] | None = None) -> int:
     """Entry point of `bakebot-up`."""
     stop = stop_on_signals()
     parser = argparse.ArgumentParser(prog='bakebot-up', description=__doc__.splitlines()[0])
-    parser.add_argument('--config-dir', type=Path, default=None, help='directory of the params YAML files')
+    parser.add_argument('--config-dir', type=Path, default=None,
+                        help="a directory of params files used instead of the packages' own (those it has)")
     parser.add_argument('--no-record', action='store_true', help='do not start the recorder')
     parser.add_argument('--gui', action='store_true', help='open the PyBullet GUI')
     parser.add_argument('--web', action='store_true', help='also start the web view (bakebot-web)')
@@ -112,7 +118,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument('--quiet', action='store_true', help='only print errors and the ready line')
     opts = parser.parse_args(argv)
 
-    config_dir = opts.config_dir or paths.config_dir()
+    config_dir = opts.config_dir
     cfg = load_config(config_dir)
     log_dir = opts.log_dir or Path('log') / 'bakebot-up'
 

@@ -1,21 +1,20 @@
-"""Every params file in config/ agrees with the defaults in code: the config dataclasses and the nodes' own tables.
+"""Every package's params file (src/<package>/config/<node>.yaml) agrees with the defaults in code: the config
+dataclasses and the nodes' own tables.
 
 A parameter has its default in one place in code (a dataclass field, or a node's parameter table built from the
 dataclasses); the YAML repeats it for people to read and edit. These tests fail when the two drift apart, and when a
 YAML key is unknown to the code. No ROS graph is started (the node modules are imported, not run).
 """
 from dataclasses import asdict, fields, is_dataclass
-from pathlib import Path
-
 import pytest
 import yaml
+from bakebot_config import find_config
 
-ROOT = Path(__file__).resolve().parents[3]
-CONFIG = ROOT / 'config'
+PACKAGE = {'bakebot_recorder': 'bakebot_bringup'}   # the nodes not named after their package
 
 
 def _params(node: str) -> dict:
-    data = yaml.safe_load((CONFIG / f'{node}.yaml').read_text(encoding='utf-8'))
+    data = yaml.safe_load(find_config(PACKAGE.get(node, node), f'{node}.yaml').read_text(encoding='utf-8'))
     return data[node]['ros__parameters']
 
 
@@ -123,7 +122,7 @@ def test_bakebot_web_yaml_is_its_parameters_and_settings():
 
 def test_bringup_yaml_respawn_is_the_backoff_policy():
     from bakebot_bringup.supervisor import BackoffPolicy
-    cfg = yaml.safe_load((CONFIG / 'bringup.yaml').read_text(encoding='utf-8'))['bakebot_up']
+    cfg = yaml.safe_load(find_config('bakebot_bringup', 'bringup.yaml').read_text(encoding='utf-8'))['bakebot_up']
     b = BackoffPolicy()
     assert (cfg['respawn_initial_delay_s'], cfg['respawn_max_delay_s'], cfg['respawn_stable_after_s']) == \
         (b.initial_s, b.max_s, b.stable_after_s)

@@ -20,13 +20,13 @@ import time
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent / 'test'))
 
-from node_harness import Client, Graph, wait_until  # noqa: E402
+from node_harness import Client, Graph, find_config, wait_until  # noqa: E402
 from graph_testing import lease_domain  # noqa: E402  (node_harness put tests/ on the path)
 
 
 def _start_bridge(g, real_bridge, bridge_args):
     if real_bridge:
-        cfg = Path(os.environ.get('BAKEBOT_CONFIG_DIR', 'config')) / 'pr2_sim_bridge.yaml'
+        cfg = find_config('pr2_sim_bridge', 'pr2_sim_bridge.yaml')
         g.start('bridge', [sys.executable, '-m', 'pr2_sim_bridge.node', '--ros-args', '--params-file', str(cfg)])
     else:
         g.start_bridge(*bridge_args)

@@ -14,9 +14,10 @@ ROOT = HERE.parents[2]
 if str(ROOT / 'tests') not in sys.path:   # outside pytest (the benches): the helper module by path
     sys.path.insert(0, str(ROOT / 'tests'))
 
+from bakebot_config import find_config  # noqa: E402
 from graph_testing import Processes, ros_env, wait_until  # noqa: E402,F401
 
-CONFIG = Path(os.environ.get('BAKEBOT_CONFIG_DIR', ROOT / 'config')) / 'bakebot_executive.yaml'
+CONFIG = find_config('bakebot_executive', 'bakebot_executive.yaml')
 
 
 class Graph(Processes):

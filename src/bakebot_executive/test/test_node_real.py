@@ -6,7 +6,7 @@ import os
 from pathlib import Path
 import sys
 
-from node_harness import CONFIG, Client, Graph, ROOT
+from node_harness import CONFIG, Client, Graph, ROOT, find_config
 import pytest
 
 import bakebot_executive
@@ -26,7 +26,7 @@ def test_afghan_biscuits_through_the_real_parser_reasoner_and_plan_model(tmp_pat
     try:
         for pkg in ('recipe_parser', 'akg_reasoner'):
             g.start(pkg, [sys.executable, '-m', f'{pkg}.node', '--ros-args', '--params-file',
-                          str(CONFIG.parent / f'{pkg}.yaml')])
+                          str(find_config(pkg, f'{pkg}.yaml'))])
         g.start_bridge('--primitive-s', '0.02')
         g.start('executive', [sys.executable, '-m', 'bakebot_executive.node', '--ros-args', '--params-file',
                               str(CONFIG), '-p', f'plan_weights:={WEIGHTS}', '-p', 'speech_mode:=off',

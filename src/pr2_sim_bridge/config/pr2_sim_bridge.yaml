@@ -1,7 +1,7 @@
 # pr2_sim_bridge: the simulated PR2 (PyBullet kitchen, perception, baking primitives)
 pr2_sim_bridge:
   ros__parameters:
-    kitchen_config: ""                 # kitchen layout file; "" = config/kitchen.yaml
+    kitchen_config: ""                 # kitchen layout file; "" = pr2_sim_bridge/config/kitchen.yaml
     gui: false                         # PyBullet GUI (needs a display); headless by default
     joint_state_rate_hz: 50.0          # /joint_states publish rate, Hz
     camera_rate_hz: 2.0                # head camera topics, Hz (0 = off); rendered only with subscribers

@@ -14,7 +14,8 @@ import threading
 import time
 from pathlib import Path
 
-CONFIG = Path(os.environ.get('BAKEBOT_CONFIG_DIR', Path(__file__).resolve().parents[3] / 'config'))
+from bakebot_config import find_config
+
 
 
 def cpu_seconds(pid: int) -> float:
@@ -32,7 +33,7 @@ def _measure(publish_tf: bool, seconds: float, domain: str) -> dict:
 
     env = dict(os.environ, ROS_DOMAIN_ID=domain, ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
     cmd = [sys.executable, '-m', 'pr2_sim_bridge.node', '--ros-args', '--params-file',
-           str(CONFIG / 'pr2_sim_bridge.yaml'), '-p', f'publish_tf:={str(publish_tf).lower()}',
+           str(find_config('pr2_sim_bridge', 'pr2_sim_bridge.yaml')), '-p', f'publish_tf:={str(publish_tf).lower()}',
            '-p', 'camera_rate_hz:=0.0']
     proc = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     os.environ['ROS_DOMAIN_ID'] = domain

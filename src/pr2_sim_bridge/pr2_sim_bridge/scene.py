@@ -19,6 +19,7 @@ from pathlib import Path
 
 import pybullet as p
 import yaml
+from bakebot_config import find_config
 
 ARMS = ('r', 'l')
 ARM_JOINTS = ('shoulder_pan', 'shoulder_lift', 'upper_arm_roll', 'elbow_flex',
@@ -32,28 +33,12 @@ def package_root() -> Path:
 
 
 def find_config_file(name: str) -> Path:
-    """Find ``config/<name>`` via BAKEBOT_CONFIG_DIR, BAKEBOT_ROOT, the source tree or the package share."""
-    candidates = []
-    if os.environ.get('BAKEBOT_CONFIG_DIR'):
-        candidates.append(Path(os.environ['BAKEBOT_CONFIG_DIR']) / name)
-    if os.environ.get('BAKEBOT_ROOT'):
-        candidates.append(Path(os.environ['BAKEBOT_ROOT']) / 'config' / name)
-    here = package_root()
-    for parent in here.parents:
-        candidates.append(parent / 'config' / name)
-    try:  # installed package share
-        from ament_index_python.packages import get_package_share_directory
-        candidates.append(Path(get_package_share_directory('pr2_sim_bridge')) / 'config' / name)
-    except Exception:  # noqa: BLE001 - ament index is optional
-        pass
-    for c in candidates:
-        if c.is_file():
-            return c
-    raise FileNotFoundError(f'config file {name!r} not found (set BAKEBOT_CONFIG_DIR)')
+    """Find ``pr2_sim_bridge/config/<name>`` (see :func:`bakebot_config.find_config`)."""
+    return find_config('pr2_sim_bridge', name)
 
 
 def load_kitchen_config(path: str | Path | None = None) -> dict:
-    """Load ``config/kitchen.yaml`` (or ``path``) into a dict."""
+    """Load ``pr2_sim_bridge/config/kitchen.yaml`` (or ``path``) into a dict."""
     path = Path(path) if path else find_config_file('kitchen.yaml')
     with open(path, encoding='utf-8') as f:
         cfg = yaml.safe_load(f)

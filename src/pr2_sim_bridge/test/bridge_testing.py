@@ -6,7 +6,9 @@ import sys
 import threading
 from pathlib import Path
 
-PARAMS = Path(__file__).resolve().parents[3] / 'config' / 'pr2_sim_bridge.yaml'
+from bakebot_config import find_config
+
+PARAMS = find_config('pr2_sim_bridge', 'pr2_sim_bridge.yaml')
 
 
 def start_bridge(domain: str, checkpoint: Path) -> subprocess.Popen:

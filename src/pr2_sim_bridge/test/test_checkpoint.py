@@ -10,13 +10,13 @@ import time
 from pathlib import Path
 
 import pytest
+from bakebot_config import find_config
 
 from pr2_sim_bridge import checkpoint
 from pr2_sim_bridge.primitives import Primitives
 from pr2_sim_bridge.world import World
 
-ROOT = Path(__file__).resolve().parents[3]
-PARAMS = ROOT / 'config' / 'pr2_sim_bridge.yaml'
+PARAMS = find_config('pr2_sim_bridge', 'pr2_sim_bridge.yaml')
 DOMAIN = '149'
 
 

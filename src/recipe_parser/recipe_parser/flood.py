@@ -224,11 +224,13 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument('--seed', type=int, default=0)
     parser.add_argument('--max-queued', type=int, default=None, help='the node\'s max_queued_texts (default: YAML)')
     parser.add_argument('--domain', type=int, default=None, help='ROS_DOMAIN_ID (default: a random free one)')
-    parser.add_argument('--config', type=Path, default=None, help='params file (default: config/recipe_parser.yaml)')
+    parser.add_argument('--config', type=Path, default=None,
+                        help='params file (default: config/recipe_parser.yaml of recipe_parser)')
     parser.add_argument('--log', type=Path, default=Path('log') / 'recipe-parse-flood.log')
     parser.add_argument('--json', action='store_true')
     opts = parser.parse_args(argv)
-    config = opts.config or Path(os.environ.get('BAKEBOT_CONFIG_DIR', 'config')) / 'recipe_parser.yaml'
+    from bakebot_config import find_config
+    config = opts.config or find_config('recipe_parser', 'recipe_parser.yaml')
     domain = opts.domain if opts.domain is not None else random.Random(os.getpid()).randint(150, 229)
     pairs = hostile_texts(opts.n, seed=opts.seed)
     opts.log.parent.mkdir(parents=True, exist_ok=True)

@@ -7,6 +7,7 @@ import time
 from pathlib import Path
 
 import pytest
+from bakebot_config import find_config
 
 pytestmark = pytest.mark.integration   # starts the node process (DDS)
 
@@ -21,7 +22,7 @@ from std_msgs.msg import String  # noqa: E402
 from recipe_parser import recipes  # noqa: E402
 
 DOMAIN = '113'
-CONFIG = Path(__file__).resolve().parents[3] / 'config' / 'recipe_parser.yaml'
+CONFIG = find_config('recipe_parser', 'recipe_parser.yaml')
 
 
 @pytest.fixture(scope='module')
