@@ -37,6 +37,9 @@ DONE_WITH_DEVIATIONS = 'done_with_deviations'
 # StepOutcome.outcome values.
 SUCCEEDED, HUMAN_DONE, SKIPPED, STEP_FAILED, ABORTED, STEP_CANCELED = \
     'succeeded', 'human_done', 'skipped', 'failed', 'aborted', 'canceled'
+#: Not an outcome: on_step gets it (and the journal keeps it) before a robot step's first bridge goal, so a
+#: restarted executive knows the step was in flight and looks for its effect in the world before redoing it.
+STARTED = 'started'
 
 
 @dataclass(frozen=True)
@@ -169,11 +172,14 @@ class PlanExecutor:
         """Execute plan step by step; returns the per-step outcomes.
 
         done: steps finished before a restart (from the journal): not run again, and the world is
-        compared with the kitchen they lead to before the next step. on_step: called per finished step.
+        compared with the kitchen they lead to before the next step; an entry with outcome STARTED is the
+        step that was in flight (its effect is looked for in the world). on_step: called per finished step,
+        and with a STARTED result before a robot step's first bridge goal.
         conclude: adds the caller's deviations to a run that reached the end, before its one final status.
         """
         cancel = cancel or threading.Event()
-        done = dict(done or {})
+        in_flight = {i for i, r in (done or {}).items() if r.outcome == STARTED}
+        done = {i: r for i, r in (done or {}).items() if r.outcome != STARTED}
         on_step = on_step or (lambda _r: None)
         t0 = time.monotonic()
         listener = _Listener()
@@ -182,10 +188,11 @@ class PlanExecutor:
         results: list[StepResult] = []
         deviations: list[str] = []
         outcome, message = 'done', f'{len(plan.steps)} steps done'
-        check_world = bool(done)
-        if done:
+        check_world = bool(done or in_flight)
+        if done or in_flight:
+            flying = f'; step {", ".join(map(str, sorted(in_flight)))} was in flight' if in_flight else ''
             self._emit(plan, None, RUNNING, f'resumed after a restart: steps {", ".join(map(str, sorted(done)))} were '
-                       f'done before', level='recipe')
+                       f'done before{flying}', level='recipe')
         machine.send('start')
         for step in plan.steps:
             if step.index in done:
@@ -195,13 +202,17 @@ class PlanExecutor:
                 break
             else:
                 res = None
+                started = step.index in in_flight
                 while res is None:
                     if check_world and step.primitive != MISE_EN_PLACE:
                         check_world = False
-                        stop = self._reconcile(plan, step, results, deviations, cancel)
+                        stop = self._reconcile(plan, step, results, deviations, cancel, started)
                         if stop is not None:
                             res = stop
                             break
+                    if step.kind == ROBOT and not started:
+                        started = True
+                        on_step(self._result(step, STARTED, 'its bridge goals are being sent', 0, True))
                     res = self._run_step(plan, step, machine, state, cancel)
                     check_world = res is None
                 on_step(res)
@@ -409,9 +420,11 @@ class PlanExecutor:
 
     # -- after a resume -------------------------------------------------------------------
     def _reconcile(self, plan: AssembledPlan, step: Step, results: list[StepResult], deviations: list[str],
-                   cancel: threading.Event) -> StepResult | None:
+                   cancel: threading.Event, started: bool = True) -> StepResult | None:
         """Make the world the kitchen the done steps lead to, before step runs.
 
+        started: step's goals had been sent (it was in flight: the bridge may have finished it meanwhile,
+        look for its effect); False for a step the previous executive never began.
         None when it is (or a person said to go on); else the StepResult that ends the recipe.
         """
         redo = [plan.steps[r.step_index] for r in results if r.outcome in _DONE_OK]
@@ -427,7 +440,7 @@ class PlanExecutor:
                 if not self._wait_for_bridge(plan, step, f'unavailable: {world.error}', cancel):
                     return self._result(step, *self._gave_up(cancel, [world.error], 0), False)
                 continue
-            if step.kind == ROBOT and step_effect_seen(step, expected, world, ran_on):
+            if step.kind == ROBOT and (started or ran_on) and step_effect_seen(step, expected, world, ran_on):
                 self._log('info', f'step {step.index} {step.baking.describe()}: done by the bridge before the '
                                   f'restart (found in the world)')
                 return self._result(step, SUCCEEDED, 'done by the bridge before the restart (found in the world)',

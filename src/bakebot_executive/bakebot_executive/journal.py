@@ -6,7 +6,7 @@ line is ignored when reading). Records::
 
     {"ev": "accepted", "id": ..., "text": ..., "parsed": ..., "source": ...}
     {"ev": "planned",  "id": ..., "signature": [...]}      # the steps, before the first one runs
-    {"ev": "step",     "id": ..., "step": {StepResult}}
+    {"ev": "step",     "id": ..., "step": {StepResult}}  # outcome "started": before its first bridge goal
     {"ev": "ended",    "id": ..., "outcome": ..., "message": ...}
 
 A restarted executive reads :meth:`Journal.pending` (accepted, not ended; the one that had started
@@ -122,8 +122,10 @@ class Journal:
                 continue
             elif ev == 'planned':
                 started.add(rid)
-                jobs[rid].signature = tuple(rec.get('signature') or ())
-                jobs[rid].done = {}      # a second 'planned' means the recipe was restarted from scratch
+                sig = tuple(rec.get('signature') or ())
+                if sig != jobs[rid].signature:   # another plan: the recipe starts from scratch; the same plan
+                    jobs[rid].done = {}          # again is a resume (each restart journals it once more)
+                jobs[rid].signature = sig
             elif ev == 'step':
                 try:
                     r = step_from_dict(rec['step'])

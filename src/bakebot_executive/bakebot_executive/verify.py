@@ -131,16 +131,18 @@ def verify(plan: AssembledPlan, outcomes: Sequence[tuple[int, str]], world: Worl
 
 def step_effect_seen(step: Step, before: K.KitchenState, world: WorldView, ran_on: bool = False) -> bool:
     """True when the world already shows step's effect on before (a step the bridge finished while the
-    executive was down). For the steps that cannot simply run again: pour, sprinkle, scrape, bake; and a
-    mix when the bridge was still running a goal at the resume (ran_on: the step's own, in flight) and
-    left the bowl mixed (mixing a mixed bowl again may unmix it below the bridge's threshold)."""
+    executive was down; ask only for a step that was in flight). For the steps that cannot simply run again:
+    pour, sprinkle, scrape, bake; and a mix that left the bowl mixed (mixing a mixed bowl again may unmix it
+    below the bridge's threshold): the bridge says 'mixed' only since the last addition, like the kitchen's
+    bowl_mixed. ran_on (the bridge still ran a goal at the resume) is kept for callers; the executor asks
+    only about a step whose goals had been sent (journaled 'started') or that ran on."""
     after = effects(step, before)
     if after == before or not world.ok:
         return False
     want, have = dish_of(after), dish_in_world(world)
     if step.primitive == 'mix':
         bowl = world.objects.get(K.MIXING_BOWL)
-        return ran_on and bowl is not None and bowl.state == 'mixed' 
+        return bowl is not None and bowl.state == 'mixed' and not before.bowl_mixed and bool(before.bowl)
     if step.primitive in ('pour', 'sprinkle'):
         ing = norm_name(step.args.get('ingredient') or '')
         return bool(ing) and (ing in have.bowl or ing in have.sheet)

@@ -139,3 +139,26 @@ def test_counts_add_up(tmp_path):
     assert d['last_error'] == 'bad: parse error: nothing'
     e.stop(2.0)
 
+
+
+def test_a_resume_journals_the_same_plan_again_without_losing_the_done_steps(tmp_path):
+    """Every restart writes 'planned' once more: the same plan keeps the done steps (a third kill must not
+    restart the recipe from scratch), another plan starts afresh; a 'started' step is replaced by its end."""
+    from bakebot_executive.executor import STARTED
+
+    def step(i, outcome):
+        return StepResult(i, 0, 'Add butter.', 'pour', (), outcome, '', 1, True)
+    j = Journal(tmp_path / 'j.jsonl')
+    j.accepted(RecipeJob('r1', 'Add butter.'))
+    for _restart in range(3):
+        j.planned('r1', ['0:robot:x', '1:robot:y'])
+    j.step('r1', step(0, STARTED))
+    j.step('r1', step(0, 'succeeded'))
+    j.planned('r1', ['0:robot:x', '1:robot:y'])
+    j.step('r1', step(1, STARTED))
+    (job,), _ = j.pending()
+    assert {i: r.outcome for i, r in job.done.items()} == {0: 'succeeded', 1: STARTED}
+    j.planned('r1', ['0:robot:z'])
+    (job,), _ = j.pending()
+    assert job.done == {} and job.signature == ('0:robot:z',)
+    j.close()

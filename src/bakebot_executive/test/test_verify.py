@@ -6,7 +6,7 @@ from fakes import FakeBridge
 from fixtures import afghan_parsed, afghan_plan, afghan_resolutions
 
 from bakebot_executive import kitchen as K
-from bakebot_executive.executor import ExecConfig, PlanExecutor, StepResult
+from bakebot_executive.executor import STARTED, ExecConfig, PlanExecutor, StepResult
 from bakebot_executive.help import HelpDesk
 from bakebot_executive.machine import assemble
 from bakebot_executive.ports import CallStatus, PrimitiveStatus
@@ -135,16 +135,23 @@ def _done_until(plan, n):
                                 True) for s in plan.steps[:n]}
 
 
+def _in_flight(plan, n):
+    """The journal of an executive killed while step n's goals were out: steps before it done, step n started."""
+    s = plan.steps[n]
+    return {**_done_until(plan, n),
+            n: StepResult(s.index, s.sentence_index, s.sentence, s.primitive, s.parameters, STARTED, '', 0, True)}
+
+
 def test_a_pour_the_bridge_finished_while_the_executive_was_down_is_not_poured_again():
     plan = _plan()
     b = FakeBridge()
-    # the previous executive ran steps 0-2 and sent pour(sugar); the bridge finished it, the journal does not know
+    # the previous executive ran steps 0-2 and sent pour(sugar) (journaled 'started'); the bridge finished it
     b.objects = {i: ObjectView(i, 'ingredient_bowl', () if i in ('butter', 'sugar') else (i,), 0, 'table', 'raw')
                  for i in AFGHAN_DISH}
     b.objects['mixing_bowl'] = ObjectView('mixing_bowl', 'mixing_bowl', ('butter', 'sugar'), 20, 'table', 'raw')
     b.objects['cookie_sheet'] = ObjectView('cookie_sheet', 'cookie_sheet', (), 0, 'table', 'raw')
     ex, asked, _ = _executor(b)
-    rep = ex.run(plan, done=_done_until(plan, 3))
+    rep = ex.run(plan, done=_in_flight(plan, 3))
     pours = [g.target for g in b.goals if g.primitive == 'pour']
     assert pours == ['flour', 'cocoa', 'cornflakes'] and rep.outcome == 'done' and not asked, (pours, rep.message)
     assert rep.steps[3].detail == 'done by the bridge before the restart (found in the world)'
@@ -188,3 +195,49 @@ def test_a_kitchen_state_without_a_bake_wants_no_baked_sheet():
     state = K.run(K.KitchenState.initial(['butter']), [K.pour('butter'), K.scrape()])
     assert differences(state, _world(sheet=('butter',), sheet_state='filled')) == []
     assert differences(state, _world(sheet=('butter',))) == ['the cookie sheet was baked, which the plan does not do']
+
+
+def test_a_mix_in_flight_that_the_bridge_finished_before_the_executive_came_back_is_not_mixed_again():
+    """The issue's chaos seed: the executive killed mid-mix, the bridge ends the mix alone before the respawned
+    executive probes it (so nothing runs on). The journal says the mix was in flight and the bridge says the bowl
+    is mixed since the last addition: done. The same bowl after a bridge restart from the pre-mix checkpoint
+    (not mixed) is mixed again."""
+    plan = _plan()
+    mix = next(s for s in plan.steps if s.primitive == 'mix')
+    poured = [s.args.get('ingredient') for s in plan.steps[:mix.index] if s.primitive == 'pour']
+
+    def world(bowl_state):
+        b = FakeBridge()
+        b.objects = {i: ObjectView(i, 'ingredient_bowl', () if i in poured else (i,), 0 if i in poured else 10,
+                                   'table', 'raw') for i in AFGHAN_DISH}
+        b.objects['mixing_bowl'] = ObjectView('mixing_bowl', 'mixing_bowl', tuple(poured), 10, 'table', bowl_state)
+        b.objects['cookie_sheet'] = ObjectView('cookie_sheet', 'cookie_sheet', (), 0, 'table', 'raw')
+        return b
+    b = world('mixed')
+    ex, asked, _ = _executor(b)
+    rep = ex.run(plan, done=_in_flight(plan, mix.index))
+    assert [g.primitive for g in b.goals][:2] == ['wait', 'pour'], [g.primitive for g in b.goals]
+    assert rep.steps[mix.index].detail.startswith('done by the bridge before the restart') and not asked
+    b2 = world('')
+    ex2, _a, _e = _executor(b2)
+    ex2.run(plan, done=_in_flight(plan, mix.index))
+    assert [g.primitive for g in b2.goals][:2] == ['wait', 'mix']
+
+
+def test_the_executor_journals_a_robot_step_as_started_before_its_first_goal():
+    b = FakeBridge()
+    ex, _asked, _e = _executor(b)
+    seen = []
+
+    def on_step(r):
+        seen.append((r.step_index, r.outcome, len(b.goals)))
+    rep = ex.run(_plan(), on_step=on_step)
+    assert rep.outcome == 'done', rep.message
+    robot = [s.index for s in _plan().steps if s.kind == 'robot']
+    assert [(i, o) for i, o, _n in seen if o == STARTED] == [(i, STARTED) for i in robot]
+    for i in robot:   # each robot step: 'started', then its goals, then its end
+        (at_start,), (at_end,) = ([n for j, o, n in seen if j == i and (o == STARTED) == first] for first in (1, 0))
+        assert seen.index((i, STARTED, at_start)) < [k for k, (j, o, _n) in enumerate(seen) if j == i][-1]
+    pours = [s.index for s in _plan().steps if s.primitive == 'pour']
+    assert all([n for j, o, n in seen if j == i and o != STARTED][0] > [n for j, o, n in seen if j == i
+               and o == STARTED][0] for i in pours)

@@ -82,6 +82,8 @@ class PourPrimitives(Handling):
         self._step('home', '')
         self._home_arm(arm)
         src.state = 'empty'
+        if moved and dest.state == 'mixed':   # an addition: the bowl is mixed again only by the next mix
+            dest.state = ''
         detail = f'{moved}/{n0} particles of {target} into {destination} ({frac * 100:.1f}%), ' \
                  f'grasp at {clock} o\'clock, {arm} arm, bowl now in {self.w.objects[target].holder}'
         data = {'transfer': frac, 'grasp': clock, 'arm': arm}
