@@ -166,8 +166,9 @@ class ChaosGraph:
         rec = RunRecord(recipe_id, seed, [KillRecord(k.describe()) for k in kills])
         c = self.commander
         t0 = time.monotonic()
-        if not c.execute(text, recipe_id=recipe_id):
-            rec.outcome, rec.message = 'not accepted', c.error
+        why = self._send(text, recipe_id)
+        if why:
+            rec.outcome, rec.message = 'not accepted', why
             return rec
         start_wall = None
         pending = list(kills)
@@ -213,6 +214,29 @@ class ChaosGraph:
         if reference is not None:
             rec.same_dish = _food(rec.dish) == _food(reference)
         return rec
+
+    def _send(self, text: str, recipe_id: str, deadline_s: float = 120.0) -> str:
+        """Send the recipe goal until the executive accepts it ('' then; else why not). A goal request can be
+        lost while the action server of a just (re)started executive is discovered by half (the client sees
+        it, its reader has not matched the request yet): no answer, try again. Statuses under the recipe's id
+        mean a lost answer, not a lost goal: the recipe runs, do not send it twice."""
+        c = self.commander
+        t_end = time.monotonic() + deadline_s
+        why = ''
+        while time.monotonic() < t_end:
+            missing = c.wait_for_graph(timeout_s=max(1.0, t_end - time.monotonic()), services=[])
+            if missing:
+                return f'{", ".join(missing)} not available'
+            if c.execute(text, recipe_id=recipe_id, timeout_s=min(20.0, max(1.0, t_end - time.monotonic()))):
+                return ''
+            why = c.error or 'not accepted'
+            if self.statuses(recipe_id):
+                return ''
+            if 'rejected' in why:      # the executive said no (queue full, shutting down): not a transport loss
+                return why
+            print(f'{recipe_id}: {why}; sending the goal again', flush=True)
+            time.sleep(1.0)
+        return why or 'not accepted'
 
     @staticmethod
     def _trigger(statuses: list, kill: Kill) -> float | None:
