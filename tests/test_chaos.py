@@ -24,11 +24,11 @@ from graph_testing import ROOT
 sys.path.insert(0, str(ROOT / 'src' / 'bakebot_executive' / 'bench'))
 from chaos import ChaosGraph, Kill  # noqa: E402
 
-# Opt-in until it is reliable: one of two fresh-clone runs of `make test` had the recipe goal not accepted after
-# the first kill (see the closing note). BAKEBOT_CHAOS=1 runs it; bench/chaos.py makes the 10-run bench.
+# In `make test` (~80 s): the recipe goal is sent again when a half-discovered executive lost it (ChaosGraph._send,
+# once a fresh-clone run saw "goal not accepted"); BAKEBOT_CHAOS=0 leaves it out. bench/chaos.py makes the
+# 10-run bench.
 pytestmark = [pytest.mark.integration,
-              pytest.mark.skipif(os.environ.get('BAKEBOT_CHAOS') != '1',
-                                 reason='set BAKEBOT_CHAOS=1 to run the 3-kill chaos test (~80 s)')]
+              pytest.mark.skipif(os.environ.get('BAKEBOT_CHAOS') == '0', reason='BAKEBOT_CHAOS=0')]
 
 _LINES = (ROOT / 'recipes' / 'afghan_biscuits.txt').read_text().splitlines()
 #: title, the butter and sugar lines, 'Soften butter.', 'Add sugar and beat to a cream.', the tray, the bake

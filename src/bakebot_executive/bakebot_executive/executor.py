@@ -190,9 +190,9 @@ class PlanExecutor:
         outcome, message = 'done', f'{len(plan.steps)} steps done'
         check_world = bool(done or in_flight)
         if done or in_flight:
-            flying = f'; step {", ".join(map(str, sorted(in_flight)))} was in flight' if in_flight else ''
-            self._emit(plan, None, RUNNING, f'resumed after a restart: steps {", ".join(map(str, sorted(done)))} were '
-                       f'done before{flying}', level='recipe')
+            said = [f'steps {", ".join(map(str, sorted(done)))} were done before'] if done else []
+            said += [f'step {", ".join(map(str, sorted(in_flight)))} was in flight'] if in_flight else []
+            self._emit(plan, None, RUNNING, f'resumed after a restart: {"; ".join(said)}', level='recipe')
         machine.send('start')
         for step in plan.steps:
             if step.index in done:

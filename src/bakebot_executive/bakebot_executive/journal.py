@@ -160,7 +160,8 @@ class Journal:
 
 def describe(job: RecipeJob) -> str:
     """'recipe-x (3 steps done)' for the log."""
-    return f'{job.recipe_id} ({len(job.done)} steps done)' if job.done else job.recipe_id
+    n = sum(r.outcome != 'started' for r in job.done.values())   # 'started': the step in flight
+    return f'{job.recipe_id} ({n} steps done)' if n else job.recipe_id
 
 
 __all__ = ['Journal', 'describe', 'step_from_dict', 'step_to_dict']
