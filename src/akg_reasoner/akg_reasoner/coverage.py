@@ -8,7 +8,9 @@ CORPUS is one of
 
 Outputs (the AKG paper's analyses): Table 1 (top verbs, core, count, %), verb-token coverage by
 each cascade stage, share of recipes covered completely, the similarity-threshold sweep (Fig. 5 and
-6) and per-core counts (Fig. 7) as PNG.
+6) and per-core counts (Fig. 7) as PNG; and the estimated precision of the placed tokens: each stage's
+precision on the labelled set (the judged RISeC tokens of data/precision/heldout.tsv, re-read from
+--risec / $BAKEBOT_RISEC_DIR) applied to the corpus's stage counts.
 """
 from __future__ import annotations
 
@@ -287,6 +289,52 @@ def write_plots(summary: dict, out: Path) -> List[Path]:
     return files
 
 
+def labelled_stage_precision(reasoner, risec_root: Path, sample: str = 'heldout') -> dict:
+    """Precision per cascade stage on the judged RISeC tokens of data/precision/<sample>.tsv, resolved by this
+    reasoner the way the executive resolves them (lemma, object, sentence); every judged token counts once."""
+    from .precision import SAMPLE_DIR, load_sample
+    from .risec_tokens import tokens_of
+    by_id = {t.id: t for t in tokens_of(risec_root)}
+    judged = [j for j in load_sample(SAMPLE_DIR / f'{sample}.tsv')
+              if j.id in by_id and by_id[j.id].sentence_hash == j.sentence_sha1]
+    stages: Dict[str, List[int]] = defaultdict(lambda: [0, 0])        # stage -> [placed, right]
+    for j in judged:
+        t = by_id[j.id]
+        r = reasoner.resolve(t.lemma, t.object, t.sentence)
+        kind = r.match_kind if r.ok else 'none'
+        if kind != 'none':
+            stages[kind][0] += 1
+            stages[kind][1] += r.action_core == j.core
+    return {'sample': f'{sample}.tsv', 'judged_tokens': len(judged),
+            'stages': {k: {'placed': n, 'right': ok, 'precision': ok / n} for k, (n, ok) in sorted(stages.items())}}
+
+
+def estimate_precision(summary: dict, labelled: dict) -> dict:
+    """The corpus's placed tokens per stage weighted by the labelled set's precision of that stage.
+
+    A stage that placed corpus tokens but none of the judged ones has no precision: it is left out of the
+    estimate and its tokens are listed (the lower bound counts them as wrong)."""
+    right = placed = unjudged = 0.0
+    per_stage = {}
+    for st in summary['stages']:
+        n = st['tokens']
+        if not n:
+            continue
+        p = labelled['stages'].get(st['stage'], {}).get('precision')
+        per_stage[st['stage']] = {'tokens': n, 'precision': p}
+        if p is None:
+            unjudged += n
+        else:
+            right += p * n
+            placed += n
+    est = right / placed if placed else 0.0
+    lower = right / (placed + unjudged) if placed + unjudged else 0.0
+    total = summary['verb_tokens'] or 1
+    return {'labelled_set': labelled['sample'], 'judged_tokens': labelled['judged_tokens'],
+            'estimated_precision': est, 'lower_bound': lower, 'unjudged_tokens': int(unjudged),
+            'placed_share': (placed + unjudged) / total, 'right_share': right / total, 'per_stage': per_stage}
+
+
 def format_summary(s: dict) -> str:
     """Return the text report (Table 1, stages, full coverage)."""
     lines = [f"{s['recipes']} recipes, {s['verb_tokens']} verb tokens, {s['distinct_verbs']} distinct verbs "
@@ -307,6 +355,17 @@ def format_summary(s: dict) -> str:
         lines.append(f"  up to {st:16s} {v['recipes']:>6} ({100 * v['share']:.2f}%)")
     lines.append(f"  mean share of a recipe's verbs placed: {100 * s['mean_recipe_coverage']:.2f}%")
     lines += ['', 'Most frequent unplaced verbs: ' + ', '.join(f'{v} ({c})' for v, c in s['top_unplaced'][:15])]
+    ep = s.get('estimated_precision')
+    if ep and ep.get('available', True):
+        lines += ['', f"Estimated precision of the placed tokens: {100 * ep['estimated_precision']:.1f}% "
+                      f"(each stage's precision on the labelled set {ep['labelled_set']}, {ep['judged_tokens']} judged "
+                      f"RISeC tokens, applied to this corpus's stage counts; lower bound {100 * ep['lower_bound']:.1f}%); "
+                      f"coverage {100 * ep['placed_share']:.1f}%, of it right about {100 * ep['right_share']:.1f}% of all tokens"]
+        for k, v in ep['per_stage'].items():
+            p = f"{100 * v['precision']:.1f}%" if v['precision'] is not None else 'not judged'
+            lines.append(f"  {k:16s} {v['tokens']:>8} tokens  precision {p}")
+    elif ep:
+        lines += ['', f"Estimated precision: not available ({ep['why']})"]
     return '\n'.join(lines)
 
 
@@ -355,6 +414,8 @@ def main(argv=None) -> int:
     ap.add_argument('--json', action='store_true', help='print the summary as JSON')
     ap.add_argument('--top', type=int, default=20, help='rows of Table 1')
     ap.add_argument('--no-progress', action='store_true')
+    ap.add_argument('--risec', type=Path, default=None,
+                    help='RISeC folder for the labelled set that estimates precision (default: $BAKEBOT_RISEC_DIR)')
     sharded = _engine_available()
     if sharded:   # bakebot_batch: --workers, --address, --shard-size, --resume, --timeout
         from bakebot_batch.runner import add_arguments
@@ -379,6 +440,13 @@ def main(argv=None) -> int:
     reasoner = Reasoner.from_default_graph(**load_config())
     summary = analyse(reasoner, recipes, progress, top=args.top)
     summary['extractor'] = extractor
+    from .risec_tokens import risec_dir
+    try:
+        root = risec_dir(args.risec)
+    except FileNotFoundError as exc:
+        summary['estimated_precision'] = {'available': False, 'why': f'no labelled set: {exc}'}
+    else:
+        summary['estimated_precision'] = estimate_precision(summary, labelled_stage_precision(reasoner, root))
     if extra.get('unreadable'):
         summary['unreadable_records'] = extra['unreadable']
         print(f"akg-coverage: {len(extra['unreadable'])} records left out: "

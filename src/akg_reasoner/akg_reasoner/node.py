@@ -29,7 +29,8 @@ from .reasoner import Reasoner, ReasonerConfig
 DESCRIPTIONS = {
     'prefixes': 'prefixes trimmed when the rest of the word is a lexicon verb',
     'spell_check': 'correct a word that is no English verb to the one lexicon verb one edit away',
-    'wordnet_enabled': 'use the WordNet stage (synonyms, hypernyms, Wu-Palmer)',
+    'wordnet_enabled': 'load WordNet (lemmas, spelling, morphology; the synonym stage needs it)',
+    'synonym_stage_enabled': 'place verbs by WordNet senses (off: < 90% precise on a held-out fold)',
     'wordnet_index_senses': 'senses of each lexicon verb indexed',
     'wordnet_query_senses': 'senses of an unknown verb looked at',
     'wordnet_hypernym_depth': 'hypernym levels walked',

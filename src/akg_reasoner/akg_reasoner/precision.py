@@ -10,6 +10,7 @@ Figures are stratified estimates: a sampled token stands for the corpus tokens o
 from __future__ import annotations
 
 import argparse
+import hashlib
 import json
 import os
 import subprocess
@@ -49,6 +50,11 @@ def load_sample(path: Path) -> List[Judged]:
         p = line.split('\t')
         out.append(Judged(p[0], p[1], p[2], p[3], p[4], p[5]))
     return out
+
+
+def fold_of(recipe_id: str, folds: int = 3) -> int:
+    """The recipe's fold: SHA-1 of its id mod 3 (0 is the dev sample, 1 and 2 the held-out sample)."""
+    return int(hashlib.sha1(recipe_id.encode('utf-8')).hexdigest(), 16) % folds
 
 
 def last_change(path: Path) -> str:
@@ -159,6 +165,8 @@ def main(argv=None) -> int:
     ap.add_argument('--risec', type=Path, default=None, help='RISeC folder (default: $BAKEBOT_RISEC_DIR)')
     ap.add_argument('--sample', choices=('heldout', 'dev'), default='heldout')
     ap.add_argument('--baseline-rev', default=BASELINE_REV, help="git revision of 'before' ('' = skip)")
+    ap.add_argument('--folds', action='store_true',
+                    help='score both samples per recipe fold (SHA-1 of the recipe id mod 3; 0 = dev) instead')
     ap.add_argument('--json', action='store_true')
     ap.add_argument('--errors', action='store_true', help='list the wrong placements (use on dev only)')
     args = ap.parse_args(argv)
@@ -169,6 +177,8 @@ def main(argv=None) -> int:
         return 2
     path = SAMPLE_DIR / f'{args.sample}.tsv'
     judged_all = load_sample(path)
+    if args.folds:
+        judged_all = load_sample(SAMPLE_DIR / 'dev.tsv') + load_sample(SAMPLE_DIR / 'heldout.tsv')
     corpus = list(tokens_of(root))
     by_id = {t.id: t for t in corpus}
     judged = [j for j in judged_all if j.id in by_id and by_id[j.id].sentence_hash == j.sentence_sha1]
@@ -190,6 +200,13 @@ def main(argv=None) -> int:
             continue
         report[name] = {'sample': score(judged, [ans[pos[j.id]] for j in judged], strata),
                         'corpus': coverage(ans, recipe_of)}
+    if args.folds:
+        report['folds'] = {}
+        for k in range(3):
+            fj = [j for j in judged if fold_of(j.id.split(':')[0]) == k]
+            recipes = {j.id.split(':')[0] for j in fj}
+            fs = Counter(strata_src[i][0] for i, r in enumerate(recipe_of) if r in recipes)
+            report['folds'][k] = score(fj, [after[pos[j.id]] for j in fj], fs)
     if args.errors:
         report['errors'] = [
             {'id': j.id, 'lemma': j.lemma, 'judged': j.core, 'answer': after[pos[j.id]],
@@ -206,6 +223,9 @@ def main(argv=None) -> int:
             print(f"{name}: RISeC coverage {100 * c['placed_share']:.1f}% of {c['tokens']} verb tokens, recipes fully "
                   f"covered {100 * c['recipes_fully_covered']:.1f}% of {c['recipes']}")
             print('\n'.join(_fmt('judged sample', report[name]['sample'])))
+    for k, f in report.get('folds', {}).items():
+        print('\n'.join(_fmt(f"fold {k}{' (dev: the rules were tuned on it)' if k == 0 else ' (held-out)'}, "
+                              f"{f['tokens']} tokens", f)))
     for e in report.get('errors', []):
         print(f"  WRONG {e['id']} {e['lemma']}: judged {e['judged']}, got {e['answer']} | {e['sentence']}")
     return 0

@@ -40,7 +40,8 @@ class ReasonerConfig:
 
     prefixes: Tuple[str, ...] = ('post', 'pre', 'un', 're')
     spell_check: bool = True                  # one-edit correction of non-verbs to a lexicon verb
-    wordnet_enabled: bool = True
+    wordnet_enabled: bool = True              # WordNet for lemmas, spelling and morphology
+    synonym_stage_enabled: bool = False       # WordNet synonym stage: < 90% on a held-out fold (akg-eval-precision --folds)
     wordnet_index_senses: int = 3
     wordnet_query_senses: int = 3
     wordnet_hypernym_depth: int = 2
@@ -331,7 +332,7 @@ class Reasoner:
 
     def _enabled_stages(self) -> Tuple[str, ...]:
         out = ['direct', 'prefix_trimmed']
-        if self.wordnet is not None:
+        if self.wordnet is not None and self.config.synonym_stage_enabled:
             out.append('synonym')
         if self.similarity is not None:
             out.append('similarity')

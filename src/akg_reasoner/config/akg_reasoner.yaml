@@ -5,7 +5,8 @@ akg_reasoner:
     # cascade: direct -> prefix_trimmed -> synonym (WordNet) -> similarity (embedding) -> llm -> none
     prefixes: [post, pre, un, re]     # prefixes trimmed when the rest is a lexicon verb
     spell_check: true                 # a word that is no English verb -> the one lexicon verb one edit away ("stirr")
-    wordnet_enabled: true
+    wordnet_enabled: true             # WordNet for lemmas, spelling and morphology
+    synonym_stage_enabled: false      # the WordNet synonym stage: 1 right of 3 on held-out fold 1, < 90% (akg-eval-precision --folds)
     wordnet_index_senses: 3           # senses of each lexicon verb indexed
     wordnet_query_senses: 3           # senses of an unknown verb looked at
     wordnet_hypernym_depth: 2         # hypernym levels walked

@@ -5,6 +5,18 @@ from akg_reasoner import MATCH_KINDS
 from akg_reasoner.evaluate import evaluate, load_labelled
 
 
+@pytest.mark.parametrize('verb,core,group', [('lop', 'Cutting', 'Slicing'), ('scorch', 'Cook and cool', 'Frying')])
+def test_synonym_stage_is_off_by_default_but_works(reasoner, verb, core, group):
+    """The WordNet synonym stage is < 90% precise on a held-out fold: off in the shipped config, so the verb is
+    none; the stage itself still places it when asked (akg-eval, or synonym_stage_enabled: true)."""
+    assert not reasoner.config.synonym_stage_enabled
+    assert reasoner.resolve(verb).match_kind == 'none'
+    m, _why = reasoner.place(reasoner.normalize(verb), ('synonym',))
+    assert m is not None and m.kind == 'synonym'
+    info = reasoner.index.groups[m.group_iri]
+    assert (info.core_label, info.label) == (core, group)
+
+
 @pytest.mark.parametrize('verb,kind,core,group', [
     ('chop', 'direct', 'Cutting', 'Dicing'),
     ('Stirring', 'direct', 'Mixing', 'Stirring'),
@@ -14,8 +26,6 @@ from akg_reasoner.evaluate import evaluate, load_labelled
     ('reheat', 'prefix_trimmed', 'Cook and cool', 'Heating'),
     ('unroll', 'prefix_trimmed', 'Preparing', 'Rolling'),
     ('precook', 'prefix_trimmed', 'Cook and cool', 'Heating'),
-    ('lop', 'synonym', 'Cutting', 'Slicing'),
-    ('scorch', 'synonym', 'Cook and cool', 'Frying'),
     ('collect', 'similarity', 'Pick and place', None),
 ])
 def test_match_kinds(reasoner, verb, kind, core, group):

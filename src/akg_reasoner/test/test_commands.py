@@ -133,4 +133,26 @@ def test_coverage_sharded_summary_equals_plain(reasoner, tmp_path):
     assert len(list((out / 'shards').glob('*.jsonl'))) == 6
     recipes, name = coverage.read_corpus(corpus)
     plain = coverage.analyse(reasoner, recipes) | {'extractor': name, 'corpus': corpus.name}
-    assert json.loads((out / 'summary.json').read_text()) == json.loads(json.dumps(plain))
+    saved = json.loads((out / 'summary.json').read_text())
+    saved.pop('estimated_precision')      # the labelled set's estimate (or why none): not part of analyse()
+    assert saved == json.loads(json.dumps(plain))
+
+
+def test_estimated_precision_weights_stage_precision_by_corpus_counts():
+    summary = {'verb_tokens': 1000, 'stages': [
+        {'stage': 'direct', 'tokens': 800}, {'stage': 'prefix_trimmed', 'tokens': 0},
+        {'stage': 'synonym', 'tokens': 50}, {'stage': 'similarity', 'tokens': 50}]}
+    labelled = {'sample': 'heldout.tsv', 'judged_tokens': 300, 'stages': {
+        'direct': {'placed': 200, 'right': 190, 'precision': 0.95}, 'similarity': {'placed': 20, 'right': 18, 'precision': 0.9}}}
+    ep = coverage.estimate_precision(summary, labelled)
+    assert ep['estimated_precision'] == pytest.approx((800 * 0.95 + 50 * 0.9) / 850)
+    assert ep['unjudged_tokens'] == 50 and ep['per_stage']['synonym']['precision'] is None
+    assert ep['lower_bound'] == pytest.approx((800 * 0.95 + 50 * 0.9) / 900)
+    assert ep['placed_share'] == pytest.approx(0.9) and 'prefix_trimmed' not in ep['per_stage']
+
+
+def test_coverage_without_labelled_set_says_so(corpora, capsys, monkeypatch):
+    monkeypatch.delenv('BAKEBOT_RISEC_DIR', raising=False)
+    coverage.main([str(corpora / 'brat'), '--no-progress', '--json'])
+    d = json.loads(capsys.readouterr().out)
+    assert d['estimated_precision']['available'] is False and 'labelled set' in d['estimated_precision']['why']

@@ -26,9 +26,12 @@ def test_there_are_enough_queries():
 
 
 @pytest.mark.parametrize('path', QUERIES, ids=[p.stem for p in QUERIES])
-def test_published_query(reasoner, path):
+def test_published_query(reasoner, path, monkeypatch):
     text = path.read_text(encoding='utf-8')
-    r = reasoner.query(text)
+    # the published graph's disposition queries take 1-4 s in rdflib (on the published graph itself too),
+    # above /akg/query's default limit of 2 s: a deployment that serves them raises query_timeout_s
+    monkeypatch.setattr(reasoner.config, 'query_timeout_s', 30.0)
+    r = reasoner.query(text, timeout_s=30.0)
     assert r.ok, r.error
     res = r.columns.index('res') if 'res' in r.columns else None
     got = set()
