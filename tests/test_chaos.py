@@ -11,22 +11,19 @@ end-of-recipe verification found the plan's dish in the world) with no help aske
 the bowl and on the sheet, baked.
 
 One graph start and one shortened recipe with three kills, instead of three full Afghan runs (~130 s each), keep
-`make test` short; ``bench/chaos.py`` makes the >= 10 seeded random runs of the full recipe against a fault-free
+`make test` short; ``bakebot-chaos`` (bakebot_bench.chaos) makes the >= 10 seeded random runs of the full recipe against a fault-free
 run.
 """
 import json
 import os
-import sys
 
 import pytest
+from bakebot_bench.chaos import ChaosGraph, Kill
 from graph_testing import ROOT
 
-sys.path.insert(0, str(ROOT / 'src' / 'bakebot_executive' / 'bench'))
-from chaos import ChaosGraph, Kill  # noqa: E402
-
 # In `make test` (~80 s): the recipe goal is sent again when a half-discovered executive lost it (ChaosGraph._send,
-# once a fresh-clone run saw "goal not accepted"); BAKEBOT_CHAOS=0 leaves it out. bench/chaos.py makes the
-# 10-run bench.
+# once a fresh-clone run saw "goal not accepted"); BAKEBOT_CHAOS=0 leaves it out. bakebot-chaos makes
+# the 10-run bench.
 pytestmark = [pytest.mark.integration,
               pytest.mark.skipif(os.environ.get('BAKEBOT_CHAOS') == '0', reason='BAKEBOT_CHAOS=0')]
 

@@ -2,7 +2,7 @@
 
 ``FakeReasoner`` (a table of resolutions), ``FakeBridge`` (a tiny world, scripted failures; also the
 world model of the fake bridge nodes) and ``FakeParser`` (a callable or a fixed dict). The test folder
-is on sys.path (conftest.py); from elsewhere (tests/, bench/) add ``src/bakebot_executive/test`` first.
+is on sys.path (conftest.py); from elsewhere (tests/, bakebot_bench) add ``src/bakebot_executive/test`` first.
 """
 from __future__ import annotations
 

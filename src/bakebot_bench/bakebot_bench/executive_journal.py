@@ -7,7 +7,7 @@ with the journal without fsync. Prints the wall time per step of each and the jo
 step in ms (journal minus baseline). The fake bridge takes no time, so the figure is the journal's
 own cost, not hidden behind motion.
 
-    python src/bakebot_executive/bench/executive_journal.py -n 30 [--dir DIR]
+    bakebot-executive-journal -n 30 [--dir DIR]
 
 --dir: where the journal is written (default: a temporary folder; pick the disk the node uses).
 """
@@ -21,8 +21,9 @@ import tempfile
 import threading
 import time
 
-HERE = Path(__file__).resolve().parent
-sys.path.insert(0, str(HERE.parent / 'test'))
+from bakebot_bench.checkout import use_test_helpers  # noqa: E402
+
+use_test_helpers()
 
 from fake_inference import FakeInferencer  # noqa: E402
 from fakes import FakeBridge, FakeParser, FakeReasoner  # noqa: E402

@@ -6,19 +6,19 @@ test folder (or the real pr2_sim_bridge with --real-bridge) on a private ROS dom
 scenario, and prints median figures. Baseline for the kill figure: the same run with the bridge
 heartbeat disabled (bridge_heartbeat_topic:=''), i.e. detection by DDS discovery alone.
 
-    source env.sh && python src/bakebot_executive/bench/executive_faults.py [-n 3]
+    source env.sh && bakebot-executive-faults [-n 3]
 """
 import argparse
 import os
-from pathlib import Path
 import signal
 import statistics
 import sys
 import tempfile
 import time
 
-HERE = Path(__file__).resolve().parent
-sys.path.insert(0, str(HERE.parent / 'test'))
+from bakebot_bench.checkout import use_test_helpers  # noqa: E402
+
+use_test_helpers()
 
 from node_harness import Client, Graph, find_config, wait_until  # noqa: E402
 from graph_testing import lease_domain  # noqa: E402  (node_harness put tests/ on the path)

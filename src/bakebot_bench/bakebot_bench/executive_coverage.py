@@ -7,10 +7,9 @@ state machine and execute it against the scripted FakeBridge (every bridge primi
 requests are answered 'skip' at once). A sentence counts when every one of its steps was done by
 the robot. Baseline in the same run: the same plans with BakeBot's five robot primitives only.
 
-    source env.sh && python src/bakebot_executive/bench/executive_coverage.py [--weights W]
+    source env.sh && bakebot-executive-coverage [--weights W]
 """
 import argparse
-from pathlib import Path
 import sys
 import time
 
@@ -18,7 +17,9 @@ from bakebot_executive import corpus as C
 from bakebot_executive import inference as I
 from bakebot_executive.ports import CallStatus, Resolution
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / 'test'))  # the executive's test fakes
+from bakebot_bench.checkout import use_test_helpers
+
+use_test_helpers()  # the executive's test fakes
 from fakes import FakeBridge  # noqa: E402
 from bakebot_executive.executor import ExecConfig, PlanExecutor
 from bakebot_executive.help import HelpDesk

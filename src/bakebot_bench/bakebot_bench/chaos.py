@@ -14,7 +14,7 @@ reference's, and the recovery time: from the kill to the first bridge motion of 
 (the recipe progressing again). Help requests are answered 'skip' at once and counted: a run that
 needed a person is not a clean recovery, and its outcome says so.
 
-    source env.sh && python src/bakebot_executive/bench/chaos.py -n 10 --seed 13 [--json out.json]
+    source env.sh && bakebot-chaos -n 10 --seed 13 [--json out.json]
 
 The runner (ChaosGraph) is also what tests/test_chaos.py drives, with kills at fixed moments.
 """
@@ -34,10 +34,9 @@ import tempfile
 import threading
 import time
 
-HERE = Path(__file__).resolve().parent
-ROOT = HERE.parents[2]
-if str(ROOT / 'tests') not in sys.path:
-    sys.path.insert(0, str(ROOT / 'tests'))
+from bakebot_bench.checkout import use_test_helpers  # noqa: E402
+
+ROOT = use_test_helpers()
 
 from graph_testing import Processes, lease_domain, node_pids, ros_env, start_graph  # noqa: E402
 
