@@ -464,7 +464,8 @@ class Reasoner:
 
     def query(self, sparql: str, max_rows: Optional[int] = None, timeout_s: Optional[float] = None,
               bindings: Optional[Dict[str, object]] = None) -> QueryResult:
-        """Run a read-only SELECT with a row and time limit (server defaults when 0/None); bindings: initBindings."""
+        """Run a read-only SELECT or ASK with a row and time limit (server defaults when 0/None); bindings:
+        initBindings. An ASK answers one row in column 'ask' (an xsd:boolean) and QueryResult.ask."""
         rows = int(max_rows) if max_rows else self.config.query_max_rows
         rows = max(1, min(rows, self.config.query_max_rows))
         tmo = float(timeout_s) if timeout_s else self.config.query_timeout_s

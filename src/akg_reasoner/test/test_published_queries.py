@@ -1,7 +1,8 @@
 """Queries written for the published food cutting (and mixing) knowledge graph, in its vocabulary and
-with its query patterns, run unchanged through the /akg/query core (Reasoner.query) and give the AKG's
-answers. The queries and their expected answers are data: test/data/published_queries/*.rq, with a
-'# expected: a b | c d' line (one row per '|', a row's values in column order, joined by a space)."""
+with its query patterns, run unchanged through the /akg/query core (Reasoner.query) with its default row and
+time limits and give the AKG's answers. The queries and their expected answers are data:
+test/data/published_queries/*.rq, with a '# expected: a b | c d' line (one row per '|', a row's values in
+column order, joined by a space; an ASK's row is 'true' or 'false')."""
 from pathlib import Path
 
 import pytest
@@ -26,12 +27,11 @@ def test_there_are_enough_queries():
 
 
 @pytest.mark.parametrize('path', QUERIES, ids=[p.stem for p in QUERIES])
-def test_published_query(reasoner, path, monkeypatch):
+def test_published_query(reasoner, path):
+    """With /akg/query's default limits (the food-tool and peeling-tool queries took 2-6 s in rdflib's own
+    join order, over the 2 s limit; in the runner's join order they take milliseconds)."""
     text = path.read_text(encoding='utf-8')
-    # the published graph's disposition queries take 1-4 s in rdflib (on the published graph itself too),
-    # above /akg/query's default limit of 2 s: a deployment that serves them raises query_timeout_s
-    monkeypatch.setattr(reasoner.config, 'query_timeout_s', 30.0)
-    r = reasoner.query(text, timeout_s=30.0)
+    r = reasoner.query(text)
     assert r.ok, r.error
     res = r.columns.index('res') if 'res' in r.columns else None
     got = set()
@@ -41,6 +41,8 @@ def test_published_query(reasoner, path, monkeypatch):
             vals = [vals[res]]
         got.add(' '.join(v for v in vals if v))
     assert got == _expected(text)
+    if r.ask is not None:                       # an ASK: one row in column 'ask', the xsd:boolean
+        assert r.columns == ['ask'] and got == {str(r.ask).lower()}
 
 
 def test_published_iris_are_classes_of_the_akg(reasoner):
