@@ -2,6 +2,9 @@
 
 The baseline answers the same verbs with one parameterized SPARQL query per call over the same
 rdflib graph (initBindings, so no text is spliced into the query), in the same run.
+``akg-bench --published [DIR]``: instead, the published-vocabulary queries (test/data/published_queries)
+through /akg/query's core, in the runner's join order (first call: parse and plan; median of the cached
+ones) and in rdflib's own order, with the default time limit.
 """
 from __future__ import annotations
 
@@ -148,6 +151,28 @@ def bench_ros(calls: List[tuple], domain_id: int, params_file: Path, echo: bool 
             proc.kill()
 
 
+PUBLISHED_DIR = Path(__file__).resolve().parents[1] / 'test' / 'data' / 'published_queries'
+
+
+def bench_published(reasoner, directory: Path, repeats: int = 20) -> List[dict]:
+    """Per query: ms of the first and the median cached call in the runner's join order, ms in rdflib's
+    order (once, up to 30 s), whether each answered within the default time limit."""
+    import threading
+    from .query import BoundedQueryRunner
+    limit = reasoner.config.query_timeout_s
+    plain = BoundedQueryRunner(reasoner.akg.graph, threading.RLock(), plan=False)
+    out = []
+    for path in sorted(Path(directory).glob('*.rq')):
+        text = path.read_text(encoding='utf-8')
+        first = reasoner.query(text)
+        cached = [reasoner.query(text).elapsed_s for _ in range(repeats)]
+        rd = plain.run(text, reasoner.config.query_max_rows, 30.0)
+        out.append({'query': path.stem, 'rows': len(first.rows), 'first_ms': first.elapsed_s * 1e3,
+                    'cached_p50_ms': statistics.median(cached) * 1e3, 'rdflib_order_ms': rd.elapsed_s * 1e3,
+                    'ok_at_default_limit': first.ok, 'rdflib_order_within_limit': rd.ok and rd.elapsed_s < limit})
+    return out
+
+
 def main(argv=None) -> int:
     """Entry point of akg-bench."""
     from .config import config_path, load_config
@@ -157,11 +182,28 @@ def main(argv=None) -> int:
     ap.add_argument('--calls', type=int, default=5000, help='timed in-process calls')
     ap.add_argument('--ros-calls', type=int, default=500, help='timed service calls (0 = skip the ROS part)')
     ap.add_argument('--domain-id', type=int, default=125, help='ROS_DOMAIN_ID of the benchmark node')
+    ap.add_argument('--published', nargs='?', const=str(PUBLISHED_DIR), metavar='DIR',
+                    help='time the published-vocabulary queries (*.rq in DIR) instead')
     ap.add_argument('--json', action='store_true')
     args = ap.parse_args(argv)
     t0 = time.perf_counter()
     reasoner = Reasoner.from_default_graph(**load_config())
     warm = time.perf_counter() - t0
+    if args.published:
+        rows = bench_published(reasoner, Path(args.published))
+        if not rows:
+            print(f'akg-bench: no *.rq queries in {args.published}', file=sys.stderr)
+            return 2
+        if args.json:
+            print(json.dumps(rows, indent=1))
+            return 0
+        print(f"{'query':24s} {'rows':>4} {'first ms':>9} {'cached ms':>9} {'rdflib order ms':>15}  "
+              f"within {reasoner.config.query_timeout_s:g} s (planned / rdflib order)")
+        for r in rows:
+            print(f"{r['query']:24s} {r['rows']:>4} {r['first_ms']:9.1f} {r['cached_p50_ms']:9.1f} "
+                  f"{r['rdflib_order_ms']:15.1f}  {r['ok_at_default_limit']} / {r['rdflib_order_within_limit']}")
+        print(f"load average during the run: {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores")
+        return 0
     calls = workload(reasoner, args.calls)
     res = {'warmup_s': warm, 'graph_triples': reasoner.graph_size(), 'lexicon_verbs': len(reasoner.index.lexicon)}
     res['inprocess'] = bench_inprocess(reasoner, calls)
