@@ -15,6 +15,8 @@ pr2_sim_bridge:
     second_collision_check: coal       # every planned path re-checked by coal on the URDF meshes (none = off)
     second_check_step_m: 0.01          # coal samples: largest arm point motion between two, m
     second_check_step_deg: 1.0         # ... and largest joint motion, deg
+    diagnostics_period_s: 1.0          # /diagnostics period, s (0 = off)
+    rtf_window_s: 10.0                 # wall-time window of the real-time factor on /diagnostics, s
     # primitive checks and defaults (see pr2_sim_bridge.primitives.Settings)
     min_pour_transfer: 0.9             # fraction of a bowl that must reach the destination
     min_mix_containment: 0.97          # fraction that must stay in the bowl while mixing
