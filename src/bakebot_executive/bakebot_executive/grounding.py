@@ -347,6 +347,19 @@ def build_frames(ctx: F.SentenceContext, sense_of: Callable[[dict], Sense] | Non
                 rest = text[int(frame.verb.get('end', 0)) - ctx.start:]
                 fam = next((f for rx, f in AUX_RESULT if rx.search(rest)), 'wait')
                 frame.family, frame.readings = fam, (fam,)
+    # "Remove the chicken and set aside", "Drain and set aside": what is set aside is that food, not the bowl
+    for a, b in zip(frames, frames[1:]):
+        if (b.family == 'reserve' or b.dest == 'aside') and not b.ingredients and \
+                (a.family in ('human', 'remove') and (a.has_object or a.ingredients) or a.family in SHARES_OBJECT):
+            b.family, b.readings = 'none', ('none',)
+    # "set aside to soak for 5 minutes": the purpose is a wait of its own
+    soak = re.search(r'\bto (soak|stand|rest|rise)\b', text, re.I)
+    if soak and ctx.duration_s and not any(f.family == 'wait' for f in frames):
+        at = ctx.start + soak.start(1)
+        verb = {'index': -1, 'lemma': soak.group(1).lower(), 'start': at, 'end': at + len(soak.group(1)),
+                'synthesized': True}
+        frames.append(Frame(verb, verb['lemma'], 'wait', ('wait',), Sense()))
+        frames.sort(key=lambda f: int(f.verb.get('start', 0)))
     # "remove to a rack to cool", "set aside to cool": the purpose is a step of its own
     purpose = re.search(r'\bto (cool|chill)\b', text, re.I)
     if purpose and not any(f.family in ('cool', 'refrigerate') for f in frames):

@@ -256,3 +256,16 @@ def test_an_ingredient_no_sentence_names_goes_to_the_group_reference():
 def test_a_condition_names_no_ingredient_of_the_mise_en_place():
     plan = plan_text('Soften butter. Add sugar and beat to a cream. Add flour and cocoa.')
     assert 'cream' not in plan.ingredients and 'cream' not in poured(plan)
+
+
+def test_setting_aside_the_food_a_person_took_out_moves_no_bowl():
+    plan = plan_text('Mix the flour and water. Remove the chicken from the pan, and set aside. '
+                     'Drain the beans and set aside.', ingredients=['flour', 'water', 'chicken', 'beans'])
+    assert prims(plan, 1) == ['human'] and prims(plan, 2) == ['drain']
+
+
+def test_set_aside_to_soak_for_a_time_is_a_wait():
+    plan = plan_text('In a large bowl, combine bread and milk, and set aside to soak for 5 minutes.',
+                     ingredients=['bread', 'milk'])
+    assert prims(plan, 0) == ['pour', 'pour', 'mix', 'place', 'wait']
+    assert plan.sentences[0].actions[-1].args['duration_s'] == 300
