@@ -12,6 +12,7 @@ from __future__ import annotations
 import json
 import signal
 import threading
+import time
 from typing import Any
 
 import rclpy
@@ -77,7 +78,8 @@ class ExecutiveNode(Node):
                                    self._on_event, self._log)
         journal = Journal(journal_file(n)) if journal_file(n) else None
         self.executive = Executive(self.runner, n.queue_limit, journal, self._publish_status,
-                                   lambda goal, ev: goal.publish_feedback(C.feedback_msg(ev)), self._log)
+                                   lambda goal, ev: goal.publish_feedback(C.feedback_msg(ev)), self._log,
+                                   settle=self._await_status_subscribers)
         self.create_service(HelpResponse, '/bakebot/help_response', self._on_help_response,
                             callback_group=self._help_group)
         self.create_subscription(ParsedRecipe, '/recipe/parsed', self._on_parsed, qos, callback_group=self._help_group)
@@ -90,6 +92,18 @@ class ExecutiveNode(Node):
         self.executive.start()
         self._publish_status(StatusEvent('idle', message='ready'), '')
         self.get_logger().info('bakebot_executive ready: /bakebot/execute_recipe, /recipe/parsed')
+
+    def _await_status_subscribers(self, timeout_s: float = 3.0, steady_s: float = 0.5) -> None:
+        """Before a resumed recipe speaks: wait (at most timeout_s) until /bakebot/status has subscribers and
+        their number held for steady_s, so the recorder and the clients of a respawned executive hear the resume."""
+        deadline, last, since = time.monotonic() + timeout_s, -1, time.monotonic()
+        while time.monotonic() < deadline:
+            count = self._status_pub.get_subscription_count()
+            if count != last:
+                last, since = count, time.monotonic()
+            elif count > 0 and time.monotonic() - since >= steady_s:
+                return
+            time.sleep(0.05)
 
     def _log(self, level: str, text: str) -> None:
         # one call site per severity: rclpy refuses one site logging at several severities

@@ -38,14 +38,19 @@ class Executive:
     def __init__(self, runner: RecipeRunner, queue_limit: int, journal: Journal | None = None,
                  status: Callable[[StatusEvent, str], None] | None = None,
                  feedback: Callable[[Any, StatusEvent], None] | None = None,
-                 log: Callable[[str, str], None] | None = None) -> None:
-        """status(event, recipe_id): /bakebot/status; feedback(goal, event): the action feedback."""
+                 log: Callable[[str, str], None] | None = None,
+                 settle: Callable[[], None] | None = None) -> None:
+        """status(event, recipe_id): /bakebot/status; feedback(goal, event): the action feedback;
+        settle(): called once before a resumed recipe runs (the node waits there for its status subscribers,
+        so that the resume is heard and recorded)."""
         self.runner = runner
         self.queue = RecipeQueue(queue_limit)
         self.journal = journal
         self._status = status or (lambda _e, _r: None)
         self._feedback = feedback or (lambda _g, _e: None)
         self._log = log or (lambda _l, _m: None)
+        self._settle = settle
+        self._resumed_ids: set[str] = set()
         self.counts = Counts()
         self._lock = threading.Lock()
         self._worker = threading.Thread(target=self._work, name='bakebot_recipes', daemon=True)
@@ -61,6 +66,7 @@ class Executive:
             self.journal.compact(jobs)
             for job in jobs:
                 self.queue.offer(Entry(job), force=True)
+                self._resumed_ids.add(job.recipe_id)
                 self._count(received=1, resumed=1)
                 self._log('warn', f'resuming {describe(job)} from the journal')
         self._worker.start()
@@ -161,6 +167,9 @@ class Executive:
                 continue
             job = entry.job
             j = self.journal
+            if job.recipe_id in self._resumed_ids and self._settle is not None:
+                settle, self._settle = self._settle, None
+                settle()
             t0 = time.monotonic()
             try:
                 report = self.runner.run(

@@ -15,13 +15,13 @@ from bakebot_executive.primitives import Param
 from bakebot_executive.service import Executive
 
 
-def _executive(path, bridge, statuses=None):
+def _executive(path, bridge, statuses=None, settle=None):
     desk = HelpDesk(lambda q: threading.Timer(0.01, desk.respond, args=(q.request_id, 'done')).start(),
                     None, 2.0, 'skip')
     ex = PlanExecutor(bridge, desk, ExecConfig(unavailable_wait_s=0.5, availability_poll_s=0.02))
     runner = RecipeRunner(FakeParser(simple_parse), FakeReasoner(AKG_TABLE), FakeInferencer, ex)
     e = Executive(runner, 3, Journal(path), status=lambda ev, rid: (statuses if statuses is not None else []).append(
-        (rid, ev.state, ev.message)))
+        (rid, ev.state, ev.message)), settle=settle)
     ex._report = runner._report = e.on_event
     return e
 
@@ -162,3 +162,18 @@ def test_a_resume_journals_the_same_plan_again_without_losing_the_done_steps(tmp
     (job,), _ = j.pending()
     assert job.done == {} and job.signature == ('0:robot:z',)
     j.close()
+
+
+def test_a_resumed_recipe_waits_for_the_settle_hook_before_it_speaks(tmp_path):
+    path = tmp_path / 'journal.jsonl'
+    Journal(path).accepted(RecipeJob('r1', 'Add butter.'))
+    statuses, calls = [], []
+    e = _executive(path, FakeBridge(), statuses, settle=lambda: calls.append(len(statuses)))
+    e.start()
+    try:
+        assert wait_until(lambda: e.counts.done == 1, 10), statuses
+        assert calls == [0]                     # once, before any status of the resumed recipe
+        e.submit(RecipeJob('r2', 'Add sugar.'))
+        assert wait_until(lambda: e.counts.done == 2, 10) and calls == [0]   # a new recipe does not wait
+    finally:
+        e.stop(2.0)
