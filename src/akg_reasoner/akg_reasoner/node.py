@@ -6,8 +6,6 @@ refused and failed, the last error (akg_reasoner.diagnostics).
 """
 from __future__ import annotations
 
-import signal
-import threading
 import time
 from dataclasses import fields
 
@@ -22,6 +20,7 @@ from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
 
 from recipe_parser.diagnostics import diagnostic_array
+from recipe_parser.shutdown import stop_on_signals
 
 from .diagnostics import ReasonerDiagnostics
 from .reasoner import Reasoner, ReasonerConfig
@@ -182,24 +181,9 @@ class AkgReasonerNode(Node):
         return response
 
 
-def _stop_on_signals() -> threading.Event:
-    """The first SIGINT/SIGTERM sets the event; later ones are ignored (under `ros2 launch` Ctrl-C comes twice,
-    and Python restores the default handler while it exits, so a handled second signal would still end -2)."""
-    stop = threading.Event()
-
-    def request(_signum, _frame) -> None:
-        for sig in (signal.SIGINT, signal.SIGTERM):
-            signal.signal(sig, signal.SIG_IGN)
-        stop.set()
-
-    for sig in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(sig, request)
-    return stop
-
-
 def main(args=None) -> int:
     """Run the akg_reasoner node until SIGINT/SIGTERM; any number of them during the stop still ends with 0."""
-    stop = _stop_on_signals()
+    stop = stop_on_signals()
     rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
     node = executor = None
     try:

@@ -10,7 +10,6 @@ Parameters come from the config dataclasses (settings.py); messages are built in
 from __future__ import annotations
 
 import json
-import signal
 import threading
 import time
 from typing import Any
@@ -30,6 +29,7 @@ from bakebot_interfaces.msg import ExecutionStatus, HelpRequest, ParsedRecipe
 from bakebot_interfaces.srv import HelpResponse, PlanRecipe
 from diagnostic_msgs.msg import DiagnosticArray
 from recipe_parser.convert import new_recipe_id
+from recipe_parser.shutdown import stop_on_signals
 
 from . import convert as C
 from .clients import RosBridgeClient, RosParserClient, RosReasonerClient
@@ -181,16 +181,7 @@ class ExecutiveNode(Node):
 
 def main(args: list[str] | None = None) -> None:
     """Entry point `bakebot_executive`: the first SIGINT/SIGTERM stops it cleanly, later ones are ignored."""
-    stop = threading.Event()
-
-    def on_signal(*_a: Any) -> None:
-        # later signals are ignored, not left to Python: it restores SIG_DFL while finalizing, and a second
-        # SIGINT then (launch and the terminal both send one) killed the process with -2
-        for s in (signal.SIGINT, signal.SIGTERM):
-            signal.signal(s, signal.SIG_IGN)
-        stop.set()
-    for sig in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(sig, on_signal)
+    stop = stop_on_signals()      # later signals are ignored: launch and the terminal both send one
     rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
     node, code = None, 0
     executor = MultiThreadedExecutor(num_threads=8)

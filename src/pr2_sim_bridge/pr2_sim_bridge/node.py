@@ -26,7 +26,6 @@ from __future__ import annotations
 import json
 import math
 import os
-import signal
 import sys
 import threading
 import time
@@ -52,6 +51,7 @@ from std_srvs.srv import Trigger
 from tf2_msgs.msg import TFMessage
 from geometry_msgs.msg import TransformStamped
 from recipe_parser.diagnostics import diagnostic_array
+from recipe_parser.shutdown import stop_on_signals
 
 from . import checkpoint
 from .diagnostics import BridgeDiagnostics
@@ -437,17 +437,9 @@ def default_checkpoint_path() -> Path:
     return Path(get_logging_directory()) / 'pr2_sim_bridge' / f'world_domain{domain}.json'
 
 
-def _stop_on_signals() -> threading.Event:
-    """SIGINT/SIGTERM only set an event, however often they come (launch sends Ctrl-C twice)."""
-    stop = threading.Event()
-    for sig in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(sig, lambda _s, _f: stop.set())
-    return stop
-
-
 def main(args=None) -> int:
     """Entry point ``pr2_sim_bridge``: runs until SIGINT/SIGTERM; any number of them still exits 0."""
-    stop = _stop_on_signals()
+    stop = stop_on_signals()
     rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
     # the simulation thread holds the GIL in long C calls: switch threads often so /joint_states keeps time
     sys.setswitchinterval(0.001)
@@ -472,10 +464,6 @@ def main(args=None) -> int:
         if node is not None:
             node.destroy_node()
         rclpy.try_shutdown()
-        # interpreter finalization puts Python-handled signals back to SIG_DFL (a late Ctrl-C would then
-        # kill with -2); ignored ones stay ignored
-        for sig in (signal.SIGINT, signal.SIGTERM):
-            signal.signal(sig, signal.SIG_IGN)
     return 0
 
 
