@@ -223,8 +223,10 @@ def build_frames(ctx: F.SentenceContext, sense_of: Callable[[dict], Sense] | Non
     kept = [v for v in ctx.verbs if not _not_a_verb(v, ctx)]
     if not kept:
         kept = _leading_verb(ctx, families)
+    baking = _continued_bake(ctx, kept)
+    kept = [v for v in kept if int(v.get('start', -1)) not in {int(b['start']) for b in baking}]
     verbs = sorted([v for v in kept if not v.get('negated')] + _coordinated_ops(ctx, kept) +
-                   _missed_greasing(ctx, kept), key=lambda v: int(v.get('start', 0)))
+                   _missed_greasing(ctx, kept) + baking, key=lambda v: int(v.get('start', 0)))
     # ingredient mentions that name an intermediate product ("the flour mixture") are the bowl
     mentions = [m for m in ctx.mentions if not PRODUCT_AFTER.match(text[m.end:])]
     frames: list[Frame] = []
@@ -371,6 +373,10 @@ def build_frames(ctx: F.SentenceContext, sense_of: Callable[[dict], Sense] | Non
         frames.sort(key=lambda f: int(f.verb.get('start', 0)))
     # the sentence's numbers go to the verb that uses them when the parser left them unattached
     for frame in frames:
+        if frame.family == 'bake' and frame.duration_s is None and frame.verb.get('synthesized'):
+            later = F.durations_s(text[int(frame.verb.get('end', 0)) - ctx.start:])
+            if later and not VAGUE.search(text):
+                frame.duration_s = later[0][0]      # "... and continue cooking ..., about 20 minutes"
         if frame.family in ('bake', 'wait', 'cool', 'refrigerate'):
             if frame.duration_s is None and not VAGUE.search(text) and \
                     sum(f.family in ('bake', 'wait', 'cool', 'refrigerate') for f in frames) == 1:
@@ -438,6 +444,27 @@ def _coordinated_ops(ctx: F.SentenceContext, verbs: Sequence[dict]) -> list[dict
         if m.start() > 0 and not re.search(r'(^|[,;]|\band)$', before):
             continue
         out.append(_synthesized(ctx, m.group(1), m.start(), False))
+    return out
+
+
+CONTINUE_BAKING = re.compile(r'\bcontinue\s+(?:to\s+)?(bak\w*|roast\w*|cook\w*)', re.I)
+
+
+def _continued_bake(ctx: F.SentenceContext, verbs: Sequence[dict]) -> list[dict]:
+    """"continue to bake", "continue baking": the tagger often reads only "continue" (which asks
+    nothing); the bake it continues is a bake step of its own.  "continue cooking" is one too when the
+    sentence is baking ("Bake 30 minutes, turn the chicken, and continue cooking 20 minutes")."""
+    starts = {int(v.get('start', -1)) - ctx.start: v for v in verbs}
+    out = []
+    for m in CONTINUE_BAKING.finditer(ctx.text):
+        word = m.group(1).lower()
+        if word.startswith('cook') and not any(verb_lemma(v) in ('bake', 'roast') for v in verbs):
+            continue
+        if m.start(1) in starts and verb_lemma(starts[m.start(1)]) in ('bake', 'roast'):
+            continue
+        v = _synthesized(ctx, m.group(1), m.start(1), False)
+        v.update(lemma='bake', lemma_untrimmed='bake')
+        out.append(v)
     return out
 
 

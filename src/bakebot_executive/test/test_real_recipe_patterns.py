@@ -269,3 +269,14 @@ def test_set_aside_to_soak_for_a_time_is_a_wait():
                      ingredients=['bread', 'milk'])
     assert prims(plan, 0) == ['pour', 'pour', 'mix', 'place', 'wait']
     assert plan.sentences[0].actions[-1].args['duration_s'] == 300
+
+
+@pytest.mark.parametrize('sentence,minutes', [
+    ('Take off the foil, and continue to bake for 15 minutes, until the top is golden.', 15),
+    ('Bake for 20 minutes, then turn the potatoes, and continue cooking until crisp, about 25 minutes.', 25),
+])
+def test_continuing_the_bake_is_a_bake_step(sentence, minutes):
+    plan = plan_text('Toss the potatoes with the oil. Pour into a baking dish and bake for 20 minutes. ' + sentence,
+                     ingredients=['potatoes', 'oil'])
+    bakes = [a for a in plan.sentences[2].actions if a.primitive == 'bake']
+    assert bakes and bakes[-1].args['duration_s'] == minutes * 60
