@@ -659,6 +659,9 @@ def compile_frame(frame: Frame, reading: str, state: K.KitchenState, ctx: F.Sent
         emit(K.preheat(frame.temperature_c))
         return out
     if reading == 'bake':
+        if ings and not st.sheet and not st.bowl:
+            for x in ings:             # "Bake the pie shell 10 minutes": it goes from its own bowl to the dish
+                emit(K.pour(x))
         if not emit(K.bake(st, frame.duration_s, frame.temperature_c)):
             if frame.temperature_c is not None and st.oven_temp_c != frame.temperature_c:
                 emit(K.preheat(frame.temperature_c))

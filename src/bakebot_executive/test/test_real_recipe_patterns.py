@@ -280,3 +280,10 @@ def test_continuing_the_bake_is_a_bake_step(sentence, minutes):
                      ingredients=['potatoes', 'oil'])
     bakes = [a for a in plan.sentences[2].actions if a.primitive == 'bake']
     assert bakes and bakes[-1].args['duration_s'] == minutes * 60
+
+
+def test_baking_a_food_still_in_its_own_bowl_moves_it_to_the_dish_first():
+    plan = plan_text('Preheat the oven to 200 C. Bake the pastry case for 12 minutes, until pale gold.',
+                     ingredients=['pastry case'])
+    assert prims(plan, 1) == ['pour', 'scrape', 'bake'] and poured(plan, 1) == ['pastry_case']
+    assert plan.sentences[1].actions[-1].args['duration_s'] == 720
