@@ -299,6 +299,8 @@ def build_frames(ctx: F.SentenceContext, sense_of: Callable[[dict], Sense] | Non
             frame.refs.append('bowl')
         frame.over = bool(re.search(r'\b(over|onto|on top)\b', after, re.I))
         _refine_reading(frame, _dest_kind(obj_text) or _dest_kind(dest_text), after)
+        if frame.over and frame.family in ('pour', 'sprinkle') and not frame.dest and 'onto' not in frame.readings:
+            frame.readings = frame.readings + ('onto',)   # "Scatter the crumble over the apples"
         frame.duration_s = _value(verb, 'duration')
         frame.temperature_c = _value(verb, 'temperature')
         frames.append(frame)
@@ -585,6 +587,13 @@ def compile_frame(frame: Frame, reading: str, state: K.KitchenState, ctx: F.Sent
         return person(why)
     if reading == 'none':
         return []
+    if reading == 'onto':
+        # the bowl's contents go over a food the text names that is already laid in the dish (the kitchen
+        # keeps it in the bowl until the scrape): nothing new is named, and nothing is baked yet
+        if ings or not frame.ingredients or not st.bowl or st.sheet_baked:
+            return compile_frame(frame, frame.readings[0], state, ctx, last_ingredient)
+        emit(K.scrape())
+        return out
     if reading == 'pour' and not (frame.dest == 'work_vessel' and not ings and st.bowl):
         for x in ings:                 # "add the avocado on top of each breast": over the food in the dish
             emit(K.sprinkle(st, x) if frame.over and st.sheet and not frame.dest else K.pour(x))

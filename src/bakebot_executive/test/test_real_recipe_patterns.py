@@ -287,3 +287,10 @@ def test_baking_a_food_still_in_its_own_bowl_moves_it_to_the_dish_first():
                      ingredients=['pastry case'])
     assert prims(plan, 1) == ['pour', 'scrape', 'bake'] and poured(plan, 1) == ['pastry_case']
     assert plan.sentences[1].actions[-1].args['duration_s'] == 720
+
+
+def test_the_bowls_contents_over_food_laid_in_the_dish_is_a_scrape():
+    plan = plan_text('Arrange the peaches in a buttered baking dish. Rub the butter into the flour and sugar. '
+                     'Scatter the topping over the peaches. Bake for 40 minutes.',
+                     ingredients=['peaches', 'butter', 'flour', 'sugar'])
+    assert prims(plan, 2) == ['scrape'] and prims(plan, 3) == ['bake']
