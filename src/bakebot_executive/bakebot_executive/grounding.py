@@ -303,6 +303,8 @@ def build_frames(ctx: F.SentenceContext, sense_of: Callable[[dict], Sense] | Non
             frame.readings = frame.readings + ('onto',)   # "Scatter the crumble over the apples"
         frame.duration_s = _value(verb, 'duration')
         frame.temperature_c = _value(verb, 'temperature')
+        if frame.family == 'wait' and frame.duration_s is None and UNTIL_COOL.search(after):
+            frame.readings = frame.readings + ('cool',)    # "let stand until cold": a cooling step
         frames.append(frame)
     # mentions no verb argument holds go to the closest verb before them that takes ingredients;
     # a mention inside a condition or manner ("beat to a cream") is nobody's ingredient
@@ -508,6 +510,9 @@ def _refine_reading(frame: Frame, obj_kind: str, after: str) -> None:
         frame.readings = ('human', 'pour')                        # "measure the flour into the bowl"
 
 
+#: A rest whose end is the food being cool ("let stand at room temperature until cold").
+UNTIL_COOL = re.compile(r'\b(?:until|till) (?:\w+ ){0,3}(?:cool|cold|cooled)\b|\b(?:to|reaches|reach|comes? to) '
+                        r'room temperature\b', re.I)
 VAGUE = re.compile(r'\b(several|a few|few|some|many|couple of)\s+(?:more\s+)?(hours?|minutes?|days?|mins?)\b', re.I)
 
 

@@ -294,3 +294,9 @@ def test_the_bowls_contents_over_food_laid_in_the_dish_is_a_scrape():
                      'Scatter the topping over the peaches. Bake for 40 minutes.',
                      ingredients=['peaches', 'butter', 'flour', 'sugar'])
     assert prims(plan, 2) == ['scrape'] and prims(plan, 3) == ['bake']
+
+
+def test_resting_until_cool_is_a_cooling_step():
+    plan = plan_text('Simmer the milk and honey for 5 minutes. Remove from the heat and let stand until cool.',
+                     ingredients=['milk', 'honey'])
+    assert prims(plan, 1)[-1] == 'cool'
