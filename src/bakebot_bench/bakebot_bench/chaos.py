@@ -326,6 +326,8 @@ def main(argv: list[str] | None = None) -> int:
                   f'help {len(r.help_asked)}; {r.duration_s:.0f} s', flush=True)
             if r.outcome != 'done':
                 print(f'    {r.message}', flush=True)
+            if r.same_dish is False:
+                print(f'    dish {r.dish}, the fault-free run {ref.dish}', flush=True)
     finally:
         codes = g.close()
     s = summary(runs)
