@@ -211,7 +211,7 @@ class ChaosGraph:
             k.resumed_s = _stamp(resumed[0]) - t_kill if resumed else None
         rec.dish, rec.sheet_counts = self.dish()
         if reference is not None:
-            rec.same_dish = _food(rec.dish) == _food(reference)
+            rec.same_dish = same_food(rec.dish, reference)
         return rec
 
     def _send(self, text: str, recipe_id: str, deadline_s: float = 120.0) -> str:
@@ -273,8 +273,16 @@ class ChaosGraph:
         return {}, {}
 
 
-def _food(dish: dict) -> tuple:
-    return tuple(dish.get(k) if not isinstance(dish.get(k), list) else tuple(dish[k]) for k in ('bowl', 'sheet', 'baked'))
+def same_food(dish: dict, reference: dict) -> bool:
+    """The same ingredients in the bowl and on the sheet, and baked alike. As in the executive's own check
+    (verify.differences), a residue in the bowl of what went onto the sheet is not another dish: a scrape
+    leaves 5-12% of the particles behind, and whether one ingredient's count passes the bowl's threshold is
+    physics noise, not the fault."""
+    def food(d: dict) -> tuple:
+        sheet = tuple(d.get('sheet') or ())
+        bowl = tuple(x for x in (d.get('bowl') or ()) if x not in sheet)
+        return bowl, sheet, d.get('baked')
+    return food(dish) == food(reference)
 
 
 def random_kill(seed: int, span_s: float) -> Kill:

@@ -24,3 +24,13 @@ def test_the_benches_left_the_executive_package():
     assert not (PKG.parent / 'bakebot_executive' / 'bench').exists()
     assert sorted(p.stem for p in (PKG / 'bakebot_bench').glob('*.py')) == [
         '__init__', 'chaos', 'checkout', 'executive_coverage', 'executive_faults', 'executive_journal']
+
+
+def test_same_food_tolerates_a_residue_of_the_sheets_ingredients_in_the_bowl_only():
+    from bakebot_bench.chaos import same_food
+    ref = {'bowl': [], 'sheet': ['butter', 'sugar'], 'baked': True}
+    assert same_food({'bowl': ['sugar'], 'sheet': ['butter', 'sugar'], 'baked': True}, ref)
+    assert not same_food({'bowl': ['cocoa'], 'sheet': ['butter', 'sugar'], 'baked': True}, ref)
+    assert not same_food({'bowl': ['sugar'], 'sheet': ['butter'], 'baked': True}, ref)
+    assert not same_food({'bowl': [], 'sheet': ['butter', 'sugar'], 'baked': False}, ref)
+    assert not same_food({'bowl': [], 'sheet': ['butter', 'sugar'], 'baked': None}, ref)
