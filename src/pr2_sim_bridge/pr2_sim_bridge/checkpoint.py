@@ -82,6 +82,7 @@ def capture(world: World, prims=None) -> dict:
             'bake_log': dict(w.bake_log),
             'objects': objects, 'particles': particles,
             'held': {arm: name for arm, (_, name) in w.constraints.items()},
+            'pantry': [list(item) for item in w.pantry],
         }
     if prims is not None:
         data['primitives'] = {'initial_counts': dict(prims.initial_counts),
@@ -139,6 +140,7 @@ def _restore_locked(w: World, data: dict) -> None:
             p.resetJointState(w.door_bodies[key], 0, float(angle), 0.0, physicsClientId=c)
     w.bake_log.clear()
     w.bake_log.update({k: float(v) for k, v in data['bake_log'].items()})
+    w.pantry = [(str(i), str(c)) for i, c in data.get('pantry', [])]
     for rec in data['objects']:
         obj = _object(w, rec)
         obj.holder, obj.state = rec['holder'], rec['state']

@@ -143,6 +143,9 @@ class World(Scene):
             self._particle_vis.clear()
             self.constraints.clear()
             self.bake_log.clear()
+            #: ingredient bowls of the mise en place that wait off the table for a free slot:
+            #: (ingredient, consistency), in the order they are set out
+            self.pantry: list[tuple[str, str]] = []
             self._build_scene()
             self._take_snapshot()
 
@@ -169,9 +172,15 @@ class World(Scene):
         return (g['origin_xy'][0] + r * g['row_step_m'][0] + c * g['col_step_m'][0],
                 g['origin_xy'][1] + r * g['row_step_m'][1] + c * g['col_step_m'][1])
 
+    def remove_object(self, name: str) -> None:
+        """Take a (movable) object out of the kitchen: an emptied ingredient bowl whose slot is set again."""
+        with self.lock:
+            obj = self.objects.pop(name)
+            p.removeBody(obj.body, physicsClientId=self.client)
+
     def add_ingredient_bowl(self, ingredient: str, slot: int, consistency: str = 'powder',
-                            n_particles: int | None = None) -> WorldObject:
-        """Put a labelled bowl in grid ``slot`` and fill it with particles."""
+                            n_particles: int | None = None, colour_index: int | None = None) -> WorldObject:
+        """Put a labelled bowl in grid ``slot`` and fill it with particles (colour by colour_index, else slot)."""
         name = normalize_name(ingredient)
         xy = self.grid_slot(slot)
         obj = self.add_bowl(name, 'ingredient_bowl', xy, self.cfg['ingredient_bowl'])
@@ -179,7 +188,7 @@ class World(Scene):
         obj.consistency = consistency
         obj.state = 'raw'
         obj.geometry['slot'] = slot
-        colour = INGREDIENT_COLOURS[slot % len(INGREDIENT_COLOURS)]
+        colour = INGREDIENT_COLOURS[(slot if colour_index is None else colour_index) % len(INGREDIENT_COLOURS)]
         self.fill_with_particles(obj, name, n_particles or int(self.cfg['particles']['per_bowl']), colour,
                                  consistency)
         return obj

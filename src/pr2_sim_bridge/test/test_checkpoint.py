@@ -50,6 +50,11 @@ def test_checkpoint_rebuilds_the_same_world(tmp_path):
         assert after == before
         assert after['objects']['mixing_bowl'][1] == {'butter': 40}
         assert prims2.initial_counts == prims.initial_counts
+        w.pantry = [('raisins', 'powder')]               # a bowl waiting for a slot survives the restart too
+        checkpoint.restore(w2, checkpoint.capture(w, prims), prims2)
+        assert w2.pantry == [('raisins', 'powder')]
+        w.pantry = []
+        checkpoint.restore(w2, checkpoint.load(path), prims2)
         # the restored world works: the next pour brings the sugar to the butter
         assert prims2.run('pour', 'sugar', 'mixing_bowl').success
         assert w2.contents('mixing_bowl') == {'butter': 40, 'sugar': 40}

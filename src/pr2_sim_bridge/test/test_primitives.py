@@ -136,3 +136,18 @@ def test_mix_measures_the_index_and_cool_and_refrigerate_move_the_sheet(prims):
     assert w.objects['cookie_sheet'].state == 'chilled'
     assert w.door_angle('fridge') <= w.cfg['fridge']['door_closed_max_rad']
     assert w.objects['cookie_sheet'].holder == 'table'
+
+
+def test_more_bowls_than_slots_wait_and_are_set_out_as_pours_free_a_slot(prims):
+    names = ['flour', 'sugar', 'cocoa', 'salt', 'oats', 'coconut', 'raisins']     # 7 bowls, 6 slots
+    r = prims.run('mise_en_place', '', '', {f'ingredient_{i}': n for i, n in enumerate(names)})
+    assert r.success, r.failure_reason
+    assert r.data['waiting'] == ['raisins'] and 'raisins' not in prims.w.objects
+    r = prims.run('pour', 'raisins', 'mixing_bowl')      # every slot still holds a full bowl
+    assert not r.success and 'no free table slot' in r.failure_reason
+    r = prims.run('pour', 'flour', 'mixing_bowl')
+    assert r.success, r.failure_reason
+    r = prims.run('pour', 'raisins', 'mixing_bowl')      # set out where the flour stood (or on its slot)
+    assert r.success, r.failure_reason
+    assert prims.w.contents('mixing_bowl').get('raisins', 0) >= 0.9 * prims.initial_counts['raisins'] > 0
+    assert prims.w.pantry == []

@@ -188,11 +188,36 @@ class PrimitivesBase:
 
     def _obj(self, name: str, kinds: tuple | None = None):
         obj = self.w.objects.get(name)
+        if obj is None and name in dict(self.w.pantry) and (kinds is None or 'ingredient_bowl' in kinds):
+            obj = self._restock(name)
         if obj is None:
             raise StepFailed(f"no object '{name}' in the kitchen")
         if kinds and obj.kind not in kinds:
             raise StepFailed(f"'{name}' is a {obj.kind}, expected {' or '.join(kinds)}")
         return obj
+
+    def _restock(self, name: str):
+        """Set a waiting bowl of the mise en place out on a free slot: one no bowl stands on, or one whose
+        bowl was poured out and put back (the emptied bowl is taken away). BakeBot's mise en place is a
+        person's job; with more bowls than the table holds, the person sets the next one out when there is room."""
+        g = self.w.cfg['ingredient_grid']
+        bowls = [o for o in self.w.objects.values() if o.kind == 'ingredient_bowl']
+        for slot in range(int(g['rows']) * int(g['cols'])):
+            here = [o for o in bowls if int(o.geometry.get('slot', -1)) == slot and o.holder == 'table']
+            if any(sum(self.w.contents(o.name).values()) for o in here):
+                continue
+            for o in here:
+                self.w.remove_object(o.name)
+            consistency = dict(self.w.pantry)[name]
+            self.w.pantry = [(i, c) for i, c in self.w.pantry if i != name]
+            obj = self.w.add_ingredient_bowl(name, slot, consistency=consistency,
+                                             colour_index=len(self.initial_counts))
+            self.w.wake(name)
+            self.w.step(int(0.4 / self.w.dt))
+            self.w.sleep()
+            self.initial_counts[name] = sum(self.w.contents(name).values())
+            return obj
+        raise StepFailed(f"no free table slot for the '{name}' bowl: every slot holds a bowl not yet poured")
 
     def _table_x(self) -> float:
         return float(self.w.cfg['robot']['table_base_xy'][0])

@@ -29,8 +29,6 @@ class PlacePrimitives(Handling):
                 params['consistency_' + normalize_name(k[len('consistency_'):])] = params[k]
         bowls = [i for i in ingredients if params.get(f'consistency_{i}', 'powder') != 'solid']
         solids = [i for i in ingredients if i not in bowls]
-        if len(bowls) > slots:
-            raise StepFailed(f'{len(bowls)} ingredient bowls do not fit the {slots} table slots')
         board_slots = len(self.w.cfg['solid_ingredient'].get('board_offsets_y_m', [0.0]))
         if len(solids) > board_slots:
             raise StepFailed(f'{len(solids)} solid ingredients do not fit the {board_slots} places '
@@ -43,8 +41,12 @@ class PlacePrimitives(Handling):
         self._step('lay_out_bowls', ', '.join(ingredients))
         for k, ing in enumerate(solids):
             self.w.add_solid_ingredient(ing, k)
+        # more bowls than slots: the rest wait off the table, set out as pours free their slots (_restock)
+        waiting = bowls[slots:]
+        bowls = bowls[:slots]
         for slot, ing in enumerate(bowls):
             self.w.add_ingredient_bowl(ing, slot, consistency=str(params.get(f'consistency_{ing}', 'powder')))
+        self.w.pantry = [(ing, str(params.get(f'consistency_{ing}', 'powder'))) for ing in waiting]
         for ing in bowls:
             self.w.wake(ing)
         self.w.step(int(0.4 / self.w.dt))
@@ -63,7 +65,9 @@ class PlacePrimitives(Handling):
         bad = {n: e for n, e in errors.items() if e > self.s.bowl_error_target_m}
         detail = f'{len(bowls)} bowls, {sum(self.initial_counts.values())} particles; perception error ' \
                  f'max {max(errors.values()) * 100:.2f} cm'
-        data = {'perception_error_m': errors, 'particles': self.initial_counts}
+        if waiting:
+            detail += f'; {len(waiting)} more wait off the table for a slot ({", ".join(waiting)})'
+        data = {'perception_error_m': errors, 'particles': self.initial_counts, 'waiting': waiting}
         if bad:
             detail += f' (above {self.s.bowl_error_target_m * 100:.0f} cm: {sorted(bad)})'
         return True, detail, data
