@@ -11,8 +11,6 @@ from __future__ import annotations
 
 import json
 import math
-import os
-import random
 import re
 import shutil
 import socket
@@ -42,19 +40,6 @@ from selenium import webdriver  # noqa: E402
 from selenium.webdriver.chrome.service import Service  # noqa: E402
 from selenium.webdriver.common.by import By  # noqa: E402
 from selenium.webdriver.support.ui import Select  # noqa: E402
-
-
-@pytest.fixture
-def ros_domain(monkeypatch):
-    """ROS_DOMAIN_ID from the web view's range 230-239, discovery on localhost only.
-
-    Fast DDS computes its ports as 7400 + 250 * domain + offsets: above 232 they pass 65535 and the
-    participant cannot be created, so only 230-232 of the range are usable.
-    """
-    domain = random.Random(os.getpid() * 31 + time.monotonic_ns()).randint(230, 232)
-    monkeypatch.setenv('ROS_DOMAIN_ID', str(domain))
-    monkeypatch.setenv('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
-    return domain
 
 
 # ---- the fake graph ---------------------------------------------------------------------------

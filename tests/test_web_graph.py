@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import json
 import os
-import random
 import re
 import shutil
 import socket
@@ -36,15 +35,6 @@ ARTIFACTS = ROOT / 'artifacts'
 STUCK = 'scripted: the oven door is stuck'
 
 pytestmark = [pytest.mark.integration, pytest.mark.timeout(170)]
-
-
-@pytest.fixture
-def ros_domain(monkeypatch):
-    """ROS_DOMAIN_ID 230-232 (the web view's range; Fast DDS ports overflow above 232), localhost discovery."""
-    domain = random.Random(os.getpid() * 17 + time.monotonic_ns()).randint(230, 232)
-    monkeypatch.setenv('ROS_DOMAIN_ID', str(domain))
-    monkeypatch.setenv('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
-    return domain
 
 
 class FakeBridgeNode:
