@@ -6,6 +6,7 @@ import time
 from pathlib import Path
 
 import pytest
+from graph_testing import free_domain_id
 
 pytestmark = pytest.mark.integration   # starts the node process (DDS)
 
@@ -14,7 +15,7 @@ from bakebot_interfaces.srv import QueryGraph, ResolveAction  # noqa: E402
 
 from akg_reasoner.config import config_path  # noqa: E402
 
-DOMAIN_ID = '123'
+DOMAIN_ID = str(free_domain_id())   # leased for this process (graph_testing)
 
 
 def _call(node, client, request, timeout=10.0):
@@ -31,9 +32,7 @@ def node_proc():
     proc = subprocess.Popen([sys.executable, '-m', 'akg_reasoner.node', '--ros-args', '--params-file',
                              str(config_path())], env=env, cwd=str(pkg_dir),
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    os.environ['ROS_DOMAIN_ID'] = DOMAIN_ID
-    os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
-    rclpy.init()
+    rclpy.init(domain_id=int(DOMAIN_ID))
     probe = rclpy.create_node('akg_reasoner_test_probe')
     try:
         yield proc, probe

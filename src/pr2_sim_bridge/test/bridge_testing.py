@@ -25,9 +25,7 @@ def probe_and_bridge(domain: str, proc: subprocess.Popen, name: str):
     import rclpy
     from rclpy.executors import SingleThreadedExecutor
     from rclpy.node import Node
-    os.environ['ROS_DOMAIN_ID'] = domain
-    os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
-    rclpy.init()
+    rclpy.init(domain_id=int(domain))   # this process's env stays as it is
     node = Node(name)
     ex = SingleThreadedExecutor()
     ex.add_node(node)

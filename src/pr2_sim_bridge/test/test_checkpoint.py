@@ -10,6 +10,7 @@ import time
 from pathlib import Path
 
 import pytest
+from graph_testing import free_domain_id
 from bakebot_config import find_config
 
 from pr2_sim_bridge import checkpoint
@@ -17,7 +18,7 @@ from pr2_sim_bridge.primitives import Primitives
 from pr2_sim_bridge.world import World
 
 PARAMS = find_config('pr2_sim_bridge', 'pr2_sim_bridge.yaml')
-DOMAIN = '149'
+DOMAIN = str(free_domain_id())   # leased for this process (graph_testing)
 
 
 def _summary(state: dict) -> dict:
@@ -103,11 +104,9 @@ def test_killed_bridge_node_restores_its_world_and_stops_cleanly(tmp_path):
     from bakebot_interfaces.msg import ActionParameter
     from bakebot_interfaces.srv import WorldState
 
-    os.environ['ROS_DOMAIN_ID'] = DOMAIN
-    os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
     ckpt = tmp_path / 'world.json'
     proc = _start(ckpt)
-    rclpy.init()
+    rclpy.init(domain_id=int(DOMAIN))
     node = Node('continuity_probe')
     ex = SingleThreadedExecutor()
     ex.add_node(node)

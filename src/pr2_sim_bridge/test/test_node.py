@@ -2,6 +2,7 @@
 import time
 
 import pytest
+from graph_testing import free_domain_id
 
 rclpy = pytest.importorskip('rclpy')
 from rclpy.action import ActionClient  # noqa: E402
@@ -17,7 +18,7 @@ from std_srvs.srv import Trigger  # noqa: E402
 
 from bridge_testing import probe_and_bridge, start_bridge  # noqa: E402
 
-DOMAIN = '143'
+DOMAIN = str(free_domain_id())   # leased for this process (graph_testing)
 
 
 def _wait(fn, timeout, what):

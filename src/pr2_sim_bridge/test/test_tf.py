@@ -5,6 +5,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from graph_testing import free_domain_id
 
 rclpy = pytest.importorskip('rclpy')
 pin = pytest.importorskip('pinocchio')
@@ -18,7 +19,7 @@ from pr2_sim_bridge.world import find_pr2_urdf  # noqa: E402
 
 from bridge_testing import probe_and_bridge, start_bridge  # noqa: E402
 
-DOMAIN = '147'
+DOMAIN = str(free_domain_id())   # leased for this process (graph_testing)
 ROOT = Path(__file__).resolve().parents[3]
 # RIHS01 hash of tf2_msgs/msg/TFMessage in ROS 2 Jazzy: what RViz, Foxglove and tf2_ros match on
 JAZZY_TFMESSAGE_HASH = 'RIHS01_e369d0f05a23ae52508854b66f6aa0437f3449d652e8cbf22d5abe85d020f087'

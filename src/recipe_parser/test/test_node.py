@@ -7,6 +7,7 @@ import time
 from pathlib import Path
 
 import pytest
+from graph_testing import free_domain_id
 from bakebot_config import find_config
 
 pytestmark = pytest.mark.integration   # starts the node process (DDS)
@@ -21,7 +22,7 @@ from std_msgs.msg import String  # noqa: E402
 
 from recipe_parser import recipes  # noqa: E402
 
-DOMAIN = '113'
+DOMAIN = str(free_domain_id())   # leased for this process (graph_testing)
 CONFIG = find_config('recipe_parser', 'recipe_parser.yaml')
 
 
@@ -46,10 +47,8 @@ def node_proc():
 
 @pytest.fixture(scope='module')
 def client(node_proc):
-    os.environ['ROS_DOMAIN_ID'] = DOMAIN
-    os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
     ctx = rclpy.Context()
-    rclpy.init(context=ctx)
+    rclpy.init(context=ctx, domain_id=int(DOMAIN))
     n = rclpy.create_node('recipe_parser_test_client', context=ctx)
     ex = rclpy.executors.SingleThreadedExecutor(context=ctx)
     ex.add_node(n)
