@@ -107,6 +107,7 @@ NOT_VERBS = frozenset(['pan', 'tin', 'sheet', 'dish', 'once', 'tray'])
 #: Operations on an ingredient the tagger misses inside a coordination ("Peel, core and quarter the pears").
 COORDINATED_OP = re.compile(r'\b(peel|core|pit|seed|slice|dice|halve|quarter|chop|mince|drain|rinse)\b'
                             r'(?=\s*(?:,|\band\b))', re.I)
+BOARD = re.compile(r'\b(?:cutting|chopping|carving) board\b', re.I)
 FRIDGE = re.compile(r'\b(refrigerator|fridge|freezer|icebox)\b', re.I)
 CUT_RESULT = [(re.compile(r'\b(in|into) (half|halves)\b', re.I), 'halve'),
               (re.compile(r'\b(in|into) quarters\b', re.I), 'quarter'),
@@ -143,7 +144,7 @@ class Frame:
     sense: Sense
     ingredients: list[str] = field(default_factory=list)   # named, in text order
     refs: list[str] = field(default_factory=list)          # 'all' | 'dry' | 'wet' | 'bowl'
-    dest: str = ''                     # 'oven_vessel' | 'work_vessel' | 'oven' | 'fridge' | 'aside' | 'elsewhere' | ''
+    dest: str = ''                     # 'oven_vessel' | 'work_vessel' | 'oven' | 'fridge' | 'aside' | 'board' | 'elsewhere' | ''
     over: bool = False                 # "over/onto/on top of" something: what moves lands on food
     excluded: list[str] = field(default_factory=list)      # "all ingredients except the raspberries"
     has_object: bool = False           # the parser gave it an object, a destination or a source
@@ -200,9 +201,15 @@ def _arg_spans(verb: dict, ctx_start: int, roles: Sequence[str] | None = None) -
     return out
 
 
+def _has_role(verb: dict, role: str) -> bool:
+    return any(str(a.get('role') or '') == role for a in verb.get('arguments') or [])
+
+
 def _dest_kind(text: str) -> str:
-    if ASIDE.search(text):
+    if ASIDE.search(text) and not BOARD.search(text):
         return 'aside'
+    if BOARD.search(text):
+        return 'board'
     if FRIDGE.search(text):
         return 'fridge'
     if ELSEWHERE.search(text) and not re.search(r'\b(?:baking|cookie|oven|casserole|pie|muffin) ', text, re.I):
@@ -632,6 +639,10 @@ def compile_frame(frame: Frame, reading: str, state: K.KitchenState, ctx: F.Sent
             if st.bowl:
                 emit(K.place(K.MIXING_BOWL, K.TABLE))
             return out
+        if ings and frame.dest == 'board':
+            for x in ings:                     # "Set the strawberries on the cutting board."
+                emit(K.place(x, K.CUTTING_BOARD))
+            return out
         if ings:
             for x in ings:
                 emit(K.sprinkle(st, x) if frame.over and st.sheet and not frame.dest else K.pour(x))
@@ -649,6 +660,10 @@ def compile_frame(frame: Frame, reading: str, state: K.KitchenState, ctx: F.Sent
             return out
         return person(f"'{frame.lemma}': spreading on food is done by a person")
     if reading == 'reserve':
+        if ings and frame.dest == 'board':
+            for x in ings:
+                emit(K.place(x, K.CUTTING_BOARD))
+            return out
         if st.bowl:
             emit(K.place(K.MIXING_BOWL, K.TABLE))
         return out
@@ -702,8 +717,11 @@ def compile_frame(frame: Frame, reading: str, state: K.KitchenState, ctx: F.Sent
     if reading in ('drain', 'peel', 'core') or reading in K.CUT_PRIOR:
         if frame.ingredients and all(st.done(x, reading) for x in frame.ingredients):
             return []                          # "rinse and drain": already drained
-        targets = ings or ([last_ingredient] if reading == 'drain' and last_ingredient in st.unused
-                           and not frame.ingredients else [])
+        # an op with no object of its own acts on the food just named ("Drain, cool and peel",
+        # "Wash celery and cut to bite-size pieces"), while that food is still in its own bowl
+        targets = ings or ([last_ingredient] if last_ingredient in st.unused and not frame.ingredients
+                           and not frame.refs and (reading == 'drain' or not _has_role(frame.verb, 'object'))
+                           else [])
         if not targets and reading == 'drain' and last_ingredient and st.done(last_ingredient, 'drain'):
             return []
         for x in targets:
@@ -731,6 +749,8 @@ def compile_sentence(frames: Sequence[Frame], readings: Sequence[str], state: K.
             verbs.append(frame.index if frame.index is not None and frame.index >= 0 else None)
         if frame.ingredients:
             last_ingredient = frame.ingredients[0]     # the main food of the clause ("cook beef and onion; drain")
+        elif acts and acts[-1].primitive in K.INGREDIENT_ONLY:
+            last_ingredient = acts[-1].arg['ingredient']   # "Drain, cool slightly, and peel": still the potatoes
     return tuple(out), tuple(verbs)
 
 

@@ -300,3 +300,30 @@ def test_resting_until_cool_is_a_cooling_step():
     plan = plan_text('Simmer the milk and honey for 5 minutes. Remove from the heat and let stand until cool.',
                      ingredients=['milk', 'honey'])
     assert prims(plan, 1)[-1] == 'cool'
+
+
+@pytest.mark.parametrize('text,expected', [
+    ('Boil the potatoes until tender. Drain, cool slightly, and peel.',
+     ['drain', 'cool', 'peel']),
+    ('Wash the beans and cut into small pieces.', ['human', 'cut']),
+])
+def test_an_op_without_an_object_acts_on_the_food_just_named(text, expected):
+    plan = plan_text(text, ingredients=['potatoes', 'beans', 'salt'])
+    last = plan.sentences[-1].actions
+    assert [a.primitive for a in last] == expected
+    ops = [a for a in last if a.primitive in ('drain', 'peel', 'cut')]
+    assert len({a.args['ingredient'] for a in ops}) == 1 and ops[0].args['ingredient'] in ('potatoes', 'beans')
+
+
+def test_an_op_whose_object_is_no_listed_food_stays_a_persons_step():
+    plan = plan_text('Bake the cake for 30 minutes. Cut slits in the top crust.', ingredients=['flour', 'apples'])
+    assert all(a.primitive != 'cut' for a in plan.sentences[-1].actions)
+
+
+@pytest.mark.parametrize('sentence', ['Set the strawberries aside on the cutting board.',
+                                      'Put the tomatoes on a chopping board.'])
+def test_food_put_on_the_cutting_board_is_a_place_there(sentence):
+    plan = plan_text(sentence, ingredients=['strawberries', 'tomatoes', 'sugar'])
+    acts = plan.sentences[0].actions
+    assert [(a.primitive, a.args['destination']) for a in acts] == [('place', 'cutting_board')]
+    assert acts[0].args['object'] in ('strawberries', 'tomatoes')
