@@ -778,7 +778,8 @@ def candidates(ctx: F.SentenceContext, state: K.KitchenState, frames: Sequence[F
     if () not in out:
         # what an empty reading would leave undone, for the model to weigh against the text
         dropped = tuple(d for d, hit in (
-            ('empty:unused', any(x in state.unused for f in frames for x in f.ingredients)),
+            ('empty:unused', any(x in state.unused for f in frames for x in f.ingredients)
+             or any(f.refs and referred(f, state) for f in frames if f.family not in ('human', 'none'))),
             ('empty:robot', any(f.family in ROBOT_FAMILIES for f in frames))) if hit)
         out[()] = Candidate((), ('empty',) + dropped, 'not an instruction')
     elif not out[()].reason:
