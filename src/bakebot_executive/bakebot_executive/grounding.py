@@ -201,6 +201,32 @@ def _arg_spans(verb: dict, ctx_start: int, roles: Sequence[str] | None = None) -
     return out
 
 
+def _closer_verb_holds(verbs: Sequence[dict], k: int, at: int, ctx_start: int) -> bool:
+    """A later verb, between verb k and the mention at `at`, holds the mention as an argument too: the
+    parser shared the object over coordinated verbs ("Drain, and mash with butter and milk"), and it is
+    the closer verb's."""
+    for v in verbs[k + 1:]:
+        if int(v.get('start', 0)) - ctx_start <= at and any(
+                a <= at < b for a, b, role, _ in _arg_spans(v, ctx_start)
+                if role not in ('condition', 'manner', 'purpose', 'temperature', 'duration')):
+            return True
+    return False
+
+
+def _direct_object_of_next(ctx: F.SentenceContext, frame: 'Frame', nxt: 'Frame', mentions) -> bool:
+    """The next verb follows with only "and" or a comma between, and its food is its direct object
+    ("Peel and devein the shrimp"), not a co-argument ("Drain, and mash with butter")."""
+    text = ctx.text
+    between = text[int(frame.verb.get('end', 0)) - ctx.start:int(nxt.verb.get('start', 0)) - ctx.start]
+    if not re.fullmatch(r'\s*(?:,\s*)?(?:and|or)?\s*', between):
+        return False
+    at = min((m.start for m in mentions if m.ingredient == nxt.ingredients[0]), default=None)
+    if at is None:
+        return False
+    lead = text[int(nxt.verb.get('end', 0)) - ctx.start:at]
+    return not re.search(r'\b(with|in|into|to|onto|over|on)\b', lead, re.I)
+
+
 def _has_role(verb: dict, role: str) -> bool:
     return any(str(a.get('role') or '') == role for a in verb.get('arguments') or [])
 
@@ -265,7 +291,8 @@ def build_frames(ctx: F.SentenceContext, sense_of: Callable[[dict], Sense] | Non
                                                                        'temperature', 'duration')]
         frame = Frame(verb, verb_lemma(verb), fam, readings, sense)
         for m in mentions:
-            if any(a <= m.start < b for a, b in obj_spans) and m.ingredient not in claimed:
+            if any(a <= m.start < b for a, b in obj_spans) and m.ingredient not in claimed and \
+                    not _closer_verb_holds(verbs, k, m.start, ctx.start):
                 frame.ingredients.append(m.ingredient)
                 claimed.add(m.ingredient)
         if fam == 'sprinkle' and re.search(r'\bwith\b', after, re.I):
@@ -337,6 +364,10 @@ def build_frames(ctx: F.SentenceContext, sense_of: Callable[[dict], Sense] | Non
                 if j != i and frames[j].family in SHARES_OBJECT and frames[j].ingredients:
                     frame.ingredients = list(frames[j].ingredients)
                     break
+            else:
+                if i + 1 < len(frames) and frames[i + 1].ingredients and \
+                        _direct_object_of_next(ctx, frame, frames[i + 1], mentions):
+                    frame.ingredients = list(frames[i + 1].ingredients)   # "Peel and devein the shrimp"
     # "Cook and stir the garlic": the person cooks, the robot stirs what was named
     for a, b in zip(frames, frames[1:]):
         between = text[int(a.verb.get('end', 0)) - ctx.start:int(b.verb.get('start', 0)) - ctx.start]

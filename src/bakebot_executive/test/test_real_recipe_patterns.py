@@ -327,3 +327,18 @@ def test_food_put_on_the_cutting_board_is_a_place_there(sentence):
     acts = plan.sentences[0].actions
     assert [(a.primitive, a.args['destination']) for a in acts] == [('place', 'cutting_board')]
     assert acts[0].args['object'] in ('strawberries', 'tomatoes')
+
+
+def test_a_shared_object_belongs_to_the_closer_verb():
+    # the parser gives "butter and milk" to both verbs; they are what the potatoes are mashed with
+    plan = plan_text('Boil the potatoes. Drain, and mash with butter and milk.',
+                     ingredients=['potatoes', 'butter', 'milk'])
+    acts = plan.sentences[1].actions
+    assert [a.primitive for a in acts] == ['drain', 'human']
+    assert acts[0].args['ingredient'] == 'potatoes'
+
+
+def test_coordinated_op_takes_the_next_verbs_direct_object():
+    plan = plan_text('Peel and devein the shrimp.', ingredients=['shrimp', 'garlic'])
+    acts = plan.sentences[0].actions
+    assert [a.primitive for a in acts] == ['peel', 'human'] and acts[0].args['ingredient'] == 'shrimp'
