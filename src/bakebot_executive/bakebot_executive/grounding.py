@@ -68,7 +68,7 @@ def load_families(path: str = str(FAMILIES_FILE)) -> tuple[dict[str, str], dict[
 
 OVEN_VESSEL = re.compile(r'\b(pans?|sheets?|trays?|tins?|(?:baking|casserole|pie|souffle|gratin|'
                          r'serving|shallow|ovenproof|oven-proof) dish(?:es)?|dish(?:es)?|casseroles?|'
-                         r'cups|muffin|ramekins?|plates?|molds?|moulds?|loaf|crust|shells?|'
+                         r'cups|muffin|ramekins?|(?:pie|baking|pizza|tart|quiche) plates?|molds?|moulds?|loaf|crust|shells?|'
                          r'cases|liners|jelly ?roll)\b', re.I)
 WORK_VESSEL = re.compile(r'\b(bowls?|pots?|saucepans?|skillets?|blender|processor|mixer|jars?|'
                          r'pitchers?|glass(?:es)?|shaker|container|dutch oven|wok|stockpot|kettle)\b',
@@ -77,7 +77,7 @@ OVEN = re.compile(r'\boven\b', re.I)
 #: Places that are neither of the robot's vessels nor its oven: serving ware, the grill, other appliances,
 #: bags, food itself ("the center of each crepe"): putting something there is done by a person.
 ELSEWHERE = re.compile(r'\b(serving (?:plates?|platters?|dish(?:es)?|bowls?)|platters?|(?:dinner |individual )?'
-                       r'plates|grill|grates?|slow cooker|crock ?pot|(?:deep )?fryer|(?:fryer |drain )?basket|'
+                       r'plates?|grill|grates?|slow cooker|crock ?pot|(?:deep )?fryer|(?:fryer |drain )?basket|'
                        r'hot oil|(?:plastic |resealable |freezer |oven |zip\w* )?bags?|measuring cup|food mill|'
                        r'sieve|strainer|colander|glasses|mugs|(?:wire |cooling )?racks?|each (?:\w+ ){0,2}(?:crepe|tortilla|roll|ball|'
                        r'breast|slice|piece|square|cookie|cake|tart|shell|cup)s?)\b', re.I)
@@ -225,6 +225,11 @@ def _direct_object_of_next(ctx: F.SentenceContext, frame: 'Frame', nxt: 'Frame',
         return False
     lead = text[int(nxt.verb.get('end', 0)) - ctx.start:at]
     return not re.search(r'\b(with|in|into|to|onto|over|on)\b', lead, re.I)
+
+
+def _last_verb_before(frames: Sequence['Frame'], at: int, ctx_start: int) -> int:
+    starts = [int(f.verb.get('start', 0)) - ctx_start for f in frames]
+    return max([x for x in starts if x < at], default=-1) - 1
 
 
 def _has_role(verb: dict, role: str) -> bool:
@@ -405,8 +410,11 @@ def build_frames(ctx: F.SentenceContext, sense_of: Callable[[dict], Sense] | Non
         frames.append(Frame(verb, verb['lemma'], 'wait', ('wait',), Sense()))
         frames.sort(key=lambda f: int(f.verb.get('start', 0)))
     # "remove to a rack to cool", "set aside to cool": the purpose is a step of its own
-    purpose = re.search(r'\bto (cool|chill)\b', text, re.I)
-    if purpose and not any(f.family in ('cool', 'refrigerate') for f in frames):
+    purpose = ([None] + list(re.finditer(r'\bto (cool|chill)\b', text, re.I)))[-1]
+    if purpose and not any(f.family in ('cool', 'refrigerate') and int(f.verb.get('start', 0)) - ctx.start
+                           > _last_verb_before(frames, purpose.start(), ctx.start) for f in frames):
+        # none, or only one before the verb whose purpose this is ("cool in the pan 10 minutes, then turn
+        # out onto a rack to cool completely")
         fam = 'cool' if purpose.group(1).lower() == 'cool' else 'refrigerate'
         at = ctx.start + purpose.start(1)
         verb = {'index': -1, 'lemma': purpose.group(1).lower(), 'start': at, 'end': at + len(purpose.group(1)),

@@ -342,3 +342,18 @@ def test_coordinated_op_takes_the_next_verbs_direct_object():
     plan = plan_text('Peel and devein the shrimp.', ingredients=['shrimp', 'garlic'])
     acts = plan.sentences[0].actions
     assert [a.primitive for a in acts] == ['peel', 'human'] and acts[0].args['ingredient'] == 'shrimp'
+
+
+def test_a_second_cooling_purpose_after_another_verb_is_a_step_of_its_own():
+    plan = plan_text('Mix the flour and sugar. Pour into the pan. Bake for 30 minutes. Allow to cool in the pan '
+                     'for 10 minutes, then turn out onto a wire rack to cool completely.',
+                     ingredients=['flour', 'sugar'])
+    assert prims(plan, 3) == ['cool', 'human', 'cool']
+    assert plan.sentences[3].actions[0].args['duration_s'] == 600
+
+
+def test_a_plate_is_serving_ware_and_a_pie_plate_an_oven_vessel():
+    plan = plan_text('Grill the chicken. Transfer the chicken to a plate.', ingredients=['chicken', 'salt'])
+    assert prims(plan, 1) == ['human']
+    plan = plan_text('Mix the flour and sugar. Pour into a pie plate.', ingredients=['flour', 'sugar'])
+    assert prims(plan, 1) == ['scrape']
