@@ -430,6 +430,8 @@ def action_descriptors(ctx: SentenceContext, state: K.KitchenState, action: K.Ac
     if ing is not None and ing in state.all_ingredients:
         m = ctx.mention(ing)
         if m is None:
+            if any(r != 'bowl' for f in ctx.frames for r in f.refs):
+                d.append(f'{p}:group_ref')       # "the dry ingredients", "the first five ingredients"
             d.append(f'{p}:unmentioned')
             d.append(f"{p}:unmentioned:{'dry' if is_dry(ing) else 'wet'}")
             if any(ctx.mention(x) for x in state.unused if x != ing):

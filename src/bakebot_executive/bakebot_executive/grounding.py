@@ -857,7 +857,7 @@ def frame_features(frames: Sequence[Frame], with_akg: bool, ctx: F.SentenceConte
         if f.dest:
             feats.add(f'dest={f.family}:{f.dest}')
         for r in f.refs:
-            feats.add(f'ref={f.family}:{r}')
+            feats.add(f"ref={f.family}:{'first' if r.startswith('first') else r}")
         if not f.ingredients and not f.refs:
             feats.add(f'noobj={f.family}')
         if with_akg:
