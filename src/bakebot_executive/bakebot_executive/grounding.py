@@ -107,6 +107,7 @@ NOT_VERBS = frozenset(['pan', 'tin', 'sheet', 'dish', 'once', 'tray'])
 #: Operations on an ingredient the tagger misses inside a coordination ("Peel, core and quarter the pears").
 COORDINATED_OP = re.compile(r'\b(peel|core|pit|seed|slice|dice|halve|quarter|chop|mince|drain|rinse)\b'
                             r'(?=\s*(?:,|\band\b))', re.I)
+ENOUGH_TO_COVER = re.compile(r'\b(?:enough|water|liquid|broth)\b(?:\s+\w+){0,3}\s+to\s+cover$', re.I)
 BOARD = re.compile(r'\b(?:cutting|chopping|carving) board\b', re.I)
 FRIDGE = re.compile(r'\b(refrigerator|fridge|freezer|icebox)\b', re.I)
 CUT_RESULT = [(re.compile(r'\b(in|into) (half|halves)\b', re.I), 'halve'),
@@ -443,6 +444,8 @@ def _not_a_verb(verb: dict, ctx: F.SentenceContext) -> bool:
     at = int(verb.get('start', 0)) - ctx.start
     if at > 0 and verb_lemma(verb) in NOT_VERBS:
         return True
+    if at > 0 and ENOUGH_TO_COVER.search(ctx.text[:at + len(str(verb.get('surface') or ''))]):
+        return True                            # "in a pot with enough water to cover": an amount, not a step
     return at > 0 and any(m.start <= at < m.end for m in ctx.mentions)
 
 

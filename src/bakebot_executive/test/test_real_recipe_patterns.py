@@ -357,3 +357,9 @@ def test_a_plate_is_serving_ware_and_a_pie_plate_an_oven_vessel():
     assert prims(plan, 1) == ['human']
     plan = plan_text('Mix the flour and sugar. Pour into a pie plate.', ingredients=['flour', 'sugar'])
     assert prims(plan, 1) == ['scrape']
+
+
+def test_water_to_cover_is_an_amount_not_a_cover_step():
+    plan = plan_text('Place the beans in a saucepan with enough water to cover them by one inch.',
+                     ingredients=['beans', 'salt'])
+    assert prims(plan) == ['pour'] and poured(plan) == ['beans']
