@@ -10,6 +10,7 @@ did it, the plan invariant violations, the deviations at the end, sim and wall t
     bakebot-batch $BAKEBOT_RISEC_DIR --out runs/risec --workers 2
     bakebot-batch $BAKEBOT_RISEC_DIR --out runs/risec --resume          # after a kill: go on
     bakebot-batch recipes.jsonl --out runs/x --address auto             # on a running Ray cluster
+    bakebot-batch $BAKEBOT_RISEC_DIR --out runs/s --sample 20 --seed 1  # a seeded sample of 20 recipes
 """
 from __future__ import annotations
 
@@ -20,6 +21,7 @@ from pathlib import Path
 
 from . import report as R
 from .runner import CorpusError, add_arguments, run_corpus
+from .shards import write_sample
 
 JOB = 'bakebot_batch.cook:CookJob'
 
@@ -35,11 +37,16 @@ def main(argv=None) -> int:
                     help='no simulator: class steps by the plan alone (robot = planned for the robot)')
     ap.add_argument('--weights', default='', help='plan weights (default: the packaged ones)')
     ap.add_argument('--json', action='store_true', help='print the summary as JSON')
+    ap.add_argument('--sample', type=int, default=0, metavar='N',
+                    help='cook a seeded random sample of N recipes of the corpus (written beside OUT, OUT.sample.jsonl)')
+    ap.add_argument('--seed', type=int, default=0, help='seed of --sample (default 0)')
     add_arguments(ap, shard_size=10, timeout_s=900.0)
     args = ap.parse_args(argv)
     options = {'weights': args.weights, 'plan_only': args.plan_only}
     try:
-        store, stats = run_corpus(JOB, options, args.recipes, args.out, args, chunk_size=1, desc='bakebot-batch')
+        corpus = write_sample(args.recipes, args.sample, args.seed, args.out.parent / f'{args.out.name}.sample.jsonl') \
+            if args.sample else args.recipes
+        store, stats = run_corpus(JOB, options, corpus, args.out, args, chunk_size=1, desc='bakebot-batch')
     except CorpusError as exc:
         print(f'bakebot-batch: {exc}', file=sys.stderr)
         return 2

@@ -110,6 +110,25 @@ def _plan(corpus: Path, shard_size: int) -> list[Shard]:
                   files=tuple(texts[i:i + shard_size])) for i in range(0, len(texts), shard_size)]
 
 
+def write_sample(corpus: Path, n: int, seed: int, path: Path) -> Path:
+    """A seeded random sample of n records of the corpus, in corpus order, as one JSONL at path.
+
+    The file is rewritten only when its content changes, so a --resume of the same sample finds the
+    same corpus fingerprint.
+    """
+    import random
+    if n < 1:
+        raise CorpusError('sample size must be >= 1')
+    root = corpus_root(corpus)
+    raws = [r['raw'] for s in plan_shards(corpus, 10 ** 6) for r in s.records(root)]
+    keep = sorted(random.Random(seed).sample(range(len(raws)), min(n, len(raws))))
+    text = ''.join(raws[i] + '\n' for i in keep)
+    if not path.exists() or path.read_text(encoding='utf-8') != text:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        atomic_write(path, text)
+    return path
+
+
 def corpus_root(corpus: Path) -> Path:
     """The folder .txt shard files are relative to."""
     return corpus.parent if corpus.is_file() else corpus

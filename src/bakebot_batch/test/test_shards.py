@@ -3,7 +3,7 @@ import json
 
 import pytest
 
-from bakebot_batch.shards import CorpusError, ResultStore, atomic_write, plan_shards
+from bakebot_batch.shards import CorpusError, ResultStore, atomic_write, plan_shards, write_sample
 
 
 def test_one_jsonl_cut_by_byte_offsets(corpus):
@@ -58,3 +58,17 @@ def test_atomic_write_replaces_whole(tmp_path):
     atomic_write(p, 'old')
     atomic_write(p, 'new')
     assert p.read_text() == 'new' and [q.name for q in p.parent.iterdir()] == ['f.json']
+
+
+def test_a_seeded_sample_is_a_stable_subset_in_corpus_order(corpus, tmp_path):
+    raw = [ln for ln in corpus.read_text().splitlines() if ln.strip()]
+    path = write_sample(corpus, 5, 3, tmp_path / 's.jsonl')
+    got = path.read_text().splitlines()
+    assert len(got) == 5 and set(got) <= set(raw)
+    assert [raw.index(x) for x in got] == sorted(raw.index(x) for x in got)
+    mtime = path.stat().st_mtime_ns
+    assert write_sample(corpus, 5, 3, path).stat().st_mtime_ns == mtime    # same sample: untouched, resumable
+    assert write_sample(corpus, 5, 4, tmp_path / 't.jsonl').read_text() != path.read_text()
+    assert len(write_sample(corpus, 99, 0, tmp_path / 'all.jsonl').read_text().splitlines()) == len(raw)
+    with pytest.raises(CorpusError):
+        write_sample(corpus, 0, 0, tmp_path / 'none.jsonl')
