@@ -178,6 +178,15 @@ class World(Scene):
             obj = self.objects.pop(name)
             p.removeBody(obj.body, physicsClientId=self.client)
 
+    def freeze(self, name: str) -> None:
+        """Object ``name`` lies still where it is from now on (a static body): an emptied bowl in the
+        discard bin, which would otherwise rattle against the bowls under it and keep the world from
+        ever being quiet (every later robot motion physics-stepped)."""
+        with self.lock:
+            body = self.objects[name].body
+            p.resetBaseVelocity(body, [0, 0, 0], [0, 0, 0], physicsClientId=self.client)
+            p.changeDynamics(body, -1, mass=0.0, physicsClientId=self.client)
+
     def add_ingredient_bowl(self, ingredient: str, slot: int, consistency: str = 'powder',
                             n_particles: int | None = None, colour_index: int | None = None) -> WorldObject:
         """Put a labelled bowl in grid ``slot`` and fill it with particles (colour by colour_index, else slot)."""
@@ -416,6 +425,20 @@ class World(Scene):
                         return False
             return all(abs(p.getJointState(b, 0, physicsClientId=self.client)[1]) <= ang_tol
                        for b in self.door_bodies.values())
+
+    def settle_quiet(self, lin_tol: float = 0.02) -> bool:
+        """:meth:`quiet`, after putting the active particles to sleep when nothing is held and every one
+        of them is at rest (below ``lin_tol`` m/s): a released container's grains lie where they
+        landed, and stepping them while only the robot moves (homing, driving, reaching) buys nothing.
+        A primitive that needs them dynamic again wakes their container."""
+        with self.lock:
+            if self.constraints:
+                return False
+            active = [pt for pt in self.particles if pt.active]
+            if active and all(max(map(abs, p.getBaseVelocity(pt.body, physicsClientId=self.client)[0]))
+                              <= lin_tol for pt in active):
+                self.sleep()
+            return self.quiet()
 
     def tick_kinematic(self, n: int = 1) -> None:
         """``n`` physics periods pass for a robot moved kinematically while the world is quiet."""
