@@ -10,9 +10,10 @@ end-of-recipe verification found the plan's dish in the world) with no help aske
 /pr2/world_state must be the plan's goal (what a fault-free run must show to be `done`): the same ingredients in
 the bowl and on the sheet, baked.
 
-One graph start and one shortened recipe with three kills, instead of three full Afghan runs (~130 s each), keep
-`make test` short; ``bakebot-chaos`` (bakebot_bench.chaos) makes the >= 10 seeded random runs of the full recipe against a fault-free
-run.
+Not three full Afghan runs: those would take a graph start plus three recipes of ~150-200 s each on 2 busy cores
+(10+ min), twice what make test can spare (~5 min). One graph start and one recipe, shortened so that it still has
+every kind of step, take the three fixed kills in one run instead (~200 s). ``bakebot-chaos``
+(bakebot_bench.chaos) makes the >= 10 seeded random runs of the full recipe against a fault-free run.
 """
 import json
 import os
@@ -21,13 +22,13 @@ import pytest
 from bakebot_bench.chaos import ChaosGraph, Kill
 from graph_testing import ROOT
 
-# Opt-in (BAKEBOT_CHAOS=1, ~100 s) until the mix after a restored mid-mix kill is reliable: it passed 4 times in a
-# row, then a fresh clone's run failed on physics, not on the recovery: after the bridge's restore, the bowl's
-# mixing index went 0.56 -> 0.74 -> 0.84 -> 0.83 in three tries against the 0.85 threshold, a person was asked and
-# the harness skipped the step (done_with_deviations). bakebot-chaos makes the 10-run bench.
+# In make test by default (~200 s on 2 busy cores). It was opt-in after a fresh clone's run ended
+# done_with_deviations: the mix after the restored mid-mix kill went 0.56 -> 0.83 in three tries against 0.85. Not the
+# restore (a fault-free run failed so too): a failed mix turned the grains into sticky batter and each retry stirred a
+# tighter circle (0.70, 0.56, 0.45 of the radius) that moved fewer of them; now a retry stirs the grains as they were
+# on the same circle (bridge mix.py, executive retry_context). BAKEBOT_CHAOS=0 leaves it out.
 pytestmark = [pytest.mark.integration,
-              pytest.mark.skipif(os.environ.get('BAKEBOT_CHAOS') != '1',
-                                 reason='set BAKEBOT_CHAOS=1 to run the 3-kill chaos test (~100 s)')]
+              pytest.mark.skipif(os.environ.get('BAKEBOT_CHAOS') == '0', reason='BAKEBOT_CHAOS=0: chaos test left out')]
 
 _LINES = (ROOT / 'recipes' / 'afghan_biscuits.txt').read_text().splitlines()
 #: title, the butter and sugar lines, 'Soften butter.', 'Add sugar and beat to a cream.', the tray, the bake
