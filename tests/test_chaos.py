@@ -12,7 +12,7 @@ the bowl and on the sheet, baked.
 
 Not three full Afghan runs: those would take a graph start plus three recipes of ~150-200 s each on 2 busy cores
 (10+ min), twice what make test can spare (~5 min). One graph start and one recipe, shortened so that it still has
-every kind of step, take the three fixed kills in one run instead (~200 s). ``bakebot-chaos``
+every kind of step, take the three fixed kills in one run instead (200-320 s). ``bakebot-chaos``
 (bakebot_bench.chaos) makes the >= 10 seeded random runs of the full recipe against a fault-free run.
 """
 import json
@@ -22,7 +22,7 @@ import pytest
 from bakebot_bench.chaos import ChaosGraph, Kill
 from graph_testing import ROOT
 
-# In make test by default (~200 s on 2 busy cores). It was opt-in after a fresh clone's run ended
+# In make test by default (200-320 s on 2 cores at load 3-12). It was opt-in after a fresh clone's run ended
 # done_with_deviations: the mix after the restored mid-mix kill went 0.56 -> 0.83 in three tries against 0.85. Not the
 # restore (a fault-free run failed so too): a failed mix turned the grains into sticky batter and each retry stirred a
 # tighter circle (0.70, 0.56, 0.45 of the radius) that moved fewer of them; now a retry stirs the grains as they were
@@ -56,7 +56,8 @@ def test_three_sigkills_in_one_recipe_end_done_with_the_plans_dish(tmp_path, ros
     try:
         goal = _goal_dish(g.commander, SHORT_AFGHAN)
         assert goal['sheet'] == ['butter', 'sugar'] and goal['baked'] is True and goal['bowl'] == [], goal
-        rec = g.run(SHORT_AFGHAN, 'chaos-test', KILLS, reference=goal, timeout_s=300)
+        # 420 s: room for a third try of the mix (~90 s each under load), which a run needed once in four
+        rec = g.run(SHORT_AFGHAN, 'chaos-test', KILLS, reference=goal, timeout_s=420)
         print(f'{rec.describe_kills()} -> {rec.outcome}; dish {rec.dish}; sheet particles {rec.sheet_counts}; '
               f'{rec.duration_s:.0f} s')
         where = f'{rec.message}\n--- executive\n{g.log_tail("bakebot_executive")}'
