@@ -144,7 +144,7 @@ class Frame:
     readings: tuple[str, ...]           # alternatives, the first is the default
     sense: Sense
     ingredients: list[str] = field(default_factory=list)   # named, in text order
-    refs: list[str] = field(default_factory=list)          # 'all' | 'dry' | 'wet' | 'bowl'
+    refs: list[str] = field(default_factory=list)          # 'all' | 'dry' | 'wet' | 'bowl' | 'first<N>'
     dest: str = ''                     # 'oven_vessel' | 'work_vessel' | 'oven' | 'fridge' | 'aside' | 'board' | 'elsewhere' | ''
     over: bool = False                 # "over/onto/on top of" something: what moves lands on food
     excluded: list[str] = field(default_factory=list)      # "all ingredients except the raspberries"
@@ -229,8 +229,9 @@ def _direct_object_of_next(ctx: F.SentenceContext, frame: 'Frame', nxt: 'Frame',
 
 
 def _last_verb_before(frames: Sequence['Frame'], at: int, ctx_start: int) -> int:
+    """Where the last verb before sentence offset `at` starts (-1: none)."""
     starts = [int(f.verb.get('start', 0)) - ctx_start for f in frames]
-    return max([x for x in starts if x < at], default=-1) - 1
+    return max([x for x in starts if x < at], default=-1)
 
 
 def _has_role(verb: dict, role: str) -> bool:
@@ -238,10 +239,10 @@ def _has_role(verb: dict, role: str) -> bool:
 
 
 def _dest_kind(text: str) -> str:
-    if ASIDE.search(text) and not BOARD.search(text):
-        return 'aside'
     if BOARD.search(text):
-        return 'board'
+        return 'board'                         # "set aside on the cutting board": there, not the table
+    if ASIDE.search(text):
+        return 'aside'
     if FRIDGE.search(text):
         return 'fridge'
     if ELSEWHERE.search(text) and not re.search(r'\b(?:baking|cookie|oven|casserole|pie|muffin) ', text, re.I):
@@ -413,7 +414,7 @@ def build_frames(ctx: F.SentenceContext, sense_of: Callable[[dict], Sense] | Non
     # "remove to a rack to cool", "set aside to cool": the purpose is a step of its own
     purpose = ([None] + list(re.finditer(r'\bto (cool|chill)\b', text, re.I)))[-1]
     if purpose and not any(f.family in ('cool', 'refrigerate') and int(f.verb.get('start', 0)) - ctx.start
-                           > _last_verb_before(frames, purpose.start(), ctx.start) for f in frames):
+                           >= _last_verb_before(frames, purpose.start(), ctx.start) for f in frames):
         # none, or only one before the verb whose purpose this is ("cool in the pan 10 minutes, then turn
         # out onto a rack to cool completely")
         fam = 'cool' if purpose.group(1).lower() == 'cool' else 'refrigerate'
