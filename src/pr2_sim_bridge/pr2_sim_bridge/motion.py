@@ -205,7 +205,7 @@ class Motion:
         if dense and len(path) > 2:
             samples = self._dense_samples(arm, path, self._min_times)
         # nothing but the robot can move: follow the path kinematically (no physics, same timing)
-        kinematic = self.step_cb is None and w.settle_quiet()
+        kinematic = self.step_cb is None and w.quiet()
         riding = [] if kinematic else self._dormant_held()
 
         def to(q) -> None:
@@ -474,7 +474,7 @@ class Motion:
         w = self.world
         names = w.gripper_joints(arm)
         n = int(duration_s / w.dt)
-        if w.settle_quiet():    # the fingers touch nothing (they have no collision shapes): no physics needed
+        if w.quiet():    # the fingers touch nothing (they have no collision shapes): no physics needed
             w.set_joints_kinematic({nm: opening for nm in names})
             w.tick_kinematic(n)
             return MotionResult(True, '', n)
@@ -506,7 +506,7 @@ class Motion:
         h1 = float(np.clip(height_m, 0.0, 0.31))
         h0 = self.torso()
         n = max(1, int(abs(h1 - h0) / speed_m_s / w.dt))
-        if w.settle_quiet():
+        if w.quiet():
             for k in range(1, n + 1):
                 s = k / n
                 w.set_joints_kinematic({'torso_lift_joint': h0 + (h1 - h0) * s * s * (3 - 2 * s)})
@@ -558,7 +558,7 @@ class Motion:
         # smooth start and stop (carried bowls must not slosh): 1.5x the constant-speed time
         n = max(1, int(math.ceil(1.5 * max(dist / speed, abs(yaw - yaw0) / 0.8) / w.dt)))
         steps = 0
-        if w.settle_quiet():    # nothing carried, nothing moving: the base moves kinematically, time passes
+        if w.quiet():    # nothing carried, nothing moving: the base moves kinematically, time passes
             for k in range(1, n + 1):
                 if self.canceled():
                     return MotionResult(False, 'canceled', steps)

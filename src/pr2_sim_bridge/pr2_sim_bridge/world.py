@@ -178,15 +178,6 @@ class World(Scene):
             obj = self.objects.pop(name)
             p.removeBody(obj.body, physicsClientId=self.client)
 
-    def freeze(self, name: str) -> None:
-        """Object ``name`` lies still where it is from now on (a static body): an emptied bowl in the
-        discard bin, which would otherwise rattle against the bowls under it and keep the world from
-        ever being quiet (every later robot motion physics-stepped)."""
-        with self.lock:
-            body = self.objects[name].body
-            p.resetBaseVelocity(body, [0, 0, 0], [0, 0, 0], physicsClientId=self.client)
-            p.changeDynamics(body, -1, mass=0.0, physicsClientId=self.client)
-
     def add_ingredient_bowl(self, ingredient: str, slot: int, consistency: str = 'powder',
                             n_particles: int | None = None, colour_index: int | None = None) -> WorldObject:
         """Put a labelled bowl in grid ``slot`` and fill it with particles (colour by colour_index, else slot)."""
@@ -425,20 +416,6 @@ class World(Scene):
                         return False
             return all(abs(p.getJointState(b, 0, physicsClientId=self.client)[1]) <= ang_tol
                        for b in self.door_bodies.values())
-
-    def settle_quiet(self, lin_tol: float = 0.02) -> bool:
-        """:meth:`quiet`, after putting the active particles to sleep when nothing is held and every one
-        of them is at rest (below ``lin_tol`` m/s): a released container's grains lie where they
-        landed, and stepping them while only the robot moves (homing, driving, reaching) buys nothing.
-        A primitive that needs them dynamic again wakes their container."""
-        with self.lock:
-            if self.constraints:
-                return False
-            active = [pt for pt in self.particles if pt.active]
-            if active and all(max(map(abs, p.getBaseVelocity(pt.body, physicsClientId=self.client)[0]))
-                              <= lin_tol for pt in active):
-                self.sleep()
-            return self.quiet()
 
     def tick_kinematic(self, n: int = 1) -> None:
         """``n`` physics periods pass for a robot moved kinematically while the world is quiet."""
@@ -783,7 +760,6 @@ class World(Scene):
                     'particle_count': int(sum(contents.values())),
                     'holder': obj.holder, 'state': obj.state,
                     'baked_s': round(self.bake_log.get(name, 0.0), 2)})
-            objs += self._pantry_state()
             return {
                 'sim_time_s': self.sim_time, 'base_location': self.base_location,
                 'base_xy': list(self.base_xy), 'objects': objs,
@@ -794,25 +770,6 @@ class World(Scene):
                 if 'fridge' in self.door_bodies else {},
                 'held': {arm: self.held(arm) for arm in ARMS},
             }
-
-    def _pantry_state(self) -> list[dict]:
-        """The bowls waiting off the table (``pantry``) as world-state objects: holder 'pantry', at their
-        nominal places beyond the table's far edge (kitchen.yaml ``pantry``), with the ingredient and the
-        particles they will be filled with when set out on a slot."""
-        pc = self.cfg.get('pantry', {})
-        ox, oy = pc.get('origin_xy', [1.40, -0.28])
-        sx, sy = pc.get('step_m', [0.0, -0.22])
-        z = float(self.cfg['table']['height_m'])
-        n = int(self.cfg['particles']['per_bowl'])
-        out = []
-        for k, (ingredient, consistency) in enumerate(self.pantry):
-            out.append({
-                'name': ingredient, 'kind': 'ingredient_bowl', 'position': [ox + k * sx, oy + k * sy, z],
-                'orientation': [0.0, 0.0, 0.0, 1.0], 'perceived': False, 'perceived_position': None,
-                'perceived_orientation': None, 'contents': [ingredient], 'content_counts': {ingredient: n},
-                'particle_count': n, 'holder': 'pantry', 'state': 'raw', 'baked_s': 0.0,
-                'consistency': consistency})
-        return out
 
     # ---------------------------------------------------------------- reset / close
     def reset(self) -> None:

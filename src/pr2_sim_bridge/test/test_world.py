@@ -102,55 +102,6 @@ def test_state_is_json(world):
     assert {'mixing_bowl', 'cookie_sheet', 'oven'} <= names
 
 
-def test_state_lists_the_bowls_waiting_off_the_table(world):
-    world.reset()
-    world.add_ingredient_bowl('flour', 0)
-    world.pantry = [('raisins', 'powder'), ('oats', 'powder')]
-    try:
-        objs = {o['name']: o for o in world.state()['objects']}
-        far_edge = world.cfg['table']['center_xy'][0] + world.cfg['table']['size_m'][0] / 2
-        for name in ('raisins', 'oats'):
-            o = objs[name]
-            assert o['kind'] == 'ingredient_bowl' and o['holder'] == 'pantry' and o['contents'] == [name]
-            assert o['position'][0] > far_edge and o['particle_count'] == world.cfg['particles']['per_bowl']
-        assert objs['raisins']['position'][1] != objs['oats']['position'][1]   # side by side, not stacked
-        assert objs['flour']['holder'] == 'table'
-        json.dumps(world.state())
-    finally:
-        world.pantry = []
-    assert 'raisins' not in {o['name'] for o in world.state()['objects']}
-
-
-def test_settle_quiet_sleeps_grains_at_rest_only_when_nothing_is_held(world):
-    world.reset()
-    world.add_ingredient_bowl('flour', 0)
-    world.wake('flour')
-    world.step(int(0.6 / world.dt))                    # settled in the bowl
-    n = sum(pt.active for pt in world.particles)
-    assert n > 0 and not world.quiet()
-    world.attach('r', 'spatula')                        # a grasp: the grains stay dynamic
-    assert not world.settle_quiet() and sum(pt.active for pt in world.particles) == n
-    world.detach('r')
-    before = world.contents('flour')
-    assert world.settle_quiet() and not any(pt.active for pt in world.particles)
-    assert world.contents('flour') == before            # asleep where they lay
-    world.wake('flour')
-    for pt in world.particles:                          # moving grains are never put to sleep
-        pb.resetBaseVelocity(pt.body, [0, 0, 0.5], [0, 0, 0], physicsClientId=world.client)
-    assert not world.settle_quiet() and sum(pt.active for pt in world.particles) == n
-    world.sleep()
-
-
-def test_freeze_keeps_a_body_where_it_lies(world):
-    world.reset()
-    world.add_ingredient_bowl('flour', 0)
-    pos, _ = world.pose('flour')
-    pb.resetBaseVelocity(world.objects['flour'].body, [0.3, 0, 0], [0, 0, 1.0], physicsClientId=world.client)
-    world.freeze('flour')
-    world.step(60)
-    assert np.allclose(world.pose('flour')[0], pos, atol=1e-6) and world.quiet()
-
-
 def test_split_solid_cuts_a_piece(world):
     world.reset()
     obj = world.add_solid_ingredient('apple')

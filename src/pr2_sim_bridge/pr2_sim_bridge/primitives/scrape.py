@@ -67,7 +67,6 @@ class ScrapePrimitives(Handling):
         # press the batter flat with the spatula (one large flat cookie)
         self.grasp_utensil('r', 'spatula')
         self._drive_for_arm('r', sc[1])
-        self.w.wake(destination)   # the heap slept while only the robot moved: the blade pushes it
         self._step('press_flat', 'spatula passes over the sheet')
         sp = self.w.objects['spatula'].geometry
         hang = sp['length'] - 0.04
