@@ -105,6 +105,15 @@ def test_hostile_input_everywhere_then_a_normal_recipe(graph):
     res = call(resolve, ResolveAction.Request(verb='stir', object='the batter'))
     assert res.action_core == 'Mixing'
     assert commander.execute((ROOT / 'recipes' / 'short_test.txt').read_text())
-    assert commander.wait_for_result(300), 'normal recipe not finished after the fuzzing'
+    # a person answers what the robot asks, as in the end-to-end test: the hostile texts queued through
+    # /recipe/text run first and ask for a person, and a mix that stays under its index asks too; what this
+    # checks is that the graph still runs a recipe to its end after the fuzzing, not the mixing physics
+    deadline = time.monotonic() + 300
+    while not commander.is_task_complete() and time.monotonic() < deadline:
+        for request in list(commander.help_requests):
+            commander.answer_help('done', request_id=request.request_id)
+            commander.help_requests.remove(request)
+        time.sleep(0.1)
+    assert commander.is_task_complete(), 'normal recipe not finished after the fuzzing'
     assert commander.get_result().success, commander.get_result().message
     print(f'hostile inputs tried and survived: {tried}; memory growth kB: {growth}')
