@@ -632,6 +632,11 @@ def compile_frame(frame: Frame, reading: str, state: K.KitchenState, ctx: F.Sent
             out.append(a)
         return bool(steps)
 
+    def on_board() -> list[K.Action]:
+        for x in ings:
+            emit(K.place(x, K.CUTTING_BOARD))
+        return out
+
     def person(reason: str) -> list[K.Action]:
         return [K.human(ctx.text.strip(), frame.lemma, reason)]
 
@@ -683,9 +688,7 @@ def compile_frame(frame: Frame, reading: str, state: K.KitchenState, ctx: F.Sent
                 emit(K.place(K.MIXING_BOWL, K.TABLE))
             return out
         if ings and frame.dest == 'board':
-            for x in ings:                     # "Set the strawberries on the cutting board."
-                emit(K.place(x, K.CUTTING_BOARD))
-            return out
+            return on_board()                  # "Set the strawberries on the cutting board."
         if ings:
             for x in ings:
                 emit(K.sprinkle(st, x) if frame.over and st.sheet and not frame.dest else K.pour(x))
@@ -704,9 +707,7 @@ def compile_frame(frame: Frame, reading: str, state: K.KitchenState, ctx: F.Sent
         return person(f"'{frame.lemma}': spreading on food is done by a person")
     if reading == 'reserve':
         if ings and frame.dest == 'board':
-            for x in ings:
-                emit(K.place(x, K.CUTTING_BOARD))
-            return out
+            return on_board()
         if st.bowl:
             emit(K.place(K.MIXING_BOWL, K.TABLE))
         return out
