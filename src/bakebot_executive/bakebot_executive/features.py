@@ -430,10 +430,12 @@ def action_descriptors(ctx: SentenceContext, state: K.KitchenState, action: K.Ac
     if ing is not None and ing in state.all_ingredients:
         m = ctx.mention(ing)
         if m is None:
-            if any(r != 'bowl' for f in ctx.frames for r in f.refs):
-                d.append(f'{p}:group_ref')       # "the dry ingredients", "the first five ingredients"
+            # a group reference ("the dry ingredients", "the first five ingredients") or the food an
+            # earlier sentence named ("Place in a large bowl."): two readings the model weighs apart
+            why = 'group_ref' if any(r != 'bowl' for f in ctx.frames for r in f.refs) else 'carried'
+            d.append(f'{p}:{why}')
             d.append(f'{p}:unmentioned')
-            d.append(f"{p}:unmentioned:{'dry' if is_dry(ing) else 'wet'}")
+            d.append(f"{p}:{why}:{'dry' if is_dry(ing) else 'wet'}")
             if any(ctx.mention(x) for x in state.unused if x != ing):
                 d.append(f'{p}:unmentioned_while_others_mentioned')
             prev_ings = [x.arg.get('ingredient') for x in prev if x.primitive == p]

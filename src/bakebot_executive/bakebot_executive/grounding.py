@@ -104,6 +104,13 @@ SUBORDINATORS = frozenset(['once', 'when', 'after', 'if', 'while', 'as', 'before
 KEEPS = frozenset(['store', 'keep', 'serve', 'refrigerate leftovers'])
 #: Words the tagger sometimes reads as verbs inside a noun phrase ("a loaf pan", "sour cream").
 NOT_VERBS = frozenset(['pan', 'tin', 'sheet', 'dish', 'once', 'tray'])
+#: Participles the tagger reads as verbs that only ever describe a food ("ground black pepper").
+ADJECTIVE_SURFACES = frozenset(['ground'])
+#: Verbs that take another verb's infinitive as their object, not as a purpose ("continue to stir").
+CATENATIVES = frozenset(['continue', 'begin', 'start', 'try', 'remember', 'need', 'want', 'use', 'be', 'allow',
+                         'let', 'help', 'make', 'take care'])
+#: Liquids no ingredient operation acts on ("soak in water, then drain": the almonds are drained).
+PLAIN_LIQUID = re.compile(r'^(?:\w+_)*(water|broth|stock|milk|oil|wine|vinegar)$')
 #: Operations on an ingredient the tagger misses inside a coordination ("Peel, core and quarter the pears").
 COORDINATED_OP = re.compile(r'\b(peel|core|pit|seed|slice|dice|halve|quarter|chop|mince|drain|rinse)\b'
                             r'(?=\s*(?:,|\band\b))', re.I)
@@ -115,6 +122,7 @@ CUT_RESULT = [(re.compile(r'\b(in|into) (half|halves)\b', re.I), 'halve'),
               (re.compile(r'\binto (\w+ )?(cubes|dice)\b', re.I), 'dice'),
               (re.compile(r'\binto (\w+ )?(strips|matchsticks|sticks)\b', re.I), 'julienne'),
               (re.compile(r'\binto (\w+ )?(slices|rounds)\b', re.I), 'slice')]
+PARTICLE = re.compile(r'\s*(in|down)\b', re.I)
 ASIDE = re.compile(r'\baside\b', re.I)
 REF_ALL = re.compile(r'\b(all (?:of )?(?:the )?(?:remaining )?ingredients|everything|the rest|'
                      r'(?:the )?remaining ingredients|rest of (?:the )?ingredients|'
@@ -271,15 +279,17 @@ def build_frames(ctx: F.SentenceContext, sense_of: Callable[[dict], Sense] | Non
     mentions = [m for m in ctx.mentions if not PRODUCT_AFTER.match(text[m.end:])]
     frames: list[Frame] = []
     claimed: set[str] = set()
+    places: list[tuple[int, int]] = []         # destinations that hold a food, not an ingredient added
     for k, verb in enumerate(verbs):
         sense = sense_of(verb) if sense_of else Sense()
         after = CLAUSE_END.split(text[int(verb.get('end', 0)) - ctx.start:])[0]
         m = re.search(r'\b(together|aside)\b', after, re.I)
         if not verb.get('particle') and m:
             verb = dict(verb, particle=m.group(1).lower())
-        elif not verb.get('particle') and re.match(r'\s*in\b', after, re.I) and \
-                f'{verb_lemma(verb)} in' in (families or load_families())[1]:
-            verb = dict(verb, particle='in')            # "Rub in the butter", "Work in the flour"
+        elif not verb.get('particle') and PARTICLE.match(after) and \
+                verb_lemma(verb) + ' ' + PARTICLE.match(after).group(1).lower() in (families or load_families())[1]:
+            # "Rub in the butter", "Work in the flour", "Scrape down the bowl"
+            verb = dict(verb, particle=PARTICLE.match(after).group(1).lower())
         if re.search(r'\boven\b', after, re.I) and verb_lemma(verb) in OVEN_ON or \
                 verb_lemma(verb) in OVEN_SET and re.search(r'\b(heat|oven|temperature)\b', after, re.I) and \
                 (_value(verb, 'temperature') is not None or F.temperatures_c(after)):
@@ -297,8 +307,16 @@ def build_frames(ctx: F.SentenceContext, sense_of: Callable[[dict], Sense] | Non
         obj_spans = [(a, b) for a, b, role, _ in spans if role not in ('condition', 'manner', 'purpose',
                                                                        'temperature', 'duration')]
         frame = Frame(verb, verb_lemma(verb), fam, readings, sense)
+        if REF_BOWL.search(' '.join(t for _, _, role, t in spans if role == 'object')):
+            # "Turn the filling into the pastry lined pan": with the bowl's contents as the object, a food
+            # that only describes the vessel they go into is not added ("into the pie shell" still is)
+            lining = [(m.start, m.end) for m in mentions for a, b, role, _ in spans
+                      if role in ('destination', 'location') and a <= m.start < b and
+                      re.match(r'[\s-]*(?:\w+[\s-]+){0,2}?' + OVEN_VESSEL.pattern, text[m.end:b], re.I)]
+            places += lining
         for m in mentions:
             if any(a <= m.start < b for a, b in obj_spans) and m.ingredient not in claimed and \
+                    not any(a <= m.start < b for a, b in places) and \
                     not _closer_verb_holds(verbs, k, m.start, ctx.start):
                 frame.ingredients.append(m.ingredient)
                 claimed.add(m.ingredient)
@@ -339,6 +357,11 @@ def build_frames(ctx: F.SentenceContext, sense_of: Callable[[dict], Sense] | Non
         if REF_BOWL.search(obj_text) and not frame.refs:
             frame.refs.append('bowl')
         frame.over = bool(re.search(r'\b(over|onto|on top)\b', after, re.I))
+        if frame.family == 'scrape' and re.search(r'\bsides?\b', obj_text, re.I):
+            frame.family, frame.readings = 'human', ('human',)   # "scrape the sides of the bowl"
+        if frame.lemma in ('arrange', 'lay') and not frame.dest and not frame.over and \
+                not re.search(r'\baround\b', after, re.I):
+            frame.family, frame.readings = 'human', ('human',)   # "Arrange the sliced turkey on one side"
         _refine_reading(frame, _dest_kind(obj_text) or _dest_kind(dest_text), after)
         if frame.over and frame.family in ('pour', 'sprinkle') and not frame.dest and 'onto' not in frame.readings:
             frame.readings = frame.readings + ('onto',)   # "Scatter the crumble over the apples"
@@ -350,7 +373,7 @@ def build_frames(ctx: F.SentenceContext, sense_of: Callable[[dict], Sense] | Non
     # mentions no verb argument holds go to the closest verb before them that takes ingredients;
     # a mention inside a condition or manner ("beat to a cream") is nobody's ingredient
     no_object = [(a, b) for v in verbs for a, b, role, _ in _arg_spans(v, ctx.start)
-                 if role in ('condition', 'manner', 'purpose')]
+                 if role in ('condition', 'manner', 'purpose')] + places
     excluded = {x for f in frames for x in f.excluded}
     for m in mentions:
         if m.ingredient in claimed or m.ingredient in excluded or any(a <= m.start < b for a, b in no_object):
@@ -398,13 +421,23 @@ def build_frames(ctx: F.SentenceContext, sense_of: Callable[[dict], Sense] | Non
                 rest = text[int(frame.verb.get('end', 0)) - ctx.start:]
                 fam = next((f for rx, f in AUX_RESULT if rx.search(rest)), 'wait')
                 frame.family, frame.readings = fam, (fam,)
+    # "stir into the molasses mixture to form a dough", "shake to coat": the purpose names what the verb
+    # before it achieves, not a step of its own; "Prepare the salad by tossing ...": the means is the step
+    for prev, frame in zip(frames, frames[1:]):
+        before = text[:int(frame.verb.get('start', 0)) - ctx.start]
+        if re.search(r'\bto\s+$', before) and frame.family in ('human', 'mix') and not frame.ingredients and \
+                prev.lemma.split(' ')[0] not in CATENATIVES and prev.family not in ('aux', 'none') and \
+                (frame.family == 'human' or prev.family != 'human'):      # "Pulse to mix": the mix is the step
+            frame.family, frame.readings = 'none', ('none',)
+        if re.search(r'\bby\s+$', before) and prev.family == 'human' and not prev.ingredients:
+            prev.family, prev.readings = 'none', ('none',)
     # "Remove the chicken and set aside", "Drain and set aside": what is set aside is that food, not the bowl
     for a, b in zip(frames, frames[1:]):
         if (b.family == 'reserve' or b.dest == 'aside') and not b.ingredients and \
                 (a.family in ('human', 'remove') and (a.has_object or a.ingredients) or a.family in SHARES_OBJECT):
             b.family, b.readings = 'none', ('none',)
     # "set aside to soak for 5 minutes": the purpose is a wait of its own
-    soak = re.search(r'\bto (soak|stand|rest|rise)\b', text, re.I)
+    soak = re.search(r'\b(?:to |let (?:the |it |them )?(?:\w+ ){0,2})(soak|stand|rest|rise)\b', text, re.I)
     if soak and ctx.duration_s and not any(f.family == 'wait' for f in frames):
         at = ctx.start + soak.start(1)
         verb = {'index': -1, 'lemma': soak.group(1).lower(), 'start': at, 'end': at + len(soak.group(1)),
@@ -445,6 +478,10 @@ def _not_a_verb(verb: dict, ctx: F.SentenceContext) -> bool:
     at = int(verb.get('start', 0)) - ctx.start
     if at > 0 and verb_lemma(verb) in NOT_VERBS:
         return True
+    if str(verb.get('surface') or '').lower() in ADJECTIVE_SURFACES and \
+            any(m.start > at and not ctx.text[at + len(str(verb['surface'])):m.start].strip() for m in ctx.mentions):
+        return True                            # "add garlic powder and ground black pepper"
+
     if at > 0 and ENOUGH_TO_COVER.search(ctx.text[:at + len(str(verb.get('surface') or ''))]):
         return True                            # "in a pot with enough water to cover": an amount, not a step
     return at > 0 and any(m.start <= at < m.end for m in ctx.mentions)
@@ -657,7 +694,9 @@ def compile_frame(frame: Frame, reading: str, state: K.KitchenState, ctx: F.Sent
     if reading == 'pour' and not (frame.dest == 'work_vessel' and not ings and st.bowl):
         for x in ings:                 # "add the avocado on top of each breast": over the food in the dish
             emit(K.sprinkle(st, x) if frame.over and st.sheet and not frame.dest else K.pour(x))
-        onto = frame.dest == 'oven_vessel' or (not frame.dest and frame.over and bool(st.sheet))
+        # "pour the batter over the pineapple": the bowl's contents can only go over what is in the dish
+        onto = frame.dest == 'oven_vessel' or (not frame.dest and frame.over and
+                                               (bool(st.sheet) or 'bowl' in frame.refs and not ings))
         if frame.dest == 'mixture' and not ings:
             return out                  # the bowl's own contents: nothing moves
         if onto and st.bowl and (not ings or 'bowl' in frame.refs):
@@ -763,6 +802,7 @@ def compile_frame(frame: Frame, reading: str, state: K.KitchenState, ctx: F.Sent
             return []                          # "rinse and drain": already drained
         # an op with no object of its own acts on the food just named ("Drain, cool and peel",
         # "Wash celery and cut to bite-size pieces"), while that food is still in its own bowl
+        ings = [x for x in ings if not PLAIN_LIQUID.match(x)]
         targets = ings or ([last_ingredient] if last_ingredient in st.unused and not frame.ingredients
                            and not frame.refs and (reading == 'drain' or not _has_role(frame.verb, 'object'))
                            else [])

@@ -194,9 +194,14 @@ class PlanInferencer:
 
 
 def previous_food(ctxs: Sequence[F.SentenceContext], i: int) -> str | None:
-    """The main food of the previous sentence: the first ingredient it named ("Brown the beef and onion. Drain.")."""
-    if i > 0 and ctxs[i - 1].mentions:
-        return ctxs[i - 1].mentions[0].ingredient
+    """The main food of the previous sentence: the first ingredient it named ("Brown the beef and onion. Drain.").
+
+    A sentence that names no food passes on the one before it ("Drop in the potatoes ... Drain, cool
+    slightly, and peel. Place in a large bowl."), two sentences back at most.
+    """
+    for j in range(i - 1, max(i - 3, -1), -1):
+        if ctxs[j].mentions:
+            return ctxs[j].mentions[0].ingredient
     return None
 
 

@@ -94,6 +94,19 @@ PROBES = [
     (['soup', 'parsley'], 'Pour the soup into a pot.', 'Garnish with fresh parsley and serve immediately.', ['sprinkle(mixing_bowl, parsley)', 'human']),
     (['potatoes', 'butter', 'milk', 'salt'], 'Boil the potatoes.', 'Drain, and mash with butter and milk.', ['drain(potatoes)', 'human']),
     (['tomatoes', 'onion', 'cilantro', 'lime juice', 'salt'], '', 'In a medium bowl, mix together tomatoes, onion, cilantro, lime juice and salt.', ['pour(tomatoes, bowl)', 'pour(onion, bowl)', 'pour(cilantro, bowl)', 'pour(lime_juice, bowl)', 'pour(salt, bowl)', 'mix(bowl)']),
+    # purposes ("to form a dough", "by whisking"), a food that lines the vessel, soaking, scraping the
+    # bowl down, arranging away from the dish, the food of two sentences back
+    (['flour', 'sugar', 'butter', 'water'], 'Mix the flour and sugar.', 'Stir in the butter and water to form a soft dough.', ['pour(butter, bowl)', 'pour(water, bowl)', 'mix(bowl)']),
+    (['flour', 'salt', 'chicken'], 'Mix the flour and salt.', 'Add the chicken and toss to coat.', ['pour(chicken, bowl)', 'mix(bowl)']),
+    (['oil', 'vinegar', 'mustard'], '', 'Make the dressing by whisking the oil, vinegar and mustard.', ['pour(oil, bowl)', 'pour(vinegar, bowl)', 'pour(mustard, bowl)', 'mix(bowl)']),
+    (['cumin', 'black pepper', 'beans'], 'Put the beans in a pot.', 'Add the cumin and ground black pepper.', ['pour(cumin, bowl)', 'pour(black_pepper, bowl)']),
+    (['apples', 'flour', 'sugar', 'milk'], 'Arrange the apples in a buttered baking dish. Mix the flour, sugar and milk.', 'Pour the batter over the apples.', ['scrape()']),
+    (['pastry', 'apples', 'sugar'], 'Mix the apples and sugar.', 'Spoon the filling into the pastry lined tin.', ['scrape()']),
+    (['raisins', 'water', 'flour'], '', 'Let the raisins soak in water for 10 minutes, then drain.', ['wait(10 min)', 'drain(raisins)']),
+    (['butter', 'sugar'], 'Beat the butter and sugar.', 'Scrape down the sides of the bowl.', ['human']),
+    (['butter', 'sugar'], 'Beat the butter and sugar.', 'Scrape down the bowl now and then.', ['human']),
+    (['strawberries', 'cream'], 'Whip the cream.', 'Arrange the strawberries in a ring.', ['human']),
+    (['potatoes', 'butter'], 'Boil the potatoes until tender. Drain and cool.', 'Put in a large bowl and mash with a fork.', ['pour(potatoes, bowl)', 'human']),
 ]
 
 
