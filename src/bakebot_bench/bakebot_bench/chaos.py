@@ -4,8 +4,8 @@
 Starts the whole graph once with ``bakebot-up`` on a leased ROS domain (bags, logs, the executive's
 journal and the bridge's checkpoint under one work folder), cooks the recipe once without faults
 (the reference), then ``-n`` times with one SIGKILL each: of pr2_sim_bridge or bakebot_executive,
-chosen by a seeded random generator, at a random moment between the recipe's first step and the
-reference's duration. bakebot-up respawns the killed node; the recipe must go on by itself (the
+chosen by a seeded random generator, at a random moment of a random motion step of the reference
+(counted from that step's first motion in the run itself, so a slow run still gets its kill). bakebot-up respawns the killed node; the recipe must go on by itself (the
 bridge restores its world checkpoint, the executive resumes from its journal).
 
 Per run it reports the seed, the kill (node, when, the step then running), the outcome, the final
@@ -285,10 +285,52 @@ def same_food(dish: dict, reference: dict) -> bool:
     return food(dish) == food(reference)
 
 
-def random_kill(seed: int, span_s: float) -> Kill:
-    """The seeded kill of one run: which node, and when after the first step (0.5 s .. 95% of span_s)."""
+@dataclass(frozen=True)
+class MotionStep:
+    """A step of the reference run that moved the robot: its primitive, which such step it was (nth), and
+    how long its motions ran (first motion status to the next step's first status)."""
+
+    primitive: str
+    nth: int
+    duration_s: float
+
+
+def motion_steps(statuses: list) -> list[MotionStep]:
+    """The reference run's motion steps, in order, from its /recipe/status messages."""
+    first: dict[int, tuple[str, float]] = {}
+    starts: dict[int, float] = {}
+    end = None
+    for m in statuses:
+        starts.setdefault(m.step_index, _stamp(m))
+        if m.state == 'running' and m.primitive and _MOTION.search(m.message):
+            first.setdefault(m.step_index, (m.primitive, _stamp(m)))
+        if m.state in TERMINAL:
+            end = _stamp(m)
+    order = sorted(starts)
+    out: list[MotionStep] = []
+    seen: dict[str, int] = {}
+    for i, step in enumerate(order):
+        if step not in first:
+            continue
+        primitive, t0 = first[step]
+        t1 = next((starts[s] for s in order[i + 1:]), end if end is not None else t0)
+        seen[primitive] = seen.get(primitive, 0) + 1
+        out.append(MotionStep(primitive, seen[primitive], max(0.0, t1 - t0)))
+    return out
+
+
+def random_kill(seed: int, steps: list[MotionStep]) -> Kill:
+    """The seeded kill of one run: which node, in which motion step of the reference, and how far into it.
+
+    The kill counts from that step's first motion, not from the start of the recipe: under a loaded machine
+    a run takes longer than its reference, and a kill drawn from the reference's clock would land after the
+    recipe ended."""
     rng = random.Random(seed)
-    return Kill(rng.choice(NODES), '', 1, round(rng.uniform(0.5, max(1.0, 0.95 * span_s)), 2))
+    node = rng.choice(NODES)
+    if not steps:
+        return Kill(node, '', 1, 0.5)
+    step = rng.choice(steps)
+    return Kill(node, step.primitive, step.nth, round(rng.uniform(0.0, 0.8 * step.duration_s), 2))
 
 
 def summary(runs: list[RunRecord]) -> dict:
@@ -325,10 +367,12 @@ def main(argv: list[str] | None = None) -> int:
     try:
         ref = g.run(text, f'chaos-reference-{os.getpid()}', timeout_s=args.timeout)
         print(f'reference: {ref.outcome} in {ref.duration_s:.0f} s, dish {ref.dish}', flush=True)
-        span = ref.duration_s
+        steps = motion_steps(g.statuses(ref.name))
+        print(f'reference motion steps: {", ".join(f"{m.primitive}#{m.nth} {m.duration_s:.0f} s" for m in steps)}',
+              flush=True)
         for i in range(args.n):
             seed = args.seed * 1000 + i
-            r = g.run(text, f'chaos-{args.seed}-{i}', [random_kill(seed, span)], seed, ref.dish, args.timeout)
+            r = g.run(text, f'chaos-{args.seed}-{i}', [random_kill(seed, steps)], seed, ref.dish, args.timeout)
             runs.append(r)
             print(f'run {i} seed {seed}: kill {r.describe_kills()} -> {r.outcome}; same dish {r.same_dish}; '
                   f'help {len(r.help_asked)}; {r.duration_s:.0f} s', flush=True)
