@@ -106,6 +106,9 @@ KEEPS = frozenset(['store', 'keep', 'serve', 'refrigerate leftovers'])
 NOT_VERBS = frozenset(['pan', 'tin', 'sheet', 'dish', 'once', 'tray'])
 #: Participles the tagger reads as verbs that only ever describe a food ("ground black pepper").
 ADJECTIVE_SURFACES = frozenset(['ground'])
+#: First words of a sentence that describes rather than asks, when the parser found no verb in it.
+PRONOUN_SUBJECTS = frozenset(['there', 'this', 'these', 'that', 'those', 'it', 'they', 'its'])
+NOUN_ENDING = re.compile(r'(?:ment|tion|ness|ity)s?$')
 #: Verbs that take another verb's infinitive as their object, not as a purpose ("continue to stir").
 CATENATIVES = frozenset(['continue', 'begin', 'start', 'try', 'remember', 'need', 'want', 'use', 'be', 'allow',
                          'let', 'help', 'make', 'take care'])
@@ -507,6 +510,8 @@ def _leading_verb(ctx: F.SentenceContext, families: tuple[dict, dict] | None = N
     if not m or NOT_AN_ACTION.match(ctx.text) or any(x.start == m.start(1) for x in ctx.mentions):
         return []
     word = m.group(1).lower()
+    if word in PRONOUN_SUBJECTS or NOUN_ENDING.search(word):
+        return []                      # "There should be no lumps.", "Arrangement of rolls will look like ..."
     if word in F.STOP or len(word) < 3 or word in SUBORDINATORS or word in NOT_VERBS:
         lemmas = (families or load_families())[1]
         lead = re.match(r'[^,;.]{0,60},\s*([A-Za-z]+)', ctx.text)
@@ -539,6 +544,7 @@ def _coordinated_ops(ctx: F.SentenceContext, verbs: Sequence[dict]) -> list[dict
 
 
 CONTINUE_BAKING = re.compile(r'\bcontinue\s+(?:to\s+)?(bak\w*|roast\w*|cook\w*)', re.I)
+CONTINUE_OTHER = re.compile(r'\bcontinue\s+(?:to\s+)?(?!bak|roast|cook|until|for|with|on|in|at|the|a\b)([a-z]{3,})', re.I)
 
 
 def _continued_bake(ctx: F.SentenceContext, verbs: Sequence[dict]) -> list[dict]:
@@ -556,7 +562,25 @@ def _continued_bake(ctx: F.SentenceContext, verbs: Sequence[dict]) -> list[dict]
         v = _synthesized(ctx, m.group(1), m.start(1), False)
         v.update(lemma='bake', lemma_untrimmed='bake')
         out.append(v)
+    lemmas = load_families()[1]
+    for m in CONTINUE_OTHER.finditer(ctx.text):   # "Continue to boil for 5 minutes", "continue stirring"
+        if CONTINUE_BAKING.match(m.group()) or m.start(1) in starts:
+            continue
+        v = _synthesized(ctx, m.group(1), m.start(1), False)
+        v.update(lemma=_base_form(m.group(1).lower(), lemmas), lemma_untrimmed=_base_form(m.group(1).lower(), lemmas))
+        out.append(v)
     return out
+
+
+def _base_form(word: str, lemmas: dict) -> str:
+    """'stirring' -> 'stir', 'beating' -> 'beat', 'baking' -> 'bake': the first reading the kitchen knows."""
+    if not word.endswith('ing') or len(word) < 6:
+        return word
+    stem = word[:-3]
+    for form in (stem, stem + 'e', stem[:-1] if len(stem) > 2 and stem[-1] == stem[-2] else None):
+        if form and form in lemmas:
+            return form
+    return stem
 
 
 def _missed_greasing(ctx: F.SentenceContext, verbs: Sequence[dict]) -> list[dict]:

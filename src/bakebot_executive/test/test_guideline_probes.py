@@ -107,6 +107,12 @@ PROBES = [
     (['butter', 'sugar'], 'Beat the butter and sugar.', 'Scrape down the bowl now and then.', ['human']),
     (['strawberries', 'cream'], 'Whip the cream.', 'Arrange the strawberries in a ring.', ['human']),
     (['potatoes', 'butter'], 'Boil the potatoes until tender. Drain and cool.', 'Put in a large bowl and mash with a fork.', ['pour(potatoes, bowl)', 'human']),
+    # a continued verb ("Continue to boil"), sentences that describe ("There should be ...")
+    (['sugar', 'water'], 'Put the sugar and water in a saucepan.', 'Continue to boil for 5 minutes.', ['human']),
+    (['flour', 'butter', 'sugar'], 'Mix the flour and sugar.', 'Continue stirring until smooth.', ['mix(bowl)']),
+    (['flour', 'butter', 'sugar'], 'Mix the flour and sugar. Add the butter.', 'Continue beating for 3 minutes.', ['mix(bowl)']),
+    (['flour', 'butter'], 'Rub the butter into the flour.', 'There should be no lumps of butter left.', []),
+    (['flour', 'butter'], 'Rub the butter into the flour.', 'Preparation of the dough takes ten minutes.', []),
 ]
 
 
