@@ -296,6 +296,26 @@ def _override(params: Sequence[Param], new: Param) -> tuple[Param, ...]:
     return tuple(p for p in params if p.name != new.name) + (new,)
 
 
+#: The furthest the bridge tilts a bowl (PARAMS.md: pouring_angle_* in (0, pi/2]).
+BRIDGE_MAX_TILT_RAD = math.pi / 2
+
+
+def _within_bridge_tilt(params: Sequence[Param], sprinkle: bool = False) -> tuple[Param, ...]:
+    """The AKG's pouring profiles tip powders and solids past horizontal (100-135 deg); the bridge's bowl
+    stops at pi/2, where all of a powder runs out too. A pour's angles are clamped there (their source says
+    so). A sprinkle's are dropped: tipped to pi/2 a bowl empties, and the bridge's own shallow sprinkling
+    tilt is the nearer reading of a shaker held upside down."""
+    out = tuple(params)
+    for p in params:
+        if p.name in ('pouring_angle_max', 'pouring_angle_min') and p.numeric is not None and \
+                p.numeric > BRIDGE_MAX_TILT_RAD:
+            out = tuple(q for q in out if q.name != p.name)
+            if not sprinkle:
+                out += (Param.number(p.name, BRIDGE_MAX_TILT_RAD, p.unit or 'rad',
+                                     f'{p.source}, clamped from {p.value} to the bridge limit'),)
+    return out
+
+
 def _mise_op(ingredients: Sequence[str], consistencies: Mapping[str, str]) -> MotionOp:
     params: list[Param] = []
     for ing in ingredients:
@@ -355,7 +375,7 @@ def motion_model(bp: BakingPrimitive, world: WorldView, ctx: PlanContext) -> tup
         orient = next_orientation(d.grasp_orientations, ctx.failed_orientations, ctx.attempt)
         p = _with_defaults(params, [Param.number('pouring_angle_max', d.pouring_angle_max_rad, 'rad', 'default'),
                                     Param.number('pouring_duration', d.pouring_duration_s, 's', 'default')])
-        p = _override(p, Param.symbol('grasp_orientation', orient, 'planner'))
+        p = _within_bridge_tilt(_override(p, Param.symbol('grasp_orientation', orient, 'planner')))
         ops = [MotionOp(MotionPrimitive('pour', ing, dst, p),
                         Strips(pre=frozenset({('present', ing)}), add=frozenset({('contains', dst, ing)})))]
         if _world_was_reset(ing, world):
@@ -417,7 +437,7 @@ def motion_model(bp: BakingPrimitive, world: WorldView, ctx: PlanContext) -> tup
     if name == 'sprinkle':
         ing = norm_name(_arg(a, 'ingredient'))
         dst = norm_name(_arg(a, 'destination', COOKIE_SHEET))
-        ops = [MotionOp(MotionPrimitive('sprinkle', ing, dst, tuple(params)),
+        ops = [MotionOp(MotionPrimitive('sprinkle', ing, dst, _within_bridge_tilt(params, sprinkle=True)),
                         Strips(pre=frozenset({('present', ing)}), add=frozenset({('contains', dst, ing)})))]
         if _world_was_reset(ing, world):
             ops.append(_restock(ing, ctx))

@@ -1,4 +1,6 @@
 """Baking primitives: plan-level rules (kitchen.py's), world predicates, motion planning and replanning."""
+import math
+
 import pytest
 
 from bakebot_executive.machine import assemble, effects, precondition
@@ -77,6 +79,20 @@ def test_pour_plan_uses_first_orientation_and_next_on_retry():
     assert plan_motions(bp, w, ctx2).motions[0].param('grasp_orientation').value == '3'
     ctx3 = retry_context(ctx2, plan_motions(bp, w, ctx2).motions[0])
     assert plan_motions(bp, w, ctx3).motions[0].param('grasp_orientation').value == '6'
+
+
+def test_akg_tilts_past_horizontal_are_clamped_for_a_pour_and_dropped_for_a_sprinkle():
+    # the AKG's powder profile (45..100 deg) and sprinkling profile (100..135 deg): the bridge stops at pi/2
+    powder = [Param.number('pouring_angle_min', 0.7854, 'rad', 'akg'), Param.number('pouring_angle_max', 1.7453, 'rad', 'akg')]
+    w = world(flour=(['flour'], 10), mixing_bowl=([], 0), cookie_sheet=([], 0))
+    m = plan_motions(make_baking_primitive('pour', {'ingredient': 'flour'}, powder), w, PlanContext()).motions[0]
+    assert m.param('pouring_angle_max').numeric == pytest.approx(math.pi / 2)
+    assert 'clamped from 1.7453' in m.param('pouring_angle_max').source
+    assert m.param('pouring_angle_min').numeric == 0.7854 and m.param('pouring_angle_min').source == 'akg'
+    shaken = [Param.number('pouring_angle_min', 1.7453, 'rad', 'akg'), Param.number('pouring_angle_max', 2.3562, 'rad', 'akg')]
+    s = plan_motions(make_baking_primitive('sprinkle', {'ingredient': 'flour', 'destination': 'cookie_sheet'}, shaken),
+                     w, PlanContext()).motions[0]
+    assert s.param('pouring_angle_max') is None and s.param('pouring_angle_min') is None
 
 
 def test_next_orientation_cycles_when_all_failed():
