@@ -48,6 +48,17 @@ def test_preheat_reaches_the_temperature_and_wait_advances_the_clock(prims):
     assert abs(w.oven.temperature_c - 180.0) < 5.0   # the thermostat holds it
 
 
+def test_preheat_shuts_a_door_left_open_before_it_heats(prims):
+    # a bake that failed after opening the door left it open; the oven then never reached its setpoint
+    w = prims.w
+    prims.open_door('oven')
+    assert w.door_angle('oven') >= w.cfg['oven']['door_open_min_rad']
+    r = prims.run('preheat', 'oven', '', {'temperature_c': 200.0})
+    assert r.success, r.failure_reason
+    assert w.door_angle('oven') <= w.cfg['oven']['door_closed_max_rad']
+    assert w.oven.temperature_c >= 200.0 - w.cfg['oven']['preheat_tolerance_c']
+
+
 def test_mise_en_place_then_pour_moves_the_particles(prims):
     fb = []
     r = prims.run('mise_en_place', '', '', {'ingredient': 'butter', 'ingredient_2': 'Brown Sugar'},

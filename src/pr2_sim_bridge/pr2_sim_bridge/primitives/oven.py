@@ -23,6 +23,9 @@ class OvenPrimitives(ApplianceHandling):
         if oven.steady_state_c(False) < t_c:
             raise StepFailed(f'the oven cannot reach {t_c:.0f} degC (max {oven.steady_state_c(False):.0f})')
         self._plan_steps(2)
+        if self.w.door_angle('oven') > self.w.cfg['oven']['door_closed_max_rad']:
+            # a failed bake or a restore can leave the door open: no oven heats so
+            self.close_door('r', 'oven')
         self._step('set_thermostat', f'{t_c:.0f} degC')
         oven.setpoint_c = t_c
         self.w.bake_target_c = t_c
