@@ -64,6 +64,9 @@ mixing:                          # "mixed" = the mixing index of the bowl's part
   cell_m: 0.03                   # lacey: cubic cells in the bowl frame
   min_per_cell: 3                # lacey: cells with fewer particles are left out
   max_extra_rounds: 4            # more rounds of the same circles while the index is below the threshold
+  alternate: true                # circles alternate direction each repetition (one-way circles swirl the bowl round as one body)
+  radii: [1.0, 0.5]              # fractions of the circle's radius, one per repetition in turn: the small one sweeps the centre
+  blade_yaw: fixed               # fixed: the grasp's world yaw | tangent: the face turns normal to the motion (pr2-bench mixing: no better, ~1.6x the CPU)
 
 ingredient_bowl:
   inner_radius_m: 0.055

@@ -17,6 +17,7 @@ noise). Pure numpy: no world, no ROS.
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -104,3 +105,71 @@ def neighbour_index(points, labels, k: int = 6) -> MixingIndex:
         per[name] = float(np.clip(other[m].sum() / expected[m].sum(), 0.0, 1.0))
     value = float(np.clip(other.sum() / expected.sum(), 0.0, 1.0))
     return MixingIndex(value, per, n, 0)
+
+
+def stir_path(rho: float, reps: int, motion: str = 'circular', n: int = 16,
+              blade: str = 'fixed', alternate: bool = True, radii=(1.0,),
+              max_turn: float = 0.5) -> tuple[np.ndarray, np.ndarray]:
+    """Waypoints of the stirring blade in the bowl's horizontal plane: offsets (N, 2) from the centre and
+    the blade's yaw (N,) for the gripper frame.
+
+    Circles (or orbits: a small circle whose centre travels round the bowl) alternate direction every
+    repetition, as a cook's do: one-way circles spin the contents up into a solid-body swirl that carries
+    every grain along its own circle, and a reversal breaks it (``alternate=False``: all one way). With ``blade='tangent'`` the yaw turns the
+    blade so its face stays normal to the direction of motion (yaw 0 = face normal along +y at the +x point
+    of the circle); a blade held at one world yaw (``blade='fixed'``, yaw 0) moves edge-on for half of each
+    circle and sweeps few grains there. The blade is symmetric, so a yaw is kept within pi of the previous
+    one and the wrist winds back with the alternating circles instead of accumulating turns; it turns by at
+    most ``max_turn`` (rad) from one waypoint to the next. ``radii`` (fractions of ``rho``, cycled one per
+    repetition) take the blade inwards too: one circle sweeps only an annulus a blade wide, and the grains at
+    the centre move only when something pushes them there.
+    """
+    if reps < 1 or n < 4:
+        raise ValueError('reps must be >= 1 and n >= 4')
+    if blade not in ('tangent', 'fixed'):
+        raise ValueError(f"blade must be 'tangent' or 'fixed', not {blade!r}")
+    radii = [float(f) for f in radii] or [1.0]
+    if not all(0.0 < f <= 1.0 for f in radii):
+        raise ValueError('radii are fractions of rho in (0, 1]')
+    orbital = motion in ('orbital', 'folding')
+    offs, yaws = [], []
+    prev_yaw = 0.0
+    for r in range(reps):
+        s = -1.0 if alternate and r % 2 else 1.0
+        rr = rho * radii[r % len(radii)]
+        r_small = 0.3 * rr
+        big = rr - r_small
+        for k in range(1, n + 1):
+            a = s * 2 * math.pi * k / n
+            if orbital:
+                # the orbit's centre keeps travelling round the bowl: a full orbit cycle takes three circles
+                b = (2 * math.pi * r + 2 * math.pi * k / n) / 3
+                off = (big * math.cos(b) + r_small * math.cos(a), big * math.sin(b) + r_small * math.sin(a))
+                tan = (-big / 3 * math.sin(b) - s * r_small * math.sin(a), big / 3 * math.cos(b) + s * r_small * math.cos(a))
+            else:
+                off = (rr * math.cos(a), rr * math.sin(a))
+                tan = (-s * math.sin(a), s * math.cos(a))
+            offs.append(off)
+            if blade == 'fixed':
+                yaws.append(0.0)
+                continue
+            yaw = math.atan2(-tan[0], tan[1])           # face normal (gripper y) along the motion
+            yaw += math.pi * round((prev_yaw - yaw) / math.pi)
+            # where an orbit's small circle turns against its travel the tangent swings fast: the blade
+            # lags there rather than ask the wrist for a jump
+            yaw = prev_yaw + max(-max_turn, min(max_turn, yaw - prev_yaw))
+            yaws.append(yaw)
+            prev_yaw = yaw
+    return np.array(offs, float), np.array(yaws, float)
+
+
+def sweep_face_fraction(offsets, yaws) -> float:
+    """Mean |cos| of the angle between the blade's face normal (gripper y at ``yaw``) and the direction of
+    motion between consecutive waypoints: 1 = always face-on, 2/pi ~ 0.64 = a fixed blade on circles."""
+    offs = np.asarray(offsets, float)
+    d = np.diff(offs, axis=0)
+    norm = np.linalg.norm(d, axis=1)
+    keep = norm > 1e-12
+    mid = np.asarray(yaws, float)[1:]
+    normal = np.stack([-np.sin(mid), np.cos(mid)], axis=1)
+    return float(np.mean(np.abs(np.sum(normal[keep] * d[keep], axis=1)) / norm[keep]))

@@ -19,6 +19,7 @@ import os
 import time
 from pathlib import Path
 
+import numpy as np
 import yaml
 
 ROOT = Path(__file__).resolve().parents[3]
@@ -56,8 +57,10 @@ def bridge_goals(plan) -> list[tuple[str, str, str, dict]]:
     return goals
 
 
-def run_recipe(ref: str, inferencer, senses, log=print) -> dict:
-    """Plan one recipe and run it in a fresh world; the split real-time factors."""
+def run_recipe(ref: str, inferencer, senses, log=print, mixing: dict | None = None,
+               until_last_mix: bool = False) -> dict:
+    """Plan one recipe and run it in a fresh world; the split real-time factors. ``mixing`` overrides
+    kitchen.yaml's ``mixing`` keys; ``until_last_mix`` stops after the plan's last mix."""
     from bakebot_executive import inference
 
     from .primitives import Primitives
@@ -66,7 +69,12 @@ def run_recipe(ref: str, inferencer, senses, log=print) -> dict:
     parsed, _ = inference.parse(recipe_text(ref))
     plan = inferencer.infer(parsed, senses=senses)
     goals = bridge_goals(plan)
+    if until_last_mix:
+        last = max((i for i, g in enumerate(goals) if g[0] == 'mix'), default=len(goals) - 1)
+        goals = goals[:last + 1]
     world = World()
+    if mixing:
+        world.cfg.setdefault('mixing', {}).update(mixing)
     prims = Primitives(world)
     waits = {'sim': 0.0, 'wall': 0.0, 'cpu': 0.0}
     original = world.advance_clock
@@ -137,29 +145,58 @@ def run_rtf(args) -> dict:
     return out
 
 
+def _blade_variant(name: str) -> dict:
+    """``fixed-oneway`` / ``tangent-alternate-inout`` / ... -> kitchen.yaml mixing overrides."""
+    parts = name.split('-')
+    blade, way, extra = parts[0], parts[1] if len(parts) > 1 else '', parts[2:]
+    if blade not in ('fixed', 'tangent') or way not in ('oneway', 'alternate') or extra not in ([], ['inout']):
+        raise ValueError(f'variant {name!r}: <fixed|tangent>-<oneway|alternate>[-inout]')
+    return {'blade_yaw': blade, 'alternate': way == 'alternate', 'radii': [1.0, 0.5] if extra else [1.0]}
+
+
 def run_mixing(args) -> dict:
-    """``pr2-bench mixing``: the mixing index before and after each mix of a recipe's inferred plan."""
+    """``pr2-bench mixing``: the mixing index before and after each mix of a recipe's inferred plan, for each
+    stirring variant (``--variants``) in the same run."""
     from bakebot_executive import inference
     inferencer = inference.PlanInferencer.load_default()
     senses, _ = inference.default_core_of()
-    r = run_recipe(args.recipe, inferencer, senses)
-    mixes = [dict(step['data'], outcome=step['outcome'], target=step['target'], n=k + 1)
-             for k, step in enumerate(s for s in r['steps'] if s['primitive'] == 'mix')]
-    threshold = next((m['mixing_threshold'] for m in mixes if 'mixing_threshold' in m), float('nan'))
-    print(f"{args.recipe}: {len(mixes)} mixes (mixed at index >= {threshold:.2f}, "
-          f"kitchen.yaml mixing.index / threshold)")
-    print(f"{'mix':>4s} {'before':>7s} {'after':>7s} {'extra rounds':>13s} {'outcome':>10s}  per ingredient after")
+    variants = [v for v in (getattr(args, 'variants', '') or '').split(',') if v] or ['']
 
     def fmt(v):
         return '   -' if v is None else f'{v:7.3f}'
-    for m in mixes:
-        per = ', '.join(f'{k} {v:.2f}' for k, v in sorted((m.get('mixing_index_per_ingredient') or {}).items())
-                        if v is not None)
-        print(f"{m['n']:4d} {fmt(m.get('mixing_index_before'))} {fmt(m.get('mixing_index_after'))} "
-              f"{m.get('extra_rounds', 0):13d} {m['outcome']:>10s}  {per}")
-    out = {'recipe': args.recipe, 'mixes': mixes, 'threshold': threshold,
-           'steps_ok': r['ok'], 'steps': r['n'], 'load_1min': os.getloadavg()[0]}
-    print(f"steps ok {r['ok']}/{r['n']} (load {out['load_1min']:.1f})")
+    runs = []
+    for variant in variants:
+        over = _blade_variant(variant) if variant else {}
+        r = run_recipe(args.recipe, inferencer, senses, mixing=over,
+                       until_last_mix=bool(getattr(args, 'until_last_mix', False)))
+        mixes = [dict(step['data'], outcome=step['outcome'], target=step['target'], n=k + 1)
+                 for k, step in enumerate(s for s in r['steps'] if s['primitive'] == 'mix')]
+        threshold = next((m['mixing_threshold'] for m in mixes if 'mixing_threshold' in m), float('nan'))
+        print(f"{args.recipe} [{variant or 'kitchen.yaml'}]: {len(mixes)} mixes (mixed at index >= {threshold:.2f}, "
+              f"kitchen.yaml mixing.index / threshold)")
+        print(f"{'mix':>4s} {'before':>7s} {'after':>7s} {'extra rounds':>13s} {'outcome':>10s} {'kept':>6s}"
+              f"  per ingredient after")
+        for m in mixes:
+            per = ', '.join(f'{k} {v:.2f}' for k, v in sorted((m.get('mixing_index_per_ingredient') or {}).items())
+                            if v is not None)
+            print(f"{m['n']:4d} {fmt(m.get('mixing_index_before'))} {fmt(m.get('mixing_index_after'))} "
+                  f"{m.get('extra_rounds', 0):13d} {m['outcome']:>10s} {m.get('containment', float('nan')):6.3f}  {per}")
+        print(f"steps ok {r['ok']}/{r['n']}; pour transfer min "
+              f"{min(r['pour_transfer'], default=float('nan')):.3f}, mix containment min "
+              f"{min(r['mix_containment'], default=float('nan')):.3f}; motion CPU {r['motion_cpu_s']:.1f} s")
+        runs.append({'variant': variant, 'mixing': over, 'mixes': mixes, 'threshold': threshold,
+                     'steps_ok': r['ok'], 'steps': r['n'], 'pour_transfer': r['pour_transfer'],
+                     'mix_containment': r['mix_containment'], 'motion_cpu_s': r['motion_cpu_s']})
+    out = dict(runs[0], recipe=args.recipe, runs=runs, load_1min=os.getloadavg()[0])
+    if len(runs) > 1:
+        print(f"{'variant':20s} {'first-try passes':>17s} {'min after':>10s} {'mean after':>11s} {'extra rounds':>13s}")
+        for run in runs:
+            after = [m['mixing_index_after'] for m in run['mixes'] if m.get('mixing_index_after') is not None]
+            first = sum(1 for m in run['mixes'] if m['outcome'] == 'succeeded' and not m.get('extra_rounds'))
+            print(f"{run['variant']:20s} {first:>10d}/{len(run['mixes']):<6d} "
+                  f"{min(after, default=float('nan')):10.3f} {float(np.mean(after)) if after else float('nan'):11.3f} "
+                  f"{sum(m.get('extra_rounds', 0) for m in run['mixes']):13d}")
+    print(f"load {out['load_1min']:.1f}")
     return out
 
 
@@ -167,6 +204,11 @@ def add_mixing_arguments(parser) -> None:
     """Options of ``pr2-bench mixing``."""
     parser.add_argument('--recipe', default='recipes/afghan_biscuits.txt',
                         help='recipe file (relative to the repository) or own/<annotated recipe>')
+    parser.add_argument('--variants', default='',
+                        help='comma-separated stirring variants run one after the other on the same plan: '
+                             '<fixed|tangent>-<oneway|alternate>[-inout] (blade yaw, circle direction, every other circle '
+                             'at half the radius); default: kitchen.yaml')
+    parser.add_argument('--until-last-mix', action='store_true', help="stop after the plan's last mix (no bake)")
 
 
 def add_rtf_arguments(parser) -> None:

@@ -35,3 +35,28 @@ def test_one_ingredient_or_nothing():
         lacey_index(np.zeros((3, 3)), ['a', 'b'])
     with pytest.raises(ValueError):
         neighbour_index(np.zeros((3, 3)), ['a', 'b', 'a'], k=0)
+
+
+def test_stir_path_alternates_and_a_tangent_blade_turns_face_on_and_unwinds():
+    from pr2_sim_bridge.mixing import stir_path, sweep_face_fraction
+    for motion in ('circular', 'orbital'):
+        offs, yaws = stir_path(0.05, 10, motion, blade='tangent')
+        start = np.array([[0.05, 0.0]])
+        assert np.all(np.linalg.norm(offs, axis=1) <= 0.05 + 1e-9)
+        # face normal along the motion nearly throughout (16 waypoints a circle: cos(11.25 deg) at worst)
+        assert sweep_face_fraction(np.vstack([start, offs]), np.concatenate([[0.0], yaws])) > 0.9
+        # the wrist winds back with the alternating circles: no ten full turns to undo at the end
+        assert np.max(np.abs(yaws)) < 3 * np.pi
+        # the yaw changes smoothly (a blade flipping by pi would sweep the bowl sideways)
+        assert np.max(np.abs(np.diff(yaws))) < 0.6
+    # the old stir: the blade at one world yaw goes edge-on for half of each circle
+    offs, yaws = stir_path(0.05, 10, 'circular', blade='fixed', alternate=False)
+    assert np.all(yaws == 0.0)
+    assert sweep_face_fraction(np.vstack([[[0.05, 0.0]], offs]), np.concatenate([[0.0], yaws])) < 0.7
+    # circles alternate direction (by default), every other one smaller with radii
+    one, yaws = stir_path(0.05, 2, 'circular', n=16)
+    assert one[3, 1] > 0 > one[16 + 3, 1] and np.all(yaws == 0.0)
+    one, _ = stir_path(0.05, 4, 'circular', n=16, radii=[1.0, 0.5])
+    assert np.allclose(np.linalg.norm(one, axis=1), np.repeat([0.05, 0.025, 0.05, 0.025], 16))
+    with pytest.raises(ValueError):
+        stir_path(0.05, 2, blade='sideways')

@@ -134,6 +134,10 @@ def test_mix_measures_the_index_and_cool_and_refrigerate_move_the_sheet(prims):
     assert r.success == (after >= threshold)
     assert (w.objects['mixing_bowl'].state == 'mixed') == (after >= threshold)
     assert w.mixing_index('mixing_bowl').value == pytest.approx(after, abs=0.05)
+    # the spatula's tip went round once each way, measured in the world (one-way circles swirl the bowl
+    # round as one body)
+    assert r.data['turns_anticlockwise'] == pytest.approx(1.0, abs=0.15), r.detail
+    assert r.data['turns_clockwise'] == pytest.approx(1.0, abs=0.15), r.detail
     # the sheet: onto the rack, time passes, back; into the fridge behind its door, back
     t0 = w.sim_time
     r = prims.run('cool', 'cookie_sheet', '', {'duration': 300})

@@ -5,9 +5,46 @@ import math
 
 import numpy as np
 
+from ..mixing import stir_path
 from ..motion import quat_from_axes, quat_matrix
 from .base import StepFailed, num_param
 from .handling import Handling
+
+
+def blade_quat(yaw: float) -> np.ndarray:
+    """Gripper quaternion of the spatula held blade down, turned by ``yaw`` about the vertical (yaw 0: the
+    grasp from the stand, blade face normal along world +y)."""
+    return quat_from_axes([0, 0, -1], [-math.sin(yaw), math.cos(yaw), 0])
+
+
+def blade_face_on(tips, normals, min_step_m: float = 0.002) -> float:
+    """How squarely the blade met the grains: mean |cos| between its face normal and the horizontal motion of
+    its tip, over moves of at least ``min_step_m`` (1 = face-on throughout; ~0.64 for a blade held at one yaw
+    on circles). NaN when the tip hardly moved."""
+    tips = np.asarray(tips, float).reshape(-1, 3)
+    normals = np.asarray(normals, float).reshape(-1, 3)
+    cos, last = [], 0
+    for i in range(1, len(tips)):
+        d = tips[i, :2] - tips[last, :2]
+        dist = float(np.linalg.norm(d))
+        if dist < min_step_m:
+            continue
+        nrm = normals[i, :2]
+        if np.linalg.norm(nrm) > 1e-9:
+            cos.append(abs(float(nrm @ d)) / (dist * float(np.linalg.norm(nrm))))
+        last = i
+    return float(np.mean(cos)) if cos else float('nan')
+
+
+def turns_each_way(tips, centre) -> tuple[float, float]:
+    """Full turns the blade tip made about the bowl's vertical axis through ``centre``: (anticlockwise,
+    clockwise), from the tip positions recorded while stirring."""
+    tips = np.asarray(tips, float).reshape(-1, 3)
+    if len(tips) < 2:
+        return 0.0, 0.0
+    ang = np.unwrap(np.arctan2(tips[:, 1] - centre[1], tips[:, 0] - centre[0]))
+    d = np.diff(ang)
+    return float(d[d > 0].sum() / (2 * math.pi)), float(-d[d < 0].sum() / (2 * math.pi))
 
 
 class MixPrimitives(Handling):
@@ -50,27 +87,20 @@ class MixPrimitives(Handling):
         rho = frac * g['inner_radius'] - sp['blade'][0] / 2
         rho = max(0.01, rho)
         self._step(f'mix_{motion}', f'{reps} x radius {rho:.3f} m ({frac:.2f} of the bowl radius)')
-        way = []
-        n = 16
-        for k in range(1, reps * n + 1):
-            a = 2 * math.pi * k / n
-            if motion in ('orbital', 'folding'):
-                # an orbit: a small circle whose centre travels round the bowl
-                r_small = 0.3 * rho
-                big = rho - r_small
-                off = np.array([big * math.cos(a / 3) + r_small * math.cos(a),
-                                big * math.sin(a / 3) + r_small * math.sin(a), 0])
-            else:
-                off = np.array([rho * math.cos(a), rho * math.sin(a), 0])
-            way.append((depth + off, quat))
-        # move out to the circle first
-        self._ok(self.m.move_cartesian('r', way[-1][0], quat, step_m=0.01), 'spatula to the circle')
-        tips = []
-        def record(_w=None):
-            sp_pos, _ = self.w.pose('spatula')
-            tips.append(sp_pos - np.array([0, 0, sp['length']]))
-        self.m.step_cb = record
         mc = self.w.cfg.get('mixing', {})
+        blade = str(mc.get('blade_yaw', 'fixed'))
+        offs, yaws = stir_path(rho, reps, motion, blade=blade, alternate=bool(mc.get('alternate', True)),
+                               radii=mc.get('radii', [1.0]))
+        way = [(depth + np.array([o[0], o[1], 0.0]), blade_quat(y)) for o, y in zip(offs, yaws)]
+        # move out to where the path starts (angle 0, where the tangent's yaw is 0 too)
+        self._ok(self.m.move_cartesian('r', depth + np.array([rho, 0.0, 0.0]), blade_quat(0.0), step_m=0.01),
+                 'spatula to the circle')
+        tips, faces = [], []
+        def record(_w=None):
+            sp_pos, sp_q = self.w.pose('spatula')
+            tips.append(sp_pos - np.array([0, 0, sp['length']]))
+            faces.append(quat_matrix(sp_q)[:, 1])      # the blade's thin axis: its face normal
+        self.m.step_cb = record
         threshold = float(mc.get('threshold', 0.85))
         extra = 0
         try:
@@ -85,7 +115,7 @@ class MixPrimitives(Handling):
         finally:
             self.m.step_cb = None
         self._step('lift_spatula', '')
-        self._ok(self.m.move_cartesian('r', above, quat), 'lift spatula')
+        self._ok(self.m.move_cartesian('r', above, way[-1][1]), 'lift spatula')
         self.w.step(int(0.3 / self.w.dt))
         self.w.sleep()            # the batter rests: it rides in the held bowl until it is set down
         self.return_utensil('r', 'spatula')
@@ -102,6 +132,8 @@ class MixPrimitives(Handling):
         moved = float(np.mean(np.linalg.norm(pts1 - pts0, axis=1) > 0.01)) if len(pts0) == len(pts1) else 0.0
         tips = np.array(tips) if tips else np.zeros((0, 3))
         inside = float(np.mean(self.w.inside_bowl(target, tips))) if len(tips) else 0.0
+        face_on = blade_face_on(tips, faces)
+        ccw, cw = turns_each_way(tips, c)
         self.metrics['mix_containment'].append(contain)
         sel, pts = self.w.particle_positions()
         for pt, in_bowl in zip(sel, self.w.inside_bowl(target, pts)):
@@ -119,8 +151,10 @@ class MixPrimitives(Handling):
                  f' at {frac:.2f} of the radius; mixing index {fmt(index_before)} -> ' \
                  f'{fmt(index_after)} (mixed at {threshold:.2f}); {n1}/{n0} particles stayed in {target} ' \
                  f'({contain * 100:.1f}%), {moved * 100:.0f}% of the grains moved, spatula tip inside the bowl ' \
-                 f'{inside * 100:.0f}% of the time'
-        data = {'containment': contain, 'moved_fraction': moved, 'tip_inside': inside,
+                 f'{inside * 100:.0f}% of the time, {ccw:.1f} turns anticlockwise and {cw:.1f} clockwise, ' \
+                 f'blade face-on {face_on:.2f}'
+        data = {'containment': contain, 'moved_fraction': moved, 'tip_inside': inside, 'blade_face_on': face_on,
+                'turns_anticlockwise': ccw, 'turns_clockwise': cw,
                 'mixing_index_before': index_before.value, 'mixing_index_after': index_after.value,
                 'mixing_index_per_ingredient': index_after.per_ingredient,
                 'mixing_threshold': threshold, 'extra_rounds': extra}
