@@ -153,6 +153,37 @@ def test_mix_measures_the_index_and_cool_and_refrigerate_move_the_sheet(prims):
     assert w.objects['cookie_sheet'].holder == 'table'
 
 
+def test_a_mix_that_did_not_mix_leaves_the_grains_as_they_were(prims):
+    """Only a mix that passed turns what is in the bowl into (sticky) batter. A failed one used to as well,
+    so the executive's retry stirred sticky sugar where the failed mix had left it (issue 13's failing run:
+    0.56 -> 0.83 in three tries, the grains moved fewer at each try)."""
+    w = prims.w
+    mc = w.cfg['mixing']
+    saved = dict(mc)
+    try:
+        assert prims.run('mise_en_place', '', '', {'ingredients': ['butter', 'sugar']}).success
+        for ing in ('butter', 'sugar'):
+            assert prims.run('pour', ing, 'mixing_bowl').success
+        mc.update(threshold=1.01, max_extra_rounds=0)                   # the index is at most 1: cannot pass
+        r = prims.run('mix', 'mixing_bowl', '', {'repetitions': 1})
+        assert not r.success and r.failure_reason.startswith('not mixed'), r.failure_reason
+        in_bowl = [pt for pt, m in zip(*_in_bowl(w)) if m]
+        assert len(in_bowl) == 80 and {pt.state for pt in in_bowl} == {'raw'}
+        assert w.objects['mixing_bowl'].state != 'mixed'
+        mc.update(threshold=0.0)                                        # any index passes
+        assert prims.run('mix', 'mixing_bowl', '', {'repetitions': 1}).success
+        assert {pt.state for pt, m in zip(*_in_bowl(w)) if m} == {'mixed'}
+        assert w.objects['mixing_bowl'].state == 'mixed'
+    finally:
+        mc.clear()
+        mc.update(saved)
+
+
+def _in_bowl(w):
+    sel, pts = w.particle_positions()
+    return sel, w.inside_bowl('mixing_bowl', pts)
+
+
 def test_more_bowls_than_slots_wait_and_are_set_out_as_pours_free_a_slot(prims):
     names = ['flour', 'sugar', 'cocoa', 'salt', 'oats', 'coconut', 'raisins']     # 7 bowls, 6 slots
     r = prims.run('mise_en_place', '', '', {f'ingredient_{i}': n for i, n in enumerate(names)})

@@ -135,15 +135,17 @@ class MixPrimitives(Handling):
         face_on = blade_face_on(tips, faces)
         ccw, cw = turns_each_way(tips, c)
         self.metrics['mix_containment'].append(contain)
-        sel, pts = self.w.particle_positions()
-        for pt, in_bowl in zip(sel, self.w.inside_bowl(target, pts)):
-            if in_bowl:
-                pt.state = 'mixed'   # sticky batter from now on (set when it is woken); keeps its colour
-                if pt.active:
-                    self.w.set_batter_dynamics(pt)
         mixed = index_after.passed(threshold)
         if mixed:
             bowl.state = 'mixed'
+            sel, pts = self.w.particle_positions()
+            for pt, in_bowl in zip(sel, self.w.inside_bowl(target, pts)):
+                if in_bowl:
+                    pt.state = 'mixed'   # sticky batter from now on (set when it is woken); keeps its colour
+                    if pt.active:
+                        self.w.set_batter_dynamics(pt)
+        # a mix that did not pass leaves the grains as they were: had they turned into sticky batter, each
+        # retry would find the sugar stuck where the failed mix left it and mix less than the one before
 
         def fmt(ix):
             return '-' if ix.value is None else f'{ix.value:.2f}'
