@@ -325,6 +325,7 @@ class PlanExecutor:
                 return SUCCEEDED, mplan.note, attempts
             self._log('info', f'step {step.index} attempt {attempts + 1}: {mplan.note}')
             failed: MotionPrimitive | None = None
+            failed_reason = ''
             for motion in mplan.motions:
                 res = self._send(plan, step, motion, attempts, cancel)
                 if res.ok:
@@ -348,12 +349,12 @@ class PlanExecutor:
                     if not self._wait_for_bridge(plan, step, f'step failure: {res.reason}', cancel):
                         return self._gave_up(cancel, history, attempts + 1)
                     return _RESUMED, history[-1], attempts   # the loss costs no try
-                failed = motion
+                failed, failed_reason = motion, res.reason
                 break
             else:
                 return SUCCEEDED, mplan.note + (f' (after: {"; ".join(history)})' if history else ''), attempts + 1
             attempts += 1
-            ctx = retry_context(ctx, failed)
+            ctx = retry_context(ctx, failed, failed_reason)
         return 'human', f'{attempts} tries failed: ' + '; '.join(dict.fromkeys(history[-3:])), attempts
 
     def _send(self, plan: AssembledPlan, step: Step, motion: MotionPrimitive, attempts: int,

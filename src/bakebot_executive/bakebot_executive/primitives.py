@@ -221,6 +221,9 @@ class PlanContext:
     unused_ingredients: tuple[str, ...] = ()
     consistencies: Mapping[str, str] = field(default_factory=dict)
     defaults: Defaults = field(default_factory=Defaults)
+    #: retries that stir a tighter circle: every failed try but a mix that only did not mix (a tighter
+    #: circle sweeps fewer grains: at 0.45 of the radius 6-18% of them moved, and the index fell)
+    tighter: int = 0
 
 
 @dataclass(frozen=True)
@@ -386,12 +389,12 @@ def motion_model(bp: BakingPrimitive, world: WorldView, ctx: PlanContext) -> tup
         by = params_by_name(params)
         radius = by['radius_fraction_max'].numeric if 'radius_fraction_max' in by else None
         radius = d.mix_radius_fraction_max if radius is None else radius
-        radius *= d.retry_radius_scale ** ctx.attempt  # another approach: a tighter circle on retries
+        radius *= d.retry_radius_scale ** ctx.tighter  # another approach: a tighter circle on retries
         p = _with_defaults(params, [Param.symbol('motion', d.mix_motion, 'default'),
                                     Param.number('repetitions', d.mix_repetitions, '1', 'default')])
         src = by['radius_fraction_max'].source if 'radius_fraction_max' in by else 'default'
         p = _override(p, Param.number('radius_fraction_max', round(radius, 4), '1',
-                                      src if ctx.attempt == 0 else f'{src};retry{ctx.attempt}'))
+                                      src if ctx.tighter == 0 else f'{src};retry{ctx.tighter}'))
         return [MotionOp(MotionPrimitive('mix', c, '', p), Strips(add=frozenset({('mixed', c)})))], \
             frozenset({('mixed', c)})
     if name == 'scrape':
@@ -532,9 +535,13 @@ def recipe_parameters(name: str, args: Mapping[str, Any]) -> tuple[Param, ...]:
     return tuple(out)
 
 
-def retry_context(ctx: PlanContext, failed: MotionPrimitive | None) -> PlanContext:
-    """Context for the next attempt after failed (records a failed grasp orientation)."""
+def retry_context(ctx: PlanContext, failed: MotionPrimitive | None, reason: str = '') -> PlanContext:
+    """Context for the next attempt after failed (records a failed grasp orientation; a mix that spilled,
+    left the bowl or failed otherwise is retried on a tighter circle, one that only did not mix yet
+    (the bridge's 'not mixed: ...') on the same circle: stirring on mixes, a tighter circle mixes less)."""
     failed_o = ctx.failed_orientations
     if failed is not None and failed.param('grasp_orientation') is not None:
         failed_o = failed_o + (failed.param('grasp_orientation').value,)
-    return replace(ctx, attempt=ctx.attempt + 1, failed_orientations=failed_o)
+    not_mixed = failed is not None and failed.primitive == 'mix' and reason.startswith('not mixed')
+    return replace(ctx, attempt=ctx.attempt + 1, failed_orientations=failed_o,
+                   tighter=ctx.tighter + (0 if not_mixed else 1))

@@ -145,9 +145,24 @@ def test_preheat_already_at_temperature_is_skipped():
 def test_mix_retry_tightens_the_circle_within_the_akg_bound():
     bp = make_baking_primitive('mix', {}, [Param.number('radius_fraction_max', 0.7, '1', 'akg:Stirring')])
     r0 = plan_motions(bp, WorldView()).motions[0].param('radius_fraction_max')
-    r1 = plan_motions(bp, WorldView(), PlanContext(attempt=1)).motions[0].param('radius_fraction_max')
+    r1 = plan_motions(bp, WorldView(), PlanContext(attempt=1, tighter=1)).motions[0].param('radius_fraction_max')
     assert r0.numeric == 0.7 and r0.source == 'akg:Stirring'
     assert r1.numeric == pytest.approx(0.56) and 'retry1' in r1.source
+
+
+def test_mix_that_only_did_not_mix_is_retried_on_the_same_circle():
+    """A tighter circle sweeps fewer grains (at 0.45 of the radius 6-18% moved and the index fell): only a
+    mix that spilled, left the bowl or failed otherwise is retried tighter; 'not mixed' stirs on the same."""
+    bp = make_baking_primitive('mix', {}, [Param.number('radius_fraction_max', 0.7, '1', 'akg:Stirring')])
+    m = plan_motions(bp, WorldView()).motions[0]
+    not_mixed = retry_context(retry_context(PlanContext(), m, 'not mixed: circular x20; mixing index 0.60 -> 0.80'),
+                              m, 'not mixed: circular x20; mixing index 0.78 -> 0.83')
+    r = plan_motions(bp, WorldView(), not_mixed).motions[0].param('radius_fraction_max')
+    assert not_mixed.attempt == 2 and r.numeric == 0.7 and r.source == 'akg:Stirring'
+    spilled = retry_context(PlanContext(), m, 'spilled while mixing: circular x20')
+    assert plan_motions(bp, WorldView(), spilled).motions[0].param('radius_fraction_max').numeric == \
+        pytest.approx(0.56)
+    assert retry_context(PlanContext(), None).tighter == 1          # no world state / no plan: as before
 
 
 def test_scrape_goal_is_read_from_the_world():
