@@ -97,6 +97,10 @@ ingredient_grid:
   rows: 1                        # one row: a back row would be reached over the front bowls
   cols: 6
 
+pantry:                          # bowls of a mise en place beyond the table's slots wait here (not simulated:
+  origin_xy: [1.40, -0.28]       # set out on a freed slot when poured); /pr2/world_state lists them at these
+  step_m: [0.0, -0.22]           # nominal places, a row beyond the table's far edge, holder "pantry"
+
 cookie_sheet:
   position_xy: [0.62, 0.42]
   size_m: [0.22, 0.30]           # x depth, y width

@@ -760,6 +760,7 @@ class World(Scene):
                     'particle_count': int(sum(contents.values())),
                     'holder': obj.holder, 'state': obj.state,
                     'baked_s': round(self.bake_log.get(name, 0.0), 2)})
+            objs += self._pantry_state()
             return {
                 'sim_time_s': self.sim_time, 'base_location': self.base_location,
                 'base_xy': list(self.base_xy), 'objects': objs,
@@ -770,6 +771,25 @@ class World(Scene):
                 if 'fridge' in self.door_bodies else {},
                 'held': {arm: self.held(arm) for arm in ARMS},
             }
+
+    def _pantry_state(self) -> list[dict]:
+        """The bowls waiting off the table (``pantry``) as world-state objects: holder 'pantry', at their
+        nominal places beyond the table's far edge (kitchen.yaml ``pantry``), with the ingredient and the
+        particles they will be filled with when set out on a slot."""
+        pc = self.cfg.get('pantry', {})
+        ox, oy = pc.get('origin_xy', [1.40, -0.28])
+        sx, sy = pc.get('step_m', [0.0, -0.22])
+        z = float(self.cfg['table']['height_m'])
+        n = int(self.cfg['particles']['per_bowl'])
+        out = []
+        for k, (ingredient, consistency) in enumerate(self.pantry):
+            out.append({
+                'name': ingredient, 'kind': 'ingredient_bowl', 'position': [ox + k * sx, oy + k * sy, z],
+                'orientation': [0.0, 0.0, 0.0, 1.0], 'perceived': False, 'perceived_position': None,
+                'perceived_orientation': None, 'contents': [ingredient], 'content_counts': {ingredient: n},
+                'particle_count': n, 'holder': 'pantry', 'state': 'raw', 'baked_s': 0.0,
+                'consistency': consistency})
+        return out
 
     # ---------------------------------------------------------------- reset / close
     def reset(self) -> None:

@@ -102,6 +102,25 @@ def test_state_is_json(world):
     assert {'mixing_bowl', 'cookie_sheet', 'oven'} <= names
 
 
+def test_state_lists_the_bowls_waiting_off_the_table(world):
+    world.reset()
+    world.add_ingredient_bowl('flour', 0)
+    world.pantry = [('raisins', 'powder'), ('oats', 'powder')]
+    try:
+        objs = {o['name']: o for o in world.state()['objects']}
+        far_edge = world.cfg['table']['center_xy'][0] + world.cfg['table']['size_m'][0] / 2
+        for name in ('raisins', 'oats'):
+            o = objs[name]
+            assert o['kind'] == 'ingredient_bowl' and o['holder'] == 'pantry' and o['contents'] == [name]
+            assert o['position'][0] > far_edge and o['particle_count'] == world.cfg['particles']['per_bowl']
+        assert objs['raisins']['position'][1] != objs['oats']['position'][1]   # side by side, not stacked
+        assert objs['flour']['holder'] == 'table'
+        json.dumps(world.state())
+    finally:
+        world.pantry = []
+    assert 'raisins' not in {o['name'] for o in world.state()['objects']}
+
+
 def test_split_solid_cuts_a_piece(world):
     world.reset()
     obj = world.add_solid_ingredient('apple')
