@@ -484,7 +484,6 @@ def _not_a_verb(verb: dict, ctx: F.SentenceContext) -> bool:
     if str(verb.get('surface') or '').lower() in ADJECTIVE_SURFACES and \
             any(m.start > at and not ctx.text[at + len(str(verb['surface'])):m.start].strip() for m in ctx.mentions):
         return True                            # "add garlic powder and ground black pepper"
-
     if at > 0 and ENOUGH_TO_COVER.search(ctx.text[:at + len(str(verb.get('surface') or ''))]):
         return True                            # "in a pot with enough water to cover": an amount, not a step
     return at > 0 and any(m.start <= at < m.end for m in ctx.mentions)
@@ -549,7 +548,8 @@ CONTINUE_OTHER = re.compile(r'\bcontinue\s+(?:to\s+)?(?!bak|roast|cook|until|for
 
 def _continued_bake(ctx: F.SentenceContext, verbs: Sequence[dict]) -> list[dict]:
     """"continue to bake", "continue baking": the tagger often reads only "continue" (which asks
-    nothing); the bake it continues is a bake step of its own.  "continue cooking" is one too when the
+    nothing); the bake it continues is a bake step of its own, as any other continued verb is its own
+    step ("Continue to boil for 5 minutes", "continue stirring").  "continue cooking" is one too when the
     sentence is baking ("Bake 30 minutes, turn the chicken, and continue cooking 20 minutes")."""
     starts = {int(v.get('start', -1)) - ctx.start: v for v in verbs}
     out = []
@@ -567,7 +567,8 @@ def _continued_bake(ctx: F.SentenceContext, verbs: Sequence[dict]) -> list[dict]
         if CONTINUE_BAKING.match(m.group()) or m.start(1) in starts:
             continue
         v = _synthesized(ctx, m.group(1), m.start(1), False)
-        v.update(lemma=_base_form(m.group(1).lower(), lemmas), lemma_untrimmed=_base_form(m.group(1).lower(), lemmas))
+        lemma = _base_form(m.group(1).lower(), lemmas)
+        v.update(lemma=lemma, lemma_untrimmed=lemma)
         out.append(v)
     return out
 
