@@ -103,11 +103,34 @@ def _run(client, goal, feedback=None, timeout=120.0):
     return handle, res.result()
 
 
-@pytest.mark.integration   # starts the node process (DDS)
-def test_run_primitive_feedback_failure_and_cancel(bridge):
+@pytest.fixture(scope='module')
+def primitive_client(bridge):
+    """One action client for the module's tests, answered once before they start (a fresh clone's run lost
+    the first goal response of a client made later on the same node)."""
     node, _ = bridge
     client = ActionClient(node, RunPrimitive, '/pr2/run_primitive')
     assert client.wait_for_server(timeout_sec=20.0)
+    # wait_for_server sees the server's endpoints, not the server seeing ours: under load the answer to
+    # a first goal can still be lost. Send an unsupported goal (it moves nothing) until one is answered.
+    for _ in range(6):
+        fut = client.send_goal_async(_goal('juggle', 'warm-up'))
+        t_end = time.monotonic() + 5.0
+        while not fut.done() and time.monotonic() < t_end:
+            time.sleep(0.05)
+        if fut.done():
+            res = fut.result().get_result_async()
+            _wait(res.done, 20.0, 'the warm-up goal result')
+            break
+    else:
+        raise AssertionError('no goal response from the bridge in 6 tries')
+    yield client
+    client.destroy()
+
+
+@pytest.mark.integration   # starts the node process (DDS)
+def test_run_primitive_feedback_failure_and_cancel(bridge, primitive_client):
+    node, _ = bridge
+    client = primitive_client
     _, res = _run(client, _goal('juggle', 'egg'))
     assert res.result.outcome == RunPrimitive.Result.UNSUPPORTED
     assert res.result.failure_reason == "unsupported primitive 'juggle'"
@@ -146,7 +169,7 @@ def test_params_to_dict_collects_repeated_ingredients():
 
 
 @pytest.mark.integration   # starts the node process (DDS)
-def test_diagnostics_count_goals_and_carry_the_real_time_factor(bridge):
+def test_diagnostics_count_goals_and_carry_the_real_time_factor(bridge, primitive_client):
     from diagnostic_msgs.msg import DiagnosticArray
     node, _ = bridge
     got = []
@@ -155,8 +178,7 @@ def test_diagnostics_count_goals_and_carry_the_real_time_factor(bridge):
         if s.name == 'pr2_sim_bridge: primitives'), 10)
     _wait(lambda: got, 20.0, 'a first /diagnostics from the bridge')
     before = got[-1][1]
-    client = ActionClient(node, RunPrimitive, '/pr2/run_primitive')
-    assert client.wait_for_server(timeout_sec=20.0)
+    client = primitive_client
     _, res = _run(client, _goal('juggle', 'egg'))
     assert res.result.outcome == RunPrimitive.Result.UNSUPPORTED
     for goal in (_goal('mise_en_place', ingredient='sugar'), _goal('pour', 'sugar', 'mixing_bowl')):
