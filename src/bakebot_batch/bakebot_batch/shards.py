@@ -16,6 +16,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+import random
 from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 from typing import Iterator
@@ -116,7 +117,6 @@ def write_sample(corpus: Path, n: int, seed: int, path: Path) -> Path:
     The file is rewritten only when its content changes, so a --resume of the same sample finds the
     same corpus fingerprint.
     """
-    import random
     if n < 1:
         raise CorpusError('sample size must be >= 1')
     root = corpus_root(corpus)

@@ -163,13 +163,31 @@ def stir_path(rho: float, reps: int, motion: str = 'circular', n: int = 16,
     return np.array(offs, float), np.array(yaws, float)
 
 
-def sweep_face_fraction(offsets, yaws) -> float:
-    """Mean |cos| of the angle between the blade's face normal (gripper y at ``yaw``) and the direction of
-    motion between consecutive waypoints: 1 = always face-on, 2/pi ~ 0.64 = a fixed blade on circles."""
-    offs = np.asarray(offsets, float)
-    d = np.diff(offs, axis=0)
-    norm = np.linalg.norm(d, axis=1)
-    keep = norm > 1e-12
-    mid = np.asarray(yaws, float)[1:]
-    normal = np.stack([-np.sin(mid), np.cos(mid)], axis=1)
-    return float(np.mean(np.abs(np.sum(normal[keep] * d[keep], axis=1)) / norm[keep]))
+def blade_face_on(tips, normals, min_step_m: float = 0.002) -> float:
+    """How squarely the blade met the grains: mean |cos| between its face normal and the horizontal motion of
+    its tip, over moves of at least ``min_step_m`` (1 = face-on throughout; ~0.64 for a blade held at one yaw
+    on circles). NaN when the tip hardly moved."""
+    tips = np.asarray(tips, float).reshape(-1, 3)
+    normals = np.asarray(normals, float).reshape(-1, 3)
+    cos, last = [], 0
+    for i in range(1, len(tips)):
+        d = tips[i, :2] - tips[last, :2]
+        dist = float(np.linalg.norm(d))
+        if dist < min_step_m:
+            continue
+        nrm = normals[i, :2]
+        if np.linalg.norm(nrm) > 1e-9:
+            cos.append(abs(float(nrm @ d)) / (dist * float(np.linalg.norm(nrm))))
+        last = i
+    return float(np.mean(cos)) if cos else float('nan')
+
+
+def turns_each_way(tips, centre) -> tuple[float, float]:
+    """Full turns the blade tip made about the bowl's vertical axis through ``centre``: (anticlockwise,
+    clockwise), from the tip positions recorded while stirring."""
+    tips = np.asarray(tips, float).reshape(-1, 3)
+    if len(tips) < 2:
+        return 0.0, 0.0
+    ang = np.unwrap(np.arctan2(tips[:, 1] - centre[1], tips[:, 0] - centre[0]))
+    d = np.diff(ang)
+    return float(d[d > 0].sum() / (2 * math.pi)), float(-d[d < 0].sum() / (2 * math.pi))

@@ -37,14 +37,21 @@ def test_one_ingredient_or_nothing():
         neighbour_index(np.zeros((3, 3)), ['a', 'b', 'a'], k=0)
 
 
+def _face_on(offsets, yaws):
+    """blade_face_on of a planned path: the tip at each offset, the face normal (gripper y) at each yaw."""
+    from pr2_sim_bridge.mixing import blade_face_on
+    tips = np.column_stack([offsets, np.zeros(len(offsets))])
+    return blade_face_on(tips, np.column_stack([-np.sin(yaws), np.cos(yaws), np.zeros(len(yaws))]))
+
+
 def test_stir_path_alternates_and_a_tangent_blade_turns_face_on_and_unwinds():
-    from pr2_sim_bridge.mixing import stir_path, sweep_face_fraction
+    from pr2_sim_bridge.mixing import stir_path
     for motion in ('circular', 'orbital'):
         offs, yaws = stir_path(0.05, 10, motion, blade='tangent')
         start = np.array([[0.05, 0.0]])
         assert np.all(np.linalg.norm(offs, axis=1) <= 0.05 + 1e-9)
         # face normal along the motion nearly throughout (16 waypoints a circle: cos(11.25 deg) at worst)
-        assert sweep_face_fraction(np.vstack([start, offs]), np.concatenate([[0.0], yaws])) > 0.9
+        assert _face_on(np.vstack([start, offs]), np.concatenate([[0.0], yaws])) > 0.9
         # the wrist winds back with the alternating circles: no ten full turns to undo at the end
         assert np.max(np.abs(yaws)) < 3 * np.pi
         # the yaw changes smoothly (a blade flipping by pi would sweep the bowl sideways)
@@ -52,7 +59,7 @@ def test_stir_path_alternates_and_a_tangent_blade_turns_face_on_and_unwinds():
     # the old stir: the blade at one world yaw goes edge-on for half of each circle
     offs, yaws = stir_path(0.05, 10, 'circular', blade='fixed', alternate=False)
     assert np.all(yaws == 0.0)
-    assert sweep_face_fraction(np.vstack([[[0.05, 0.0]], offs]), np.concatenate([[0.0], yaws])) < 0.7
+    assert _face_on(np.vstack([[[0.05, 0.0]], offs]), np.concatenate([[0.0], yaws])) < 0.7
     # circles alternate direction (by default), every other one smaller with radii
     one, yaws = stir_path(0.05, 2, 'circular', n=16)
     assert one[3, 1] > 0 > one[16 + 3, 1] and np.all(yaws == 0.0)

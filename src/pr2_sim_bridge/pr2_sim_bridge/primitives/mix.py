@@ -5,7 +5,7 @@ import math
 
 import numpy as np
 
-from ..mixing import stir_path
+from ..mixing import blade_face_on, stir_path, turns_each_way
 from ..motion import quat_from_axes, quat_matrix
 from .base import StepFailed, num_param
 from .handling import Handling
@@ -15,36 +15,6 @@ def blade_quat(yaw: float) -> np.ndarray:
     """Gripper quaternion of the spatula held blade down, turned by ``yaw`` about the vertical (yaw 0: the
     grasp from the stand, blade face normal along world +y)."""
     return quat_from_axes([0, 0, -1], [-math.sin(yaw), math.cos(yaw), 0])
-
-
-def blade_face_on(tips, normals, min_step_m: float = 0.002) -> float:
-    """How squarely the blade met the grains: mean |cos| between its face normal and the horizontal motion of
-    its tip, over moves of at least ``min_step_m`` (1 = face-on throughout; ~0.64 for a blade held at one yaw
-    on circles). NaN when the tip hardly moved."""
-    tips = np.asarray(tips, float).reshape(-1, 3)
-    normals = np.asarray(normals, float).reshape(-1, 3)
-    cos, last = [], 0
-    for i in range(1, len(tips)):
-        d = tips[i, :2] - tips[last, :2]
-        dist = float(np.linalg.norm(d))
-        if dist < min_step_m:
-            continue
-        nrm = normals[i, :2]
-        if np.linalg.norm(nrm) > 1e-9:
-            cos.append(abs(float(nrm @ d)) / (dist * float(np.linalg.norm(nrm))))
-        last = i
-    return float(np.mean(cos)) if cos else float('nan')
-
-
-def turns_each_way(tips, centre) -> tuple[float, float]:
-    """Full turns the blade tip made about the bowl's vertical axis through ``centre``: (anticlockwise,
-    clockwise), from the tip positions recorded while stirring."""
-    tips = np.asarray(tips, float).reshape(-1, 3)
-    if len(tips) < 2:
-        return 0.0, 0.0
-    ang = np.unwrap(np.arctan2(tips[:, 1] - centre[1], tips[:, 0] - centre[0]))
-    d = np.diff(ang)
-    return float(d[d > 0].sum() / (2 * math.pi)), float(-d[d < 0].sum() / (2 * math.pi))
 
 
 class MixPrimitives(Handling):
