@@ -15,19 +15,15 @@ One graph start and one shortened recipe with three kills, instead of three full
 run.
 """
 import json
-import os
 
 import pytest
 from bakebot_bench.chaos import ChaosGraph, Kill
 from graph_testing import ROOT
 
-# Opt-in (BAKEBOT_CHAOS=1, ~100 s) until the mix after a restored mid-mix kill is reliable: it passed 4 times in a
-# row, then a fresh clone's run failed on physics, not on the recovery: after the bridge's restore, the bowl's
-# mixing index went 0.56 -> 0.74 -> 0.84 -> 0.83 in three tries against the 0.85 threshold, a person was asked and
-# the harness skipped the step (done_with_deviations). bakebot-chaos makes the 10-run bench.
-pytestmark = [pytest.mark.integration,
-              pytest.mark.skipif(os.environ.get('BAKEBOT_CHAOS') != '1',
-                                 reason='set BAKEBOT_CHAOS=1 to run the 3-kill chaos test (~100 s)')]
+# Opt-in until the mix was reliable: after the bridge's restore the mix levelled off near 0.84 against the 0.85
+# threshold in its three tries, because the blade's outer edge ran at the AKG's 0.7 of the bowl's radius and
+# never reached the ring by the wall where the first pour lay. The blade's centre runs there now.
+pytestmark = pytest.mark.integration
 
 _LINES = (ROOT / 'recipes' / 'afghan_biscuits.txt').read_text().splitlines()
 #: title, the butter and sugar lines, 'Soften butter.', 'Add sugar and beat to a cream.', the tray, the bake

@@ -66,6 +66,8 @@ mixing:                          # "mixed" = the mixing index of the bowl's part
   max_extra_rounds: 4            # more rounds of the same circles while the index is below the threshold
   alternate: true                # circles alternate direction each repetition (one-way circles swirl the bowl round as one body)
   radii: [1.0, 0.5]              # fractions of the circle's radius, one per repetition in turn: the small one sweeps the centre
+  orbit_small: 0.5               # orbital (and folding) motion: the small circle's radius / the path's radius
+  orbit_circles: 1.5             # ... and small circles per turn of its centre round the bowl
   blade_yaw: fixed               # fixed: the grasp's world yaw | tangent: the face turns normal to the motion (pr2-bench mixing: no better, ~1.6x the CPU)
 
 ingredient_bowl:

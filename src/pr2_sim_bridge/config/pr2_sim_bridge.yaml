@@ -23,7 +23,8 @@ pr2_sim_bridge:
     min_scrape_transfer: 0.85          # fraction of the batter that must reach the sheet
     default_pouring_angle_rad: 0.7854  # AKG angle when none is given (lip below horizontal), rad
     default_pouring_duration_s: 3.0    # s (as the executive's default_pouring_duration_s)
-    default_radius_fraction: 0.7       # mixing radius / bowl radius (AKG orbital motion 0.7)
+    default_radius_fraction: 0.7       # mixing radius (the blade's centre) / bowl radius (AKG orbital motion 0.7)
+    mix_wall_clearance_m: 0.004        # the blade's outer edge stays this far off the bowl's wall, m
     default_repetitions: 10            # mixing circles when none is given (as the executive's default_mix_repetitions)
     grasp_tolerance_m: 0.012           # tool point vs. the real rim when the fingers close, m
     perception_gate_m: 0.08            # largest distance cluster <-> expected layout position, m

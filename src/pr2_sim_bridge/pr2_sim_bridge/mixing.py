@@ -109,7 +109,8 @@ def neighbour_index(points, labels, k: int = 6) -> MixingIndex:
 
 def stir_path(rho: float, reps: int, motion: str = 'circular', n: int = 16,
               blade: str = 'fixed', alternate: bool = True, radii=(1.0,),
-              max_turn: float = 0.5) -> tuple[np.ndarray, np.ndarray]:
+              max_turn: float = 0.5, orbit_small: float = 0.5,
+              orbit_circles: float = 1.5) -> tuple[np.ndarray, np.ndarray]:
     """Waypoints of the stirring blade in the bowl's horizontal plane: offsets (N, 2) from the centre and
     the blade's yaw (N,) for the gripper frame.
 
@@ -122,10 +123,14 @@ def stir_path(rho: float, reps: int, motion: str = 'circular', n: int = 16,
     one and the wrist winds back with the alternating circles instead of accumulating turns; it turns by at
     most ``max_turn`` (rad) from one waypoint to the next. ``radii`` (fractions of ``rho``, cycled one per
     repetition) take the blade inwards too: one circle sweeps only an annulus a blade wide, and the grains at
-    the centre move only when something pushes them there.
+    the centre move only when something pushes them there. An orbit's small circle has ``orbit_small`` of the
+    radius, and its centre goes once round the bowl every ``orbit_circles`` small circles (pr2-bench mixing:
+    small circles of 0.3 of the radius, three to a turn, pushed the grains round in a ring and levelled off below 0.85).
     """
     if reps < 1 or n < 4:
         raise ValueError('reps must be >= 1 and n >= 4')
+    if not (0.0 < orbit_small < 1.0 and orbit_circles > 0):
+        raise ValueError('orbit_small is a fraction in (0, 1) and orbit_circles > 0')
     if blade not in ('tangent', 'fixed'):
         raise ValueError(f"blade must be 'tangent' or 'fixed', not {blade!r}")
     radii = [float(f) for f in radii] or [1.0]
@@ -137,15 +142,16 @@ def stir_path(rho: float, reps: int, motion: str = 'circular', n: int = 16,
     for r in range(reps):
         s = -1.0 if alternate and r % 2 else 1.0
         rr = rho * radii[r % len(radii)]
-        r_small = 0.3 * rr
+        r_small = orbit_small * rr
         big = rr - r_small
         for k in range(1, n + 1):
             a = s * 2 * math.pi * k / n
             if orbital:
-                # the orbit's centre keeps travelling round the bowl: a full orbit cycle takes three circles
-                b = (2 * math.pi * r + 2 * math.pi * k / n) / 3
+                # the orbit's centre keeps travelling round the bowl, once every orbit_circles circles
+                b = 2 * math.pi * (r + k / n) / orbit_circles
                 off = (big * math.cos(b) + r_small * math.cos(a), big * math.sin(b) + r_small * math.sin(a))
-                tan = (-big / 3 * math.sin(b) - s * r_small * math.sin(a), big / 3 * math.cos(b) + s * r_small * math.cos(a))
+                tan = (-big / orbit_circles * math.sin(b) - s * r_small * math.sin(a),
+                       big / orbit_circles * math.cos(b) + s * r_small * math.cos(a))
             else:
                 off = (rr * math.cos(a), rr * math.sin(a))
                 tan = (-s * math.sin(a), s * math.cos(a))

@@ -46,8 +46,10 @@ def _face_on(offsets, yaws):
 
 def test_stir_path_alternates_and_a_tangent_blade_turns_face_on_and_unwinds():
     from pr2_sim_bridge.mixing import stir_path
+    # (orbits of small circles three to a turn: the tangent of the default orbit, half-radius circles 1.5 to
+    # a turn, winds the wrist; the tangent blade is an option, off by default)
     for motion in ('circular', 'orbital'):
-        offs, yaws = stir_path(0.05, 10, motion, blade='tangent')
+        offs, yaws = stir_path(0.05, 10, motion, blade='tangent', orbit_small=0.3, orbit_circles=3)
         start = np.array([[0.05, 0.0]])
         assert np.all(np.linalg.norm(offs, axis=1) <= 0.05 + 1e-9)
         # face normal along the motion nearly throughout (16 waypoints a circle: cos(11.25 deg) at worst)

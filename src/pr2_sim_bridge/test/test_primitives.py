@@ -153,6 +153,27 @@ def test_mix_measures_the_index_and_cool_and_refrigerate_move_the_sheet(prims):
     assert w.objects['cookie_sheet'].holder == 'table'
 
 
+def test_the_akgs_orbital_mix_stirs_out_to_the_wall_and_mixes_two_pours(prims):
+    """The mix of "Add the sugar and the butter and mix." as the graph sends it (AKG: orbital, 10 repetitions,
+    0.7 of the radius; the pours with the AKG's angle). The second pour pushes the first out to the wall, so
+    a blade whose outer edge ran at 0.7 of the radius never reached half the floor: 0.57 -> 0.75 in five
+    rounds, and the same after each of the executive's three tries (issue 13's chaos test)."""
+    w = prims.w
+    assert prims.run('mise_en_place', '', '', {'ingredients': ['sugar', 'butter']}).success
+    for ing in ('sugar', 'butter'):
+        r = prims.run('pour', ing, 'mixing_bowl', {'pouring_angle_max': 1.5, 'pouring_duration': 3.0,
+                                                    'grasp_orientation': '12'})
+        assert r.success, r.failure_reason
+    r = prims.run('mix', 'mixing_bowl', '', {'motion': 'orbital', 'repetitions': 10.0, 'radius_fraction_max': 0.7})
+    g, blade = w.objects['mixing_bowl'].geometry, w.objects['spatula'].geometry['blade'][0]
+    # the blade's centre on 0.7 of the radius: its outer edge within a grain of the wall
+    assert r.data['path_radius_m'] == pytest.approx(0.7 * g['inner_radius'])
+    assert g['inner_radius'] - (r.data['path_radius_m'] + blade / 2) < 2 * w.cfg['particles']['radius_m']
+    assert r.success, r.detail or r.failure_reason
+    assert r.data['mixing_index_before'] < 0.75 < w.cfg['mixing']['threshold'] <= r.data['mixing_index_after']
+    assert r.data['moved_fraction'] > 0.9 and r.data['containment'] == 1.0, r.detail
+
+
 def test_a_mix_that_did_not_mix_leaves_the_grains_as_they_were(prims):
     """Only a mix that passed turns what is in the bowl into (sticky) batter. A failed one used to as well,
     so the executive's retry stirred sticky sugar where the failed mix had left it (issue 13's failing run:

@@ -58,7 +58,8 @@ class Settings:
     min_scrape_transfer: float = 0.85
     default_pouring_angle_rad: float = 0.7854
     default_pouring_duration_s: float = 3.0   # the executive's default_pouring_duration_s too
-    default_radius_fraction: float = 0.7
+    default_radius_fraction: float = 0.7     # the blade's centre: this fraction of the bowl's radius
+    mix_wall_clearance_m: float = 0.004      # the blade's outer edge stays this far off the bowl's wall
     default_repetitions: int = 10             # mixing circles; the executive's default_mix_repetitions too
     grasp_tolerance_m: float = 0.012         # tool point vs. the real rim when the fingers close
     perception_gate_m: float = 0.08

@@ -54,13 +54,18 @@ class MixPrimitives(Handling):
         depth = np.array([c[0], c[1], top + g['floor'] + 0.012 + hang])
         self._step('plunge', '')
         self._ok(self.m.move_cartesian('r', depth, quat, step_m=0.01), 'plunge spatula')
-        rho = frac * g['inner_radius'] - sp['blade'][0] / 2
+        # the blade's centre runs at frac of the bowl's radius, as the AKG's radius fractions mean the tool's
+        # path; its outer edge stays a few mm off the wall. (Running its outer edge at frac left the ring by
+        # the wall, half the floor, unstirred: the first pour's grains stayed there and a mix levelled off
+        # near 0.7 however long it stirred.)
+        rho = min(frac * g['inner_radius'], g['inner_radius'] - sp['blade'][0] / 2 - self.s.mix_wall_clearance_m)
         rho = max(0.01, rho)
         self._step(f'mix_{motion}', f'{reps} x radius {rho:.3f} m ({frac:.2f} of the bowl radius)')
         mc = self.w.cfg.get('mixing', {})
         blade = str(mc.get('blade_yaw', 'fixed'))
         offs, yaws = stir_path(rho, reps, motion, blade=blade, alternate=bool(mc.get('alternate', True)),
-                               radii=mc.get('radii', [1.0]))
+                               radii=mc.get('radii', [1.0]), orbit_small=float(mc.get('orbit_small', 0.5)),
+                               orbit_circles=float(mc.get('orbit_circles', 1.5)))
         way = [(depth + np.array([o[0], o[1], 0.0]), blade_quat(y)) for o, y in zip(offs, yaws)]
         # move out to where the path starts (angle 0, where the tangent's yaw is 0 too)
         self._ok(self.m.move_cartesian('r', depth + np.array([rho, 0.0, 0.0]), blade_quat(0.0), step_m=0.01),
@@ -126,6 +131,7 @@ class MixPrimitives(Handling):
                  f'{inside * 100:.0f}% of the time, {ccw:.1f} turns anticlockwise and {cw:.1f} clockwise, ' \
                  f'blade face-on {face_on:.2f}'
         data = {'containment': contain, 'moved_fraction': moved, 'tip_inside': inside, 'blade_face_on': face_on,
+                'path_radius_m': rho,
                 'turns_anticlockwise': ccw, 'turns_clockwise': cw,
                 'mixing_index_before': index_before.value, 'mixing_index_after': index_after.value,
                 'mixing_index_per_ingredient': index_after.per_ingredient,
