@@ -282,7 +282,9 @@ def refine_tray(points: np.ndarray, guess_xy, size_xy, lip_top_z: float, lip_x: 
     """Tray centre from its raised lip (the handle along the near edge): robust to batter spilled around.
 
     ``lip_x`` is the lip centre's x offset from the tray centre (negative: near side), ``lip_len`` its
-    extent in x. Raises ValueError with too few lip points.
+    extent in x. x comes from the lip's near edge alone: batter piled on the tray as high as the lip lies
+    only beyond it (its far side taken with the lip put the centre 1.5-2 cm too far, and three bakes in a row
+    grasped inside the lip). Raises ValueError with too few lip points.
     """
     pts = np.asarray(points, dtype=np.float64)
     g = np.asarray(guess_xy, float)[:2]
@@ -294,7 +296,7 @@ def refine_tray(points: np.ndarray, guess_xy, size_xy, lip_top_z: float, lip_x: 
         raise ValueError(f'only {len(q)} lip points')
     lo = np.percentile(q[:, :2], 2, axis=0)
     hi = np.percentile(q[:, :2], 98, axis=0)
-    return np.array([(lo[0] + hi[0]) / 2 - lip_x, (lo[1] + hi[1]) / 2]), len(q)
+    return np.array([lo[0] + lip_len / 2 - lip_x, (lo[1] + hi[1]) / 2]), len(q)
 
 
 def locate_handle(points_world: np.ndarray, region_min, region_max, facing=np.array([-1.0, 0, 0]),

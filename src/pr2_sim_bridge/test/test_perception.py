@@ -18,6 +18,22 @@ def _ring(cx, cy, r, z, n=200, rng=None):
     return np.column_stack([cx + rr * np.cos(a), cy + rr * np.sin(a), z + rng.uniform(-0.003, 0.003, n)])
 
 
+def test_the_tray_is_found_by_its_lip_with_batter_piled_as_high_beside_it():
+    rng = np.random.default_rng(3)
+    sx, sy, lip_x, lip_len, top = 0.22, 0.30, -0.125, 0.03, 0.765
+    centre = np.array([0.62, 0.42])
+    lip = np.column_stack([rng.uniform(centre[0] + lip_x - lip_len / 2, centre[0] + lip_x + lip_len / 2, 300),
+                           rng.uniform(centre[1] - sy / 2, centre[1] + sy / 2, 300), np.full(300, top)])
+    # a scraped pile on the tray, just inside the lip, its top as high as the lip's
+    pile = np.column_stack([rng.uniform(centre[0] - sx / 2, centre[0] - sx / 2 + 0.03, 200),
+                            rng.uniform(centre[1] - 0.08, centre[1] + 0.02, 200), top + rng.uniform(-0.003, 0.003, 200)])
+    for pts in (lip, np.vstack([lip, pile])):
+        xy, n = P.refine_tray(pts, centre + [0.02, -0.02], (sx, sy), top, lip_x, lip_len)
+        assert np.linalg.norm(xy - centre) < 0.004, (xy, n)
+    with pytest.raises(ValueError):
+        P.refine_tray(pile[:10], centre, (sx, sy), top, lip_x, lip_len)
+
+
 def test_depth_round_trip():
     fx, fy, cx, cy = P.intrinsics(64, 48, 60.0)
     depth = np.full((48, 64), 1.5)
