@@ -50,7 +50,7 @@ def _goal_dish(commander, text):
     return dish_of(goal_state(assemble(json.loads(plan.plan_json)))).to_dict()
 
 
-def test_three_sigkills_in_one_recipe_end_done_with_the_plans_dish(tmp_path, ros_domain):
+def test_four_sigkills_in_one_recipe_end_done_with_the_plans_dish(tmp_path, ros_domain):
     assert 'Soften butter.' in SHORT_AFGHAN and 'Bake about 15 minutes' in SHORT_AFGHAN
     g = ChaosGraph(tmp_path, ros_domain)
     try:
