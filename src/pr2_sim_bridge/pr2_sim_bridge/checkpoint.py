@@ -65,6 +65,8 @@ def capture(world: World, prims=None) -> dict:
                                           'mass': float(p.getDynamicsInfo(b, -1, physicsClientId=c)[0])})
             if obj.kind in ('spatula', 'knife'):
                 rec['mass'] = float(p.getDynamicsInfo(obj.body, -1, physicsClientId=c)[0])
+            if obj.geometry.get('frozen'):
+                rec['frozen'] = True
             objects.append(rec)
         if any(pt.active for pt in w.particles):
             w.sleep()                       # a primitive always ends so; make sure (capture is exact then)
@@ -151,6 +153,8 @@ def _restore_locked(w: World, data: dict) -> None:
             p.resetBasePositionAndOrientation(obj.body, rec['position'], rec['orientation'], physicsClientId=c)
         if 'mass' in rec:
             p.changeDynamics(obj.body, -1, mass=float(rec['mass']), physicsClientId=c)
+        if rec.get('frozen'):
+            w.freeze(obj.name)
     frames = {}
     for rec in data['particles']:
         where = rec['container']

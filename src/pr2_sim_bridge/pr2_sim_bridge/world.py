@@ -178,6 +178,16 @@ class World(Scene):
             obj = self.objects.pop(name)
             p.removeBody(obj.body, physicsClientId=self.client)
 
+    def freeze(self, name: str) -> None:
+        """Object ``name`` lies still where it is from now on (a static body): an emptied bowl in the
+        discard bin is out of the recipe, and left dynamic it rattles against the bowls under it, so the
+        world is never quiet again and every later robot motion is physics-stepped."""
+        with self.lock:
+            obj = self.objects[name]
+            p.resetBaseVelocity(obj.body, [0, 0, 0], [0, 0, 0], physicsClientId=self.client)
+            p.changeDynamics(obj.body, -1, mass=0.0, physicsClientId=self.client)
+            obj.geometry['frozen'] = True
+
     def add_ingredient_bowl(self, ingredient: str, slot: int, consistency: str = 'powder',
                             n_particles: int | None = None, colour_index: int | None = None) -> WorldObject:
         """Put a labelled bowl in grid ``slot`` and fill it with particles (colour by colour_index, else slot)."""

@@ -9,6 +9,7 @@ import threading
 import time
 from pathlib import Path
 
+import pybullet as p
 import pytest
 from graph_testing import free_domain_id
 from bakebot_config import find_config
@@ -50,6 +51,8 @@ def test_checkpoint_rebuilds_the_same_world(tmp_path):
         before, after = _summary(w.state()), _summary(w2.state())
         assert after == before
         assert after['objects']['mixing_bowl'][1] == {'butter': 40}
+        assert w2.objects['butter'].geometry.get('frozen')            # the emptied bowl stays still in the bin
+        assert p.getDynamicsInfo(w2.objects['butter'].body, -1, physicsClientId=w2.client)[0] == 0.0
         assert prims2.initial_counts == prims.initial_counts
         w.pantry = [('raisins', 'powder')]               # a bowl waiting for a slot survives the restart too
         checkpoint.restore(w2, checkpoint.capture(w, prims), prims2)

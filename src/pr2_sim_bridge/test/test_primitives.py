@@ -2,6 +2,7 @@
 import math
 
 import numpy as np
+import pybullet as p
 import pytest
 
 from pr2_sim_bridge.primitives import CANCELED, FAILED, SUPPORTED, UNSUPPORTED, Primitives
@@ -11,8 +12,8 @@ from pr2_sim_bridge.world import World
 @pytest.fixture(scope='module')
 def prims():
     w = World()
-    p = Primitives(w)
-    yield p
+    primitives = Primitives(w)
+    yield primitives
     w.close()
 
 
@@ -76,6 +77,11 @@ def test_mise_en_place_then_pour_moves_the_particles(prims):
     assert prims.w.contents('butter') == {}
     assert steps[0] == 'perceive' and any(s.startswith('grasp_rim_') for s in steps) and 'pour' in steps
     assert r.data['grasp'] in ('12', '3', '6', '9')
+    # the emptied bowl lies still in the bin (a static body): nothing rattles there, so the world is quiet
+    # and the robot's next motions need no physics steps
+    assert prims.w.objects['butter'].holder == 'discard_bin'
+    assert p.getDynamicsInfo(prims.w.objects['butter'].body, -1, physicsClientId=prims.w.client)[0] == 0.0
+    assert prims.w.quiet()
     # the bowl is empty now: a second pour is refused with a reason
     r = prims.run('pour', 'butter', 'mixing_bowl')
     assert not r.success and ('empty' in r.failure_reason or 'not on the table' in r.failure_reason)

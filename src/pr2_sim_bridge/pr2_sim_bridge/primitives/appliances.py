@@ -177,8 +177,8 @@ class ApplianceHandling(Handling):
         else:
             self._drive(self._table_x(), put_at[1] - 0.19, 'table')
             sc, _ = self.w.pose(target)
-        self.w.wake(target)
         self._grasp_sheet('l', sc)
+        self.w.wake(target)   # after the grasp: the dough rode still while only the gripper moved
         self._step('lift_sheet', '')
         tp, tq = self.w.tool_pose('l')
         self._ok(self.m.move_cartesian('l', tp + [0, 0, 0.09], tq), 'lift the sheet')
@@ -222,6 +222,7 @@ class ApplianceHandling(Handling):
                     f'{math.degrees(2 * math.acos(min(1.0, abs(sq[3])))):.1f} deg, box '
                     f'{np.round(lo, 3).tolist()} - {np.round(hi, 3).tolist()})')
         self.w.objects[target].holder = appliance
+        self.w.sleep(target)   # the dough rests on the still sheet: no physics for it while the door shuts
         self._drive(obx, oc['center_y'], appliance)
         self.close_door('r', appliance)
         return ''
@@ -237,8 +238,8 @@ class ApplianceHandling(Handling):
         self._drive(obx, oc['center_y'] - 0.19, appliance)
         self._step('take_out', '')
         spos, _ = self.w.pose(target)   # the sheet sits where the robot put it (checked on the way in)
-        self.w.wake(target)
         self._grasp_sheet('l', spos, in_oven=True, appliance=appliance)
+        self.w.wake(target)
         tp, tq = self.w.tool_pose('l')
         self._ok(self.m.move_cartesian('l', tp + [0, 0, 0.015], tq, step_m=0.01), f'lift off the {appliance} floor')
         self._ok(self.m.move_cartesian('l', tp + [-0.1, 0, 0.015], tq), 'pull the sheet out')
@@ -268,4 +269,5 @@ class ApplianceHandling(Handling):
         self._home_arm('l')
         self.w.step(int(0.3 / self.w.dt))
         self.w.objects[target].holder = self.w.support_of(target)
+        self.w.sleep(target)   # set down and let go: its dough rests until the sheet is picked up again
         self.w.objects[target].perceived_pose = None   # looked for afresh next time

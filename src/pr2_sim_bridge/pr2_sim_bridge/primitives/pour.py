@@ -113,6 +113,8 @@ class PourPrimitives(Handling):
         self.release(arm, retreat=-u * 0.06)
         self.w.step(int(0.5 / self.w.dt))
         self.w.objects[name].holder = self.w.support_of(name)
+        if self.w.objects[name].holder == 'discard_bin':
+            self.w.freeze(name)
 
     def _p_sprinkle(self, name, target, destination, params):
         destination = destination or 'cookie_sheet'

@@ -54,6 +54,7 @@ class ScrapePrimitives(Handling):
         self.w.step(int(0.3 / self.w.dt))
         self._tilt(arm, -tilt, 0.8)
         after_pour = sum(self.w.contents(destination).values()) - before
+        self.w.sleep(destination)   # the heap on the sheet has settled: it rests while the bowl goes back
         self._step('set_bowl_down', '')
         home = np.array(g['home_xy'] + [self.w.cfg['table']['height_m'] + g['height'] + 0.03]) + u * rg
         tp, tq = self.w.tool_pose(arm)
@@ -67,6 +68,7 @@ class ScrapePrimitives(Handling):
         # press the batter flat with the spatula (one large flat cookie)
         self.grasp_utensil('r', 'spatula')
         self._drive_for_arm('r', sc[1])
+        self.w.wake(destination)    # the blade pushes the heap
         self._step('press_flat', 'spatula passes over the sheet')
         sp = self.w.objects['spatula'].geometry
         hang = sp['length'] - 0.04
@@ -83,6 +85,8 @@ class ScrapePrimitives(Handling):
             way += [(np.array([a, y, z]), quat), (np.array([b, y, z]), quat)]
         r = self.m.follow_poses('r', way)
         self._ok(self.m.move_cartesian('r', self.w.tool_pose('r')[0] + [0, 0, 0.08], quat), 'lift spatula')
+        self.w.step(int(0.3 / self.w.dt))
+        self.w.sleep(destination)   # pressed flat: it rests while the spatula goes back
         self._home_base()
         self.return_utensil('r', 'spatula')
         self._home_arm('r')
@@ -128,6 +132,8 @@ class ScrapePrimitives(Handling):
         finally:
             self.m.step_cb = None
         self._ok(self.m.move_cartesian('r', self.w.tool_pose('r')[0] + [0, 0, 0.08], quat), 'lift spatula')
+        self.w.step(int(0.3 / self.w.dt))
+        self.w.sleep(destination)   # pressed flat: it rests while the spatula goes back
         self._home_base()
         self.return_utensil('r', 'spatula')
         self._home_arm('r')
