@@ -204,13 +204,21 @@ class Motion:
         samples = None if dense else self._time_parameterize(arm, path)
         if dense and len(path) > 2:
             samples = self._dense_samples(arm, path, self._min_times)
-        # nothing but the robot can move: follow the path kinematically (no physics, same timing)
-        kinematic = self.step_cb is None and w.quiet()
-        riding = [] if kinematic else self._dormant_held()
+        # nothing but the robot can move: follow the path kinematically (no physics, same timing); what
+        # the grippers hold follows them, until it touches something (then the physics takes over)
+        kinematic = self.step_cb is None and w.quiet(carrying=True)
+        carrying = kinematic and bool(w.constraints)
+        riding = self._dormant_held()
 
         def to(q) -> None:
+            nonlocal kinematic
             if kinematic:
                 w.set_joints_kinematic({nm: float(v) for nm, v in zip(names, q)})
+                if carrying:
+                    w.follow_grasps()
+                    if riding and steps % 4 == 3:
+                        w.move_dormant(riding)
+                    kinematic = not w.held_in_contact()
                 w.tick_kinematic()
                 return
             with w.lock:
@@ -474,7 +482,7 @@ class Motion:
         w = self.world
         names = w.gripper_joints(arm)
         n = int(duration_s / w.dt)
-        if w.quiet():    # the fingers touch nothing (they have no collision shapes): no physics needed
+        if w.quiet(carrying=True):    # the fingers touch nothing (no collision shapes): no physics needed
             w.set_joints_kinematic({nm: opening for nm in names})
             w.tick_kinematic(n)
             return MotionResult(True, '', n)
@@ -506,12 +514,21 @@ class Motion:
         h1 = float(np.clip(height_m, 0.0, 0.31))
         h0 = self.torso()
         n = max(1, int(abs(h1 - h0) / speed_m_s / w.dt))
-        if w.quiet():
+        if w.quiet(carrying=True):
+            riding = self._dormant_held()
             for k in range(1, n + 1):
                 s = k / n
                 w.set_joints_kinematic({'torso_lift_joint': h0 + (h1 - h0) * s * s * (3 - 2 * s)})
+                w.follow_grasps()
                 w.tick_kinematic()
-            return
+                if w.constraints and w.held_in_contact():   # what it holds touches something: physics on
+                    break
+            else:
+                w.move_dormant(riding)
+                return
+            w.move_dormant(riding)
+            h0 = self.torso()
+            n = max(1, int(abs(h1 - h0) / speed_m_s / w.dt))
         riding, awake = self._ride_along()
         for k in range(1, n + 1):
             s = k / n
@@ -558,16 +575,27 @@ class Motion:
         # smooth start and stop (carried bowls must not slosh): 1.5x the constant-speed time
         n = max(1, int(math.ceil(1.5 * max(dist / speed, abs(yaw - yaw0) / 0.8) / w.dt)))
         steps = 0
-        if w.quiet():    # nothing carried, nothing moving: the base moves kinematically, time passes
+        if w.quiet(carrying=True):    # nothing moving, nothing held touches anything: kinematic, time passes
+            riding = self._dormant_held()
             for k in range(1, n + 1):
                 if self.canceled():
                     return MotionResult(False, 'canceled', steps)
                 s = k / n
                 s = s * s * (3 - 2 * s)
                 w.set_base_pose(x0 + (x - x0) * s, y0 + (y - y0) * s, yaw0 + (yaw - yaw0) * s)
+                w.follow_grasps()
+                if riding and k % 5 == 0:
+                    w.move_dormant(riding)
                 w.tick_kinematic()
                 steps += 1
-            return MotionResult(True, '', steps)
+                if w.constraints and w.held_in_contact():   # what it holds touches something: physics on
+                    break
+            else:
+                w.move_dormant(riding)
+                return MotionResult(True, '', steps)
+            w.move_dormant(riding)
+            (x0, y0), yaw0 = w.base_xy, w.base_yaw
+            n = max(1, int(math.ceil(1.5 * max(math.hypot(x - x0, y - y0) / speed, abs(yaw - yaw0) / 0.8) / w.dt)))
         # what is in a carried bowl or on a carried tray rides along without sloshing (the base is moved
         # kinematically, which would jolt loose grains): dormant, moved with its container, woken after
         riding, awake = self._ride_along()

@@ -114,6 +114,8 @@ class World(Scene):
         self._particle_col = -1
         self._particle_vis: dict[tuple, int] = {}
         self.constraints: dict[str, tuple[int, str]] = {}   # arm -> (constraint id, object name)
+        #: arm -> (wrist link, object pose in the link's frame) of a fixed grasp of a movable object
+        self.rigid_grasps: dict[str, tuple[int, tuple, tuple]] = {}
         self.sim_time = 0.0
         self.physics_steps = 0
         self.base_location = 'table'
@@ -142,6 +144,7 @@ class World(Scene):
             self._particle_col = -1
             self._particle_vis.clear()
             self.constraints.clear()
+            self.rigid_grasps.clear()
             self.bake_log.clear()
             #: ingredient bowls of the mise en place that wait off the table for a free slot:
             #: (ingredient, consistency), in the order they are set out
@@ -409,16 +412,23 @@ class World(Scene):
                     self._last_snapshot_wall = now
                     self._take_snapshot()
 
-    def quiet(self, lin_tol: float = 2e-3, ang_tol: float = 2e-2) -> bool:
+    def quiet(self, lin_tol: float = 2e-3, ang_tol: float = 2e-2, carrying: bool = False) -> bool:
         """Nothing can move but the robot: no grasp, no active particle, every object and the door at rest.
 
         Then an arm, gripper, torso or base motion needs no physics (the paths are collision-checked):
-        :meth:`tick_kinematic` only advances the clock."""
+        :meth:`tick_kinematic` only advances the clock. With ``carrying``, the grippers may hold things
+        in fixed grasps (not a door's handle) as long as what they hold touches nothing: held things
+        then follow the gripper (:meth:`follow_grasps`), their dormant contents with them."""
         with self.lock:
-            if self.constraints or any(pt.active for pt in self.particles):
+            if any(pt.active for pt in self.particles):
                 return False
+            held = set()
+            if self.constraints:
+                if not carrying or set(self.constraints) != set(self.rigid_grasps) or self.held_in_contact():
+                    return False
+                held = {name for _, name in self.constraints.values()}
             for obj in self.objects.values():
-                if obj.kind in FIXED_KINDS:
+                if obj.kind in FIXED_KINDS or obj.name in held:
                     continue
                 for b in obj.geometry.get('pieces', [obj.body]):
                     lin, ang = p.getBaseVelocity(b, physicsClientId=self.client)
@@ -426,6 +436,26 @@ class World(Scene):
                         return False
             return all(abs(p.getJointState(b, 0, physicsClientId=self.client)[1]) <= ang_tol
                        for b in self.door_bodies.values())
+
+    def held_in_contact(self, distance_m: float = 0.001) -> bool:
+        """Something the grippers hold touches (within ``distance_m``) anything but the robot."""
+        with self.lock:
+            p.performCollisionDetection(physicsClientId=self.client)
+            for _, name in self.constraints.values():
+                for c in p.getContactPoints(bodyA=self.objects[name].body, physicsClientId=self.client):
+                    if c[2] != self.robot and c[8] < distance_m:
+                        return True
+            return False
+
+    def follow_grasps(self) -> None:
+        """Put what the grippers hold rigidly where its grasp puts it now (after a kinematic robot move)."""
+        with self.lock:
+            for arm, (link, rel_pos, rel_orn) in self.rigid_grasps.items():
+                ls = p.getLinkState(self.robot, link, computeForwardKinematics=True, physicsClientId=self.client)
+                pos, orn = p.multiplyTransforms(ls[0], ls[1], rel_pos, rel_orn)
+                body = self.objects[self.constraints[arm][1]].body
+                p.resetBasePositionAndOrientation(body, pos, orn, physicsClientId=self.client)
+                p.resetBaseVelocity(body, [0, 0, 0], [0, 0, 0], physicsClientId=self.client)
 
     def tick_kinematic(self, n: int = 1) -> None:
         """``n`` physics periods pass for a robot moved kinematically while the world is quiet."""
@@ -592,6 +622,8 @@ class World(Scene):
             if obj.kind in ('spatula', 'knife'):
                 p.changeDynamics(obj.body, -1, mass=0.08, physicsClientId=self.client)
             self.constraints[arm] = (cid, name)
+            if not p2p and obj.kind not in DOOR_APPLIANCES:
+                self.rigid_grasps[arm] = (link, tuple(rel_pos), tuple(rel_orn))
             if obj.kind not in DOOR_APPLIANCES:
                 obj.holder = f'{arm}_gripper'
 
@@ -601,6 +633,7 @@ class World(Scene):
             if arm not in self.constraints:
                 return None
             cid, name = self.constraints.pop(arm)
+            self.rigid_grasps.pop(arm, None)
             p.removeConstraint(cid, physicsClientId=self.client)
             obj = self.objects.get(name)
             if obj is not None and obj.kind in ('spatula', 'knife'):

@@ -140,10 +140,11 @@ def test_mix_measures_the_index_and_cool_and_refrigerate_move_the_sheet(prims):
     assert r.success == (after >= threshold)
     assert (w.objects['mixing_bowl'].state == 'mixed') == (after >= threshold)
     assert w.mixing_index('mixing_bowl').value == pytest.approx(after, abs=0.05)
-    # the spatula's tip went round once each way, measured in the world (one-way circles swirl the bowl
-    # round as one body)
-    assert r.data['turns_anticlockwise'] == pytest.approx(1.0, abs=0.15), r.detail
-    assert r.data['turns_clockwise'] == pytest.approx(1.0, abs=0.15), r.detail
+    # the spatula's tip went round once each way per round, measured in the world (one-way circles swirl
+    # the bowl round as one body); a round short of the threshold is done again
+    rounds = 1 + r.data.get('extra_rounds', 0)
+    assert r.data['turns_anticlockwise'] == pytest.approx(rounds, abs=0.15 * rounds), r.detail
+    assert r.data['turns_clockwise'] == pytest.approx(rounds, abs=0.15 * rounds), r.detail
     # the sheet: onto the rack, time passes, back; into the fridge behind its door, back
     t0 = w.sim_time
     r = prims.run('cool', 'cookie_sheet', '', {'duration': 300})
@@ -224,3 +225,37 @@ def test_more_bowls_than_slots_wait_and_are_set_out_as_pours_free_a_slot(prims):
     assert r.success, r.failure_reason
     assert prims.w.contents('mixing_bowl').get('raisins', 0) >= 0.9 * prims.initial_counts['raisins'] > 0
     assert prims.w.pantry == []
+
+
+def test_a_held_bowl_that_touches_nothing_is_carried_without_physics_until_it_touches_the_table():
+    """Kinematic carrying: with no grain active and nothing else moving, what the gripper holds follows it
+    exactly, and no physics step is taken; the moment it touches something the physics takes over."""
+    w = World()
+    try:
+        prims = Primitives(w)
+        assert prims.run('mise_en_place', '', '', {'ingredients': ['sugar']}).success
+        prims.perceive(['sugar'])
+        prims.grasp_bowl('r', 'sugar', '6')
+        tp, tq = w.tool_pose('r')
+        assert prims.m.move_cartesian('r', tp + [0, 0, 0.08], tq).ok    # off the table: physics-stepped
+        assert not w.held_in_contact() and w.quiet(carrying=True) and not w.quiet()
+
+        def bowl_in_wrist():
+            link = w.link_index['r_wrist_roll_link']
+            ls = p.getLinkState(w.robot, link, computeForwardKinematics=True, physicsClientId=w.client)
+            pos, orn = w.pose('sugar')
+            return np.array(p.multiplyTransforms(*p.invertTransform(ls[0], ls[1]), pos.tolist(), orn.tolist())[0])
+        steps0, t0, rel0 = w.physics_steps, w.sim_time, bowl_in_wrist()
+        (x0, y0), h0 = w.base_xy, prims.m.torso()
+        assert prims.m.drive_base(x0 - 0.1, y0 - 0.05).ok
+        prims.m.set_torso(h0 + 0.05)
+        assert w.physics_steps == steps0 and w.sim_time > t0 + 0.5        # time passed, no physics step
+        assert np.linalg.norm(bowl_in_wrist() - w.rigid_grasps['r'][1]) < 1e-6   # held exactly as grasped
+        assert np.linalg.norm(bowl_in_wrist() - rel0) < 0.001             # (physics had it sag 0.1 mm)
+        assert sum(w.contents('sugar').values()) == 40                    # its grains rode along
+        # the torso down, the bowl onto the table: kinematic until it touches, then physics-stepped
+        top = w.cfg['table']['height_m']
+        prims.m.set_torso(prims.m.torso() - (w.aabb('sugar')[0][2] - top) - 0.005)
+        assert w.physics_steps > steps0                                   # (all kinematic, it would sink in)
+    finally:
+        w.close()
