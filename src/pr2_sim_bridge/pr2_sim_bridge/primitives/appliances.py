@@ -177,8 +177,8 @@ class ApplianceHandling(Handling):
         else:
             self._drive(self._table_x(), put_at[1] - 0.19, 'table')
             sc, _ = self.w.pose(target)
+        self.w.wake(target)   # before the grasp: the dough's weight holds the sheet down while the gripper closes
         self._grasp_sheet('l', sc)
-        self.w.wake(target)   # after the grasp: the dough rode still while only the gripper moved
         self._step('lift_sheet', '')
         tp, tq = self.w.tool_pose('l')
         self._ok(self.m.move_cartesian('l', tp + [0, 0, 0.09], tq), 'lift the sheet')
@@ -238,8 +238,8 @@ class ApplianceHandling(Handling):
         self._drive(obx, oc['center_y'] - 0.19, appliance)
         self._step('take_out', '')
         spos, _ = self.w.pose(target)   # the sheet sits where the robot put it (checked on the way in)
+        self.w.wake(target)   # before the grasp: the dough's weight holds the sheet down while the gripper closes
         self._grasp_sheet('l', spos, in_oven=True, appliance=appliance)
-        self.w.wake(target)
         tp, tq = self.w.tool_pose('l')
         self._ok(self.m.move_cartesian('l', tp + [0, 0, 0.015], tq, step_m=0.01), f'lift off the {appliance} floor')
         self._ok(self.m.move_cartesian('l', tp + [-0.1, 0, 0.015], tq), 'pull the sheet out')
