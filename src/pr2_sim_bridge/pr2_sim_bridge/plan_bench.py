@@ -8,7 +8,8 @@ same, checked by bringup's config test). Human steps are skipped.
 
 A *wait* is sim time that passes without physics (``World.advance_clock``: preheat, the bake's wait,
 cool, wait); everything else is a *motion phase* (physics-stepped or kinematic). For each the bench reports
-sim seconds, wall seconds and their ratio, per recipe, plus pour transfer and mixing containment.
+sim seconds, wall seconds and their ratio, per recipe, plus pour transfer and mixing containment, and where the
+motion wall time goes: each primitive's motion steps (its feedback), with their physics steps.
 
 Recipes: ``recipes/*.txt`` and the own annotated recipes of the plan corpus (``--recipes`` names them).
 """
@@ -87,13 +88,25 @@ def run_recipe(ref: str, inferencer, senses, log=print, mixing: dict | None = No
         waits['cpu'] += time.process_time() - c
     world.advance_clock = timed_advance
     steps = []
+    phases: dict[str, dict] = {}     # '<primitive>/<motion>' -> wall s, physics steps (waits left out)
+    mark = {'name': None, 't': 0.0, 'steps': 0, 'wait': 0.0}
+
+    def close_phase(name_next=None):
+        if mark['name'] is not None:
+            ph = phases.setdefault(mark['name'], {'wall_s': 0.0, 'physics_steps': 0})
+            ph['wall_s'] += time.perf_counter() - mark['t'] - (waits['wall'] - mark['wait'])
+            ph['physics_steps'] += world.physics_steps - mark['steps']
+        mark.update(name=name_next, t=time.perf_counter(), steps=world.physics_steps, wait=waits['wall'])
     try:
         t_all, c_all = time.perf_counter(), time.process_time()
         sim0 = world.sim_time
         for prim, target, dest, params in goals:
             t = time.perf_counter()
             s = world.sim_time
-            r = prims.run(prim, target, dest, params)
+            close_phase(prim)
+            r = prims.run(prim, target, dest, params,
+                          feedback=lambda i, n, motion, detail, prim=prim: close_phase(f'{prim}/{motion}'))
+            close_phase()
             steps.append({'primitive': prim, 'target': target, 'outcome': r.outcome, 'sim_s': world.sim_time - s,
                           'wall_s': time.perf_counter() - t, 'detail': r.detail or r.failure_reason,
                           'data': {k: v for k, v in r.data.items() if k.startswith('mixing_')
@@ -113,7 +126,8 @@ def run_recipe(ref: str, inferencer, senses, log=print, mixing: dict | None = No
             'motion_cpu_s': cpu - waits['cpu'], 'motion_rtf_cpu': motion_sim / max(cpu - waits['cpu'], 1e-9),
             'wait_sim_s': waits['sim'], 'wait_wall_s': waits['wall'],
             'wait_rtf': waits['sim'] / max(waits['wall'], 1e-9),
-            'pour_transfer': prims.metrics['pour_transfer'], 'mix_containment': prims.metrics['mix_containment']}
+            'pour_transfer': prims.metrics['pour_transfer'], 'mix_containment': prims.metrics['mix_containment'],
+            'phases': phases}
 
 
 def run_rtf(args) -> dict:
@@ -132,10 +146,23 @@ def run_rtf(args) -> dict:
               f"{r['motion_rtf']:10.1f} {r['motion_rtf_cpu']:6.1f} {r['wait_rtf']:10.0f} "
               f"{min(r['pour_transfer'], default=float('nan')):8.2f} "
               f"{min(r['mix_containment'], default=float('nan')):8.2f}")
+    phases: dict[str, dict] = {}
+    for r in rows:
+        for name, ph in r['phases'].items():
+            tot = phases.setdefault(name, {'wall_s': 0.0, 'physics_steps': 0})
+            tot['wall_s'] += ph['wall_s']
+            tot['physics_steps'] += ph['physics_steps']
+    motion_all = sum(r['motion_wall_s'] for r in rows)
+    print(f"where the motion wall time goes (all recipes; a phase is a primitive's motion step): "
+          f"{'wall s':>7s} {'share':>6s} {'physics steps':>14s} {'ms/step':>8s}")
+    for name, ph in sorted(phases.items(), key=lambda kv: -kv[1]['wall_s'])[:12]:
+        print(f"  {name:34s} {ph['wall_s']:7.1f} {ph['wall_s'] / max(motion_all, 1e-9):6.1%} "
+              f"{ph['physics_steps']:14d} " +
+              (f"{1e3 * ph['wall_s'] / ph['physics_steps']:8.2f}" if ph['physics_steps'] else f"{'-':>8s}"))
     motion_sim = sum(r['motion_sim_s'] for r in rows)
     motion_wall = sum(r['motion_wall_s'] for r in rows)
     motion_cpu = sum(r['motion_cpu_s'] for r in rows)
-    out = {'recipes': rows, 'motion_rtf_all': motion_sim / max(motion_wall, 1e-9),
+    out = {'recipes': rows, 'phases': phases, 'motion_rtf_all': motion_sim / max(motion_wall, 1e-9),
            'motion_rtf_cpu_all': motion_sim / max(motion_cpu, 1e-9),
            'motion_rtf_min': min(r['motion_rtf'] for r in rows), 'load_1min': os.getloadavg()[0]}
     print(f"all recipes: motion phases {out['motion_rtf_all']:.1f}x real time, {out['motion_rtf_cpu_all']:.1f}x "
