@@ -173,6 +173,7 @@ def _restore_locked(w: World, data: dict) -> None:
         pt.local = np.array(local)
         pt.body = w.dormant_body(pt.colour, pos)
         w.particles.append(pt)
+    w.weigh_the_sheet()
     for arm, name in data['held'].items():
         w.attach(arm, name)
     w._take_snapshot()

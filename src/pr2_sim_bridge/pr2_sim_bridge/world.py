@@ -301,7 +301,18 @@ class World(Scene):
                 pt.body = self.dormant_body(pt.colour, q.tolist())
                 pt.active, pt.container, pt.local = False, where, local
                 count += 1
+            self.weigh_the_sheet()
             return count
+
+    def weigh_the_sheet(self) -> None:
+        """The sheet weighs what its dormant dough weighs: resting dough has no body of its own, and a sheet
+        without its weight is pushed about by a gripper closing on its lip or a bowl set down beside it."""
+        sheet = self.objects.get('cookie_sheet')
+        if sheet is None or sheet.kind not in CONTAINER_KINDS:
+            return
+        n = sum(1 for pt in self.particles if not pt.active and pt.container == 'cookie_sheet')
+        mass = float(self.cfg['cookie_sheet']['mass_kg']) + n * float(self.cfg['particles']['mass_kg'])
+        p.changeDynamics(sheet.body, -1, mass=mass, physicsClientId=self.client)
 
     def wake(self, container: str) -> int:
         """Make the dormant particles of ``container`` dynamic again (at its current pose)."""
@@ -316,6 +327,7 @@ class World(Scene):
                         q = cpos + rot @ pt.local
                     self._make_dynamic(pt, q)
                     count += 1
+            self.weigh_the_sheet()
             return count
 
     def move_dormant(self, containers: list) -> None:

@@ -6,7 +6,7 @@ import numpy as np
 import pybullet as pb
 import pytest
 
-from pr2_sim_bridge.world import OvenModel, World, load_kitchen_config, normalize_name
+from pr2_sim_bridge.world import OvenModel, Particle, World, load_kitchen_config, normalize_name
 
 
 @pytest.fixture(scope='module')
@@ -129,3 +129,27 @@ def test_split_solid_cuts_a_piece(world):
     assert len(obj.geometry['pieces']) == 2
     assert world.split_solid('apple', x + 1.0) == 0
     assert math.isfinite(float(np.sum(world.pose('apple')[0])))
+
+
+def test_the_sheet_weighs_its_resting_dough():
+    """Dormant grains have no body: the sheet takes their weight, so a gripper closing on its lip or a bowl
+    set down beside it does not push a sheet that is lighter than it is."""
+    w = World()
+    try:
+        (sx, sy, sz), _ = w.pose('cookie_sheet')
+        for i in range(10):
+            pt = Particle('dough', (0.8, 0.7, 0.5, 1.0), -1, False)
+            w._make_dynamic(pt, (sx - 0.05 + 0.02 * (i % 5), sy - 0.02 + 0.04 * (i // 5), sz + 0.03))
+            w.particles.append(pt)
+        w.step(120)
+
+        def mass():
+            return pb.getDynamicsInfo(w.objects['cookie_sheet'].body, -1, physicsClientId=w.client)[0]
+        sheet = float(w.cfg['cookie_sheet']['mass_kg'])
+        assert mass() == pytest.approx(sheet)
+        assert w.sleep('cookie_sheet') == 10
+        assert mass() == pytest.approx(sheet + 10 * float(w.cfg['particles']['mass_kg']))
+        w.wake('cookie_sheet')
+        assert mass() == pytest.approx(sheet)
+    finally:
+        w.close()
