@@ -268,7 +268,7 @@ def eval_main(argv: Sequence[str] | None = None) -> int:
     if args.invariants:
         return invariants_report(args.risec, args.json)
     if args.cv:
-        return cross_validate(args.cv, args.epochs, args.json, args.risec)
+        return cross_validate(args.cv, args.epochs, args.json, args.risec, args.verbose)
     try:
         inferencer = I.PlanInferencer.load_default(args.weights)
         recipes = C.load_split(args.split, risec=args.risec)
@@ -407,8 +407,9 @@ def invariants_report(risec: str | None, as_json: bool) -> int:
     return 0
 
 
-def cross_validate(k: int, epochs: int, as_json: bool, risec: str | None = None) -> int:
-    """K-fold cross-validation on the training split only (the test split is never touched)."""
+def cross_validate(k: int, epochs: int, as_json: bool, risec: str | None = None, verbose: bool = False) -> int:
+    """K-fold cross-validation on the training split only (the test split is never touched); the
+    RISeC training recipes (web text) are also scored on their own, apart from the recipes written here."""
     recipes = C.load_split('train', risec=risec, skip_missing_risec=True)
     core_of, core_name = I.default_core_of()
     variants = {'without_akg': None}
@@ -417,6 +418,7 @@ def cross_validate(k: int, epochs: int, as_json: bool, risec: str | None = None)
     totals: dict[str, dict] = {}
     for name, fn in variants.items():
         agg = {'sentences': 0, 'sentence_exact_n': 0, 'recipes': 0, 'recipe_exact_n': 0, 'nohuman': 0}
+        web = {'sentences': 0, 'sentence_exact_n': 0, 'recipes': 0, 'recipe_exact_n': 0}
         for fold in range(k):
             held = [r for i, r in enumerate(recipes) if i % k == fold]
             train = [r for i, r in enumerate(recipes) if i % k != fold]
@@ -429,11 +431,26 @@ def cross_validate(k: int, epochs: int, as_json: bool, risec: str | None = None)
             for key in ('sentences', 'sentence_exact_n', 'recipes', 'recipe_exact_n'):
                 agg[key] += r[key]
             agg['nohuman'] += round(r['no_human_share'] * r['sentences'])
+            for rec, src in zip(r['per_recipe'], held):
+                if not src.source:
+                    continue
+                web['recipes'] += 1
+                web['recipe_exact_n'] += rec['ok']
+                web['sentences'] += len(rec['sentences'])
+                web['sentence_exact_n'] += sum(x['ok'] for x in rec['sentences'])
+            if verbose and name == list(variants)[-1]:
+                for rec in r['per_recipe']:
+                    for x in rec['sentences']:
+                        if not x['ok']:
+                            print(f"  {rec['recipe']}: {x['text']}\n    pred: {'; '.join(x['pred']) or '-'}"
+                                  f"\n    gold: {'; '.join(x['gold']) or '-'}", file=sys.stderr)
             print(f'{name} fold {fold + 1}/{k}: sentence {r["sentence_exact"]:.1%} recipe '
                   f'{r["recipe_exact"]:.1%}', file=sys.stderr)
         totals[name] = {'sentence_exact': agg['sentence_exact_n'] / agg['sentences'],
                         'recipe_exact': agg['recipe_exact_n'] / agg['recipes'],
-                        'no_human_share': agg['nohuman'] / agg['sentences'], **agg}
+                        'no_human_share': agg['nohuman'] / agg['sentences'], **agg,
+                        'risec_only': dict(web, sentence_exact=web['sentence_exact_n'] / max(web['sentences'], 1),
+                                           recipe_exact=web['recipe_exact_n'] / max(web['recipes'], 1))}
     if as_json:
         print(json.dumps({'cv': k, 'epochs': epochs, 'core_source': core_name, 'results': totals}, indent=2))
     else:
@@ -441,6 +458,11 @@ def cross_validate(k: int, epochs: int, as_json: bool, risec: str | None = None)
             print(f"{k}-fold CV on train, {name}: sentence exact {t['sentence_exact']:.1%} "
                   f"({t['sentence_exact_n']}/{t['sentences']}), recipe exact {t['recipe_exact']:.1%} "
                   f"({t['recipe_exact_n']}/{t['recipes']}), no-human {t['no_human_share']:.1%}")
+            w = t['risec_only']
+            if w['recipes']:
+                print(f"  of which the RISeC train recipes (web text): sentence exact {w['sentence_exact']:.1%} "
+                      f"({w['sentence_exact_n']}/{w['sentences']}), recipe exact {w['recipe_exact']:.1%} "
+                      f"({w['recipe_exact_n']}/{w['recipes']})")
     return 0
 
 
