@@ -284,19 +284,26 @@ def refine_tray(points: np.ndarray, guess_xy, size_xy, lip_top_z: float, lip_x: 
     ``lip_x`` is the lip centre's x offset from the tray centre (negative: near side), ``lip_len`` its
     extent in x. x comes from the lip's near edge alone: batter piled on the tray as high as the lip lies
     only beyond it (its far side taken with the lip put the centre 1.5-2 cm too far, and three bakes in a row
-    grasped inside the lip). Raises ValueError with too few lip points.
+    grasped inside the lip). The window round the guess is moved to the estimate until it stays put: a tray
+    pushed 4 cm from its expected place had its near edge cut off by the window, and was found 1-3 cm
+    too far (the grasp then closed inside the lip). Raises ValueError with too few lip points.
     """
     pts = np.asarray(points, dtype=np.float64)
     g = np.asarray(guess_xy, float)[:2]
     sx, sy = size_xy
-    m = (np.abs(pts[:, 0] - (g[0] + lip_x)) <= lip_len / 2 + 0.03) & (np.abs(pts[:, 1] - g[1]) <= sy / 2 + 0.04) & \
-        (np.abs(pts[:, 2] - lip_top_z) <= band)
-    q = pts[m]
-    if len(q) < 15:
-        raise ValueError(f'only {len(q)} lip points')
-    lo = np.percentile(q[:, :2], 2, axis=0)
-    hi = np.percentile(q[:, :2], 98, axis=0)
-    return np.array([lo[0] + lip_len / 2 - lip_x, (lo[1] + hi[1]) / 2]), len(q)
+    for _ in range(4):
+        m = (np.abs(pts[:, 0] - (g[0] + lip_x)) <= lip_len / 2 + 0.03) & \
+            (np.abs(pts[:, 1] - g[1]) <= sy / 2 + 0.04) & (np.abs(pts[:, 2] - lip_top_z) <= band)
+        q = pts[m]
+        if len(q) < 15:
+            raise ValueError(f'only {len(q)} lip points')
+        lo = np.percentile(q[:, :2], 2, axis=0)
+        hi = np.percentile(q[:, :2], 98, axis=0)
+        est = np.array([lo[0] + lip_len / 2 - lip_x, (lo[1] + hi[1]) / 2])
+        if np.max(np.abs(est - g)) < 0.002:
+            break
+        g = est
+    return est, len(q)
 
 
 def locate_handle(points_world: np.ndarray, region_min, region_max, facing=np.array([-1.0, 0, 0]),

@@ -30,6 +30,10 @@ def test_the_tray_is_found_by_its_lip_with_batter_piled_as_high_beside_it():
     for pts in (lip, np.vstack([lip, pile])):
         xy, n = P.refine_tray(pts, centre + [0.02, -0.02], (sx, sy), top, lip_x, lip_len)
         assert np.linalg.norm(xy - centre) < 0.004, (xy, n)
+    # expected 4.5 cm beyond where it lies (pushed towards the robot): the first window cuts the lip's
+    # near edge off; the window follows the estimate
+    xy, n = P.refine_tray(lip, centre + [0.045, 0.0], (sx, sy), top, lip_x, lip_len)
+    assert np.linalg.norm(xy - centre) < 0.004, (xy, n)
     with pytest.raises(ValueError):
         P.refine_tray(pile[:10], centre, (sx, sy), top, lip_x, lip_len)
 

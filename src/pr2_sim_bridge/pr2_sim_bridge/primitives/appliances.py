@@ -174,6 +174,14 @@ class ApplianceHandling(Handling):
             self._drive_for_arm('l', sy)
             self.perceive([target])
             sc = self._perceived(target)
+            # a sheet pushed towards the robot is too close for the arm from the usual place (IK fails 3 cm
+            # in): step back so the lip is as far away as when the sheet is at home. (Pushed away it is
+            # reached from here; stepping in then ran the fingers short of the lip.)
+            dx = float(sc[0] - sheet.geometry['home_xy'][0])
+            if dx < -0.015:
+                self._drive_for_arm('l', sc[1], shift_x=dx)
+                self.perceive([target])
+                sc = self._perceived(target)
         else:
             self._drive(self._table_x(), put_at[1] - 0.19, 'table')
             sc, _ = self.w.pose(target)

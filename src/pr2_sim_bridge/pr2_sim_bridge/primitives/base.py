@@ -235,14 +235,17 @@ class PrimitivesBase:
             self.m.set_torso(torso)
             self.w.step(int(0.2 / self.w.dt))
 
-    def _drive_for_arm(self, arm: str, y: float, x: float | None = None) -> None:
-        """Stand at the table so ``arm``'s shoulder is in line with world y (and closer for far objects)."""
+    def _drive_for_arm(self, arm: str, y: float, x: float | None = None, shift_x: float = 0.0) -> None:
+        """Stand at the table so ``arm``'s shoulder is in line with world y (and closer for far objects);
+        ``shift_x``: stand that much further forward (negative: back) than the usual place."""
         by = y + (0.19 if arm == 'r' else -0.19)
         bx = self._table_x()
+        edge = self.w.cfg['table']['center_xy'][0] - self.w.cfg['table']['size_m'][0] / 2
         if x is not None:   # step in towards the table edge for the back row (the base front stays clear)
-            edge = self.w.cfg['table']['center_xy'][0] - self.w.cfg['table']['size_m'][0] / 2
             bx = float(np.clip(x - 0.66, bx, edge - 0.35))
-        if abs(by - self.w.base_xy[1]) > 0.03 or abs(bx - self.w.base_xy[0]) > 0.03 \
+        bx = float(np.clip(bx + shift_x, self._table_x() - 0.15, edge - 0.35))
+        tol_x = 0.01 if shift_x else 0.03
+        if abs(by - self.w.base_xy[1]) > 0.03 or abs(bx - self.w.base_xy[0]) > tol_x \
                 or self.w.base_location != 'table':
             self._drive(bx, by, 'table')
 

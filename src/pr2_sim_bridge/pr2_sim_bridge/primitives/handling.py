@@ -31,7 +31,9 @@ class Handling(PrimitivesBase):
         self.m.point_head([centre[0], centre[1], top])
         cap = self.cam.capture()
         tc = w.cfg['table']
-        lo = [tc['center_xy'][0] - tc['size_m'][0] / 2, tc['center_xy'][1] - tc['size_m'][1] / 2, top - 0.05]
+        # 6 cm past the near edge: a tray pushed towards the robot overhangs it, lip first (cut off at the edge,
+        # its lip was found 1-3 cm too far and the grasp closed inside the lip)
+        lo = [tc['center_xy'][0] - tc['size_m'][0] / 2 - 0.06, tc['center_xy'][1] - tc['size_m'][1] / 2, top - 0.05]
         hi = [tc['center_xy'][0] + tc['size_m'][0] / 2, tc['center_xy'][1] + tc['size_m'][1] / 2, top + 0.4]
         try:
             seg = P.segment_tabletop(cap['points_world'], lo, hi)
