@@ -181,6 +181,22 @@ class World(Scene):
             obj = self.objects.pop(name)
             p.removeBody(obj.body, physicsClientId=self.client)
 
+    def return_to_pantry(self, name: str) -> None:
+        """Take a full ingredient bowl off the table, back to the waiting bowls (``pantry``), its grains
+        with it: it is set out again, full, when a step needs it."""
+        with self.lock:
+            obj = self.objects[name]
+            self.sleep(name)
+            keep = []
+            for pt in self.particles:
+                if not pt.active and pt.container == name:
+                    p.removeBody(pt.body, physicsClientId=self.client)
+                else:
+                    keep.append(pt)
+            self.particles = keep
+            self.pantry.append((name, obj.consistency or 'powder'))
+            self.remove_object(name)
+
     def freeze(self, name: str) -> None:
         """Object ``name`` lies still where it is from now on (a static body): an emptied bowl in the
         discard bin is out of the recipe, and left dynamic it rattles against the bowls under it, so the

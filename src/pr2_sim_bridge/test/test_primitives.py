@@ -212,19 +212,24 @@ def _in_bowl(w):
     return sel, w.inside_bowl('mixing_bowl', pts)
 
 
-def test_more_bowls_than_slots_wait_and_are_set_out_as_pours_free_a_slot(prims):
+def test_more_bowls_than_slots_wait_and_are_swapped_in_when_every_slot_is_full(prims):
+    w = prims.w
     names = ['flour', 'sugar', 'cocoa', 'salt', 'oats', 'coconut', 'raisins']     # 7 bowls, 6 slots
     r = prims.run('mise_en_place', '', '', {f'ingredient_{i}': n for i, n in enumerate(names)})
     assert r.success, r.failure_reason
-    assert r.data['waiting'] == ['raisins'] and 'raisins' not in prims.w.objects
-    r = prims.run('pour', 'raisins', 'mixing_bowl')      # every slot still holds a full bowl
-    assert not r.success and 'no free table slot' in r.failure_reason
-    r = prims.run('pour', 'flour', 'mixing_bowl')
+    assert r.data['waiting'] == ['raisins'] and 'raisins' not in w.objects
+    grains = len(w.particles)
+    # every slot holds a full bowl: the one set out longest ago (flour, slot 0) goes back to wait, full
+    r = prims.run('pour', 'raisins', 'mixing_bowl')
     assert r.success, r.failure_reason
-    r = prims.run('pour', 'raisins', 'mixing_bowl')      # set out where the flour stood (or on its slot)
+    assert 'flour' not in w.objects and [i for i, _ in w.pantry] == ['flour']
+    assert w.contents('mixing_bowl').get('raisins', 0) >= 0.9 * prims.initial_counts['raisins'] > 0
+    assert not any(pt.ingredient == 'flour' for pt in w.particles)         # its grains went with it
+    assert len(w.particles) == grains + prims.initial_counts['raisins'] - prims.initial_counts['flour']
+    r = prims.run('pour', 'flour', 'mixing_bowl')       # set out again, full, where the raisins stood
     assert r.success, r.failure_reason
-    assert prims.w.contents('mixing_bowl').get('raisins', 0) >= 0.9 * prims.initial_counts['raisins'] > 0
-    assert prims.w.pantry == []
+    assert w.pantry == []
+    assert w.contents('mixing_bowl').get('flour', 0) >= 0.9 * prims.initial_counts['flour'] > 0
 
 
 def test_a_held_bowl_that_touches_nothing_is_carried_without_physics_until_it_touches_the_table():

@@ -200,10 +200,18 @@ class PrimitivesBase:
     def _restock(self, name: str):
         """Set a waiting bowl of the mise en place out on a free slot: one no bowl stands on, or one whose
         bowl was poured out and put back (the emptied bowl is taken away). BakeBot's mise en place is a
-        person's job; with more bowls than the table holds, the person sets the next one out when there is room."""
+        person's job; with more bowls than the table holds, the person sets the next one out when there is room.
+        With every slot holding a full bowl (bowls only a person's steps use, or that later steps need), the
+        person swaps: the bowl set out longest ago goes back to wait, full, and comes out again when asked for."""
         g = self.w.cfg['ingredient_grid']
         bowls = [o for o in self.w.objects.values() if o.kind == 'ingredient_bowl']
-        for slot in range(int(g['rows']) * int(g['cols'])):
+        n_slots = int(g['rows']) * int(g['cols'])
+        full = [o for o in bowls if o.holder == 'table' and sum(self.w.contents(o.name).values())]
+        if len({int(o.geometry.get('slot', -1)) for o in full}) >= n_slots:
+            oldest = min(full, key=lambda o: o.geometry.get('set_out', 0.0))
+            self.w.return_to_pantry(oldest.name)
+            bowls.remove(oldest)
+        for slot in range(n_slots):
             here = [o for o in bowls if int(o.geometry.get('slot', -1)) == slot and o.holder == 'table']
             if any(sum(self.w.contents(o.name).values()) for o in here):
                 continue
@@ -211,8 +219,9 @@ class PrimitivesBase:
                 self.w.remove_object(o.name)
             consistency = dict(self.w.pantry)[name]
             self.w.pantry = [(i, c) for i, c in self.w.pantry if i != name]
-            obj = self.w.add_ingredient_bowl(name, slot, consistency=consistency,
-                                             colour_index=len(self.initial_counts))
+            colour = list(self.initial_counts).index(name) if name in self.initial_counts else len(self.initial_counts)
+            obj = self.w.add_ingredient_bowl(name, slot, consistency=consistency, colour_index=colour)
+            obj.geometry['set_out'] = self.w.sim_time
             self.w.wake(name)
             self.w.step(int(0.4 / self.w.dt))
             self.w.sleep()
