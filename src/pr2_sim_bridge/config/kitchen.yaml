@@ -18,6 +18,7 @@ robot:
   fridge_base_xy: [-0.25, 2.95]  # in front of the fridge (servoed on its handle)
   fridge_insert_base_x: -0.05
   base_speed_m_s: 0.6
+  aisle_x_m: -0.45               # base x of the aisle: carrying past an appliance, the base backs off to here first
   base_yaw_rad: 0.0
   arm_speed_rad_s: 1.5           # joint-space execution speed cap (below the URDF limits)
   gripper_open: 0.45             # finger joint angle when open

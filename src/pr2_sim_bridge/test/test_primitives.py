@@ -158,6 +158,8 @@ def test_mix_measures_the_index_and_cool_and_refrigerate_move_the_sheet(prims):
     assert w.objects['cookie_sheet'].state == 'chilled'
     assert w.door_angle('fridge') <= w.cfg['fridge']['door_closed_max_rad']
     assert w.objects['cookie_sheet'].holder == 'table'
+    # carried to the fridge and back past the oven along the aisle: the oven's door was not pushed in
+    assert abs(w.door_angle('oven')) < 0.02
 
 
 def test_the_akgs_orbital_mix_stirs_out_to_the_wall_and_mixes_two_pours(prims):

@@ -234,10 +234,19 @@ class PrimitivesBase:
 
     def _drive(self, x: float, y: float, location: str) -> None:
         carrying = self.w.held('r') or self.w.held('l')
-        speed = float(self.w.cfg['robot']['base_speed_m_s']) * (0.5 if carrying else 1.0)
+        rc = self.w.cfg['robot']
+        speed = float(rc['base_speed_m_s']) * (0.5 if carrying else 1.0)
+        x0, y0 = self.w.base_xy
+        aisle = float(rc.get('aisle_x_m', min(x0, x)))
+        passed = [a for a in DOOR_APPLIANCES if a in self.w.cfg and a != location
+                  and min(y0, y) < float(self.w.cfg[a]['center_y_m']) < max(y0, y)]
+        if carrying and passed and min(x0, x) > aisle:
+            # past another appliance with something in hand: along the aisle, or what is held (the sheet on
+            # the way to the fridge) pushes the closed door in past its frame, and the oven is not found again
+            self._ok(self.m.drive_base(aisle, y0, 0.0, speed=speed), 'base motion (back into the aisle)')
+            self._ok(self.m.drive_base(aisle, y, 0.0, speed=speed), f"base motion (along the aisle past the {', '.join(passed)})")
         self._ok(self.m.drive_base(x, y, 0.0, speed=speed), 'base motion')
         self.w.base_location = location
-        rc = self.w.cfg['robot']
         torso = rc.get(f'{location}_torso_lift_m', rc['torso_lift_m']) if location in DOOR_APPLIANCES \
             else rc['torso_lift_m']
         if abs(self.m.torso() - torso) > 0.005:
