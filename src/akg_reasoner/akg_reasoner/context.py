@@ -38,6 +38,8 @@ def noun_reading(lemma: str, context: str, cues: Iterable[str]) -> str:
 
     A base form ('extract', 'zest', 'egg') right after a determiner, a preposition or a food/tool name is a
     noun; participles ('the chopped onions') are left alone, and a sentence without the form says nothing.
+    A name that closes a clause-opening prepositional phrase is no cue: "In a medium bowl combine the flour",
+    "With a knife zest the lemon" - the verb starts the clause.
     """
     toks = tokens(context)
     bare = {lemma, lemma + 's', lemma + 'es'}
@@ -48,10 +50,28 @@ def noun_reading(lemma: str, context: str, cues: Iterable[str]) -> str:
     found = ''
     for i in hits:
         prev = toks[i - 1] if i > 0 else ''
-        if prev not in cue_set:
+        if prev not in cue_set or _closes_opening_phrase(toks, i - 1):
             return ''
         found = found or prev
     return found
+
+
+_OPENING_PREPOSITIONS = frozenset('in into on onto using with'.split())
+_FUNCTION_WORDS = frozenset('the a an some each every this that these those your its their his her my our any no '
+                            'of in into with on onto from by for at'.split())
+
+
+def _closes_opening_phrase(toks: Sequence[str], k: int) -> bool:
+    """True if content word toks[k] ends a prepositional phrase that opens its clause (at most five words
+    from the preposition, no punctuation between): 'in a large mixing bowl'."""
+    if toks[k] in _FUNCTION_WORDS:
+        return False
+    j = k - 1
+    while j >= 0 and k - j <= 5 and toks[j] not in ',;:.!?()':
+        if toks[j] in _OPENING_PREPOSITIONS and (j == 0 or toks[j - 1] in ',;:.!?()'):
+            return True
+        j -= 1
+    return False
 
 
 def find_particle(lemma: str, context: str, particles: Sequence[str]) -> str:

@@ -40,6 +40,20 @@ def test_noun_readings_are_none(reasoner, verb, ctx):
     assert res.ok and res.match_kind == 'none' and 'noun' in res.explanation
 
 
+@pytest.mark.parametrize('verb,ctx,group', [
+    ('combine', 'In a medium bowl combine apples, blueberries, sugar and the spice; set aside.', 'Adding'),
+    ('stir', 'In another medium bowl stir together the flour, salt and spice.', 'Stirring'),
+    ('whisk', 'Preheat the oven. In a large bowl whisk the eggs with the milk.', 'Whisking'),
+    ('mix', 'Using a wooden spoon mix the flour into the butter.', 'Mixing'),
+])
+def test_a_verb_after_a_clause_opening_phrase_is_an_action(reasoner, verb, ctx, group):
+    """'bowl' before the verb closes 'In a medium bowl': the verb starts the clause (RISeC batch runs
+    handed every such "In a bowl combine ..." to a person as having no action core)."""
+    res = reasoner.resolve(verb, '', ctx)
+    assert res.ok and res.match_kind == 'direct' and res.action_core == 'Mixing', res.explanation
+    assert res.action_group == group, res.explanation
+
+
 @pytest.mark.parametrize('verb', ['leave', 'keep', 'stop', 'sit', 'hold', 'avoid', 'stand', 'rest', 'proof', 'subtract'])
 def test_non_actions_are_none(reasoner, verb):
     res = reasoner.resolve(verb, '', 'Let it ' + verb + ' for 10 minutes.')
