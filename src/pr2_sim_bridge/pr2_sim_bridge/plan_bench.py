@@ -59,9 +59,10 @@ def bridge_goals(plan) -> list[tuple[str, str, str, dict]]:
 
 
 def run_recipe(ref: str, inferencer, senses, log=print, mixing: dict | None = None,
-               until_last_mix: bool = False) -> dict:
+               until_last_mix: bool = False, physics_everywhere: bool = False) -> dict:
     """Plan one recipe and run it in a fresh world; the split real-time factors. ``mixing`` overrides
-    kitchen.yaml's ``mixing`` keys; ``until_last_mix`` stops after the plan's last mix."""
+    kitchen.yaml's ``mixing`` keys; ``until_last_mix`` stops after the plan's last mix;
+    ``physics_everywhere`` steps the physics through every motion (the baseline of the kinematic moves)."""
     from bakebot_executive import inference
 
     from .primitives import Primitives
@@ -74,6 +75,7 @@ def run_recipe(ref: str, inferencer, senses, log=print, mixing: dict | None = No
         last = max((i for i, g in enumerate(goals) if g[0] == 'mix'), default=len(goals) - 1)
         goals = goals[:last + 1]
     world = World()
+    world.physics_everywhere = physics_everywhere
     if mixing:
         world.cfg.setdefault('mixing', {}).update(mixing)
     prims = Primitives(world)
@@ -135,10 +137,13 @@ def run_rtf(args) -> dict:
     from bakebot_executive import inference
     inferencer = inference.PlanInferencer.load_default()
     senses, _ = inference.default_core_of()
-    rows = []
+    rows, base = [], {}
     for ref in args.recipes:
         print(f'{ref}:', flush=True)
         rows.append(run_recipe(ref, inferencer, senses))
+        if getattr(args, 'baseline', False):
+            print(f'{ref} (baseline: physics-stepped through every motion):', flush=True)
+            base[ref] = run_recipe(ref, inferencer, senses, physics_everywhere=True)
     print(f"{'recipe':34s} {'steps ok':>9s} {'motion sim/wall':>17s} {'motion RTF':>10s} {'(CPU)':>6s} "
           f"{'waits RTF':>10s} {'pour min':>8s} {'mix min':>8s}")
     for r in rows:
@@ -167,9 +172,34 @@ def run_rtf(args) -> dict:
            'motion_rtf_min': min(r['motion_rtf'] for r in rows), 'load_1min': os.getloadavg()[0]}
     print(f"all recipes: motion phases {out['motion_rtf_all']:.1f}x real time, {out['motion_rtf_cpu_all']:.1f}x "
           f"per CPU second (slowest recipe {out['motion_rtf_min']:.1f}x; load {out['load_1min']:.1f})")
+    if base:
+        out['baseline'] = baseline_ratios(rows, base)
+        b = out['baseline']
+        print('against the baseline in this run (every motion physics-stepped, the same plans and world):')
+        for ref, r in b['per_recipe'].items():
+            print(f"  {ref:34s} motion RTF {r['motion_rtf']:5.1f} vs {r['baseline_motion_rtf']:5.1f}: "
+                  f"{r['ratio']:.2f}x ({r['steps_ok']}/{r['n']} vs {r['baseline_steps_ok']}/{r['n']} steps ok)")
+        print(f"  all recipes: {b['ratio_wall']:.2f}x the baseline's motion RTF (wall), {b['ratio_cpu']:.2f}x per CPU second")
     if args.out:
         Path(args.out).write_text(json.dumps(out, indent=1))
     return out
+
+
+def baseline_ratios(rows: list, base: dict) -> dict:
+    """Motion real-time factor over the baseline's, per recipe and over all (sim over wall, and over CPU)."""
+    per = {}
+    for r in rows:
+        b = base[r['recipe']]
+        per[r['recipe']] = {'motion_rtf': r['motion_rtf'], 'baseline_motion_rtf': b['motion_rtf'],
+                            'ratio': r['motion_rtf'] / max(b['motion_rtf'], 1e-9), 'steps_ok': r['ok'],
+                            'baseline_steps_ok': b['ok'], 'n': r['n']}
+
+    def total(rs, key):
+        return sum(x['motion_sim_s'] for x in rs) / max(sum(x[key] for x in rs), 1e-9)
+    bs = [base[r['recipe']] for r in rows]
+    return {'per_recipe': per,
+            'ratio_wall': total(rows, 'motion_wall_s') / max(total(bs, 'motion_wall_s'), 1e-9),
+            'ratio_cpu': total(rows, 'motion_cpu_s') / max(total(bs, 'motion_cpu_s'), 1e-9)}
 
 
 def _blade_variant(name: str) -> dict:
@@ -243,3 +273,5 @@ def add_rtf_arguments(parser) -> None:
     parser.add_argument('--recipes', nargs='+', default=list(DEFAULT_RECIPES),
                         help='recipe files (relative to the repository) or own/<annotated recipe>')
     parser.add_argument('--out', default='', help='write the full JSON here')
+    parser.add_argument('--baseline', action='store_true',
+                        help='also run every recipe with every motion physics-stepped, and print the ratio')

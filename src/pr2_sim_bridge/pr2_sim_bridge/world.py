@@ -116,6 +116,7 @@ class World(Scene):
         self.constraints: dict[str, tuple[int, str]] = {}   # arm -> (constraint id, object name)
         #: arm -> (wrist link, object pose in the link's frame) of a fixed grasp of a movable object
         self.rigid_grasps: dict[str, tuple[int, tuple, tuple]] = {}
+        self.physics_everywhere = False   # a baseline (pr2-bench rtf --baseline): every motion physics-stepped
         self.sim_time = 0.0
         self.physics_steps = 0
         self.base_location = 'table'
@@ -447,6 +448,8 @@ class World(Scene):
         :meth:`tick_kinematic` only advances the clock. With ``carrying``, the grippers may hold things
         in fixed grasps (not a door's handle) as long as what they hold touches nothing: held things
         then follow the gripper (:meth:`follow_grasps`), their dormant contents with them."""
+        if self.physics_everywhere:
+            return False
         with self.lock:
             if any(pt.active for pt in self.particles):
                 return False

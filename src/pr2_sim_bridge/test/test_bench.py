@@ -114,3 +114,18 @@ def test_sim_delegates_to_sim_bench(monkeypatch, capsys):
     assert isinstance(seen['args'], argparse.Namespace)
     assert seen['args'].recipe == 'x' and seen['args'].json is True
     assert _last_json(capsys)['real_time_factor'] == 10.0
+
+
+def test_rtf_baseline_ratio_is_ours_over_the_baseline():
+    from pr2_sim_bridge.plan_bench import baseline_ratios
+
+    def row(name, sim, wall, cpu, ok=3):
+        return {'recipe': name, 'motion_sim_s': sim, 'motion_wall_s': wall, 'motion_cpu_s': cpu,
+                'motion_rtf': sim / wall, 'ok': ok, 'n': 3}
+    ours = [row('a', 100.0, 20.0, 25.0), row('b', 50.0, 25.0, 25.0)]
+    base = {'a': row('a', 100.0, 50.0, 50.0), 'b': row('b', 50.0, 50.0, 50.0, ok=2)}
+    out = baseline_ratios(ours, base)
+    assert out['per_recipe']['a']['ratio'] == pytest.approx(2.5)
+    assert out['per_recipe']['b']['ratio'] == pytest.approx(2.0) and out['per_recipe']['b']['baseline_steps_ok'] == 2
+    assert out['ratio_wall'] == pytest.approx((150 / 45) / (150 / 100))
+    assert out['ratio_cpu'] == pytest.approx((150 / 50) / (150 / 100))

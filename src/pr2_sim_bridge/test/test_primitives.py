@@ -82,6 +82,9 @@ def test_mise_en_place_then_pour_moves_the_particles(prims):
     assert prims.w.objects['butter'].holder == 'discard_bin'
     assert p.getDynamicsInfo(prims.w.objects['butter'].body, -1, physicsClientId=prims.w.client)[0] == 0.0
     assert prims.w.quiet()
+    prims.w.physics_everywhere = True        # pr2-bench rtf --baseline: no motion is taken kinematically
+    assert not prims.w.quiet()
+    prims.w.physics_everywhere = False
     # the bowl is empty now: a second pour is refused with a reason
     r = prims.run('pour', 'butter', 'mixing_bowl')
     assert not r.success and ('empty' in r.failure_reason or 'not on the table' in r.failure_reason)
