@@ -47,8 +47,7 @@ def check_recipe(recipe: C.Recipe) -> list[str]:
         problems.append('an ingredient is listed twice')
     st = K.KitchenState.initial(names)
     used: set[str] = set()
-    for i, s in enumerate(recipe.sentences):
-        ctx = F.build_context(i, s.text, 0, len(s.text), [], names, None)
+    for i, (s, ctx) in enumerate(zip(recipe.sentences, _contexts(recipe))):
         try:
             acts = C.expand_plan(s.plan, st, ctx.options())
         except (ValueError, IndexError, KeyError) as e:
@@ -68,17 +67,20 @@ def check_recipe(recipe: C.Recipe) -> list[str]:
     return problems
 
 
+def _contexts(recipe: C.Recipe) -> list[F.SentenceContext]:
+    """Sentence contexts without parser verbs: what replaying an annotation needs (its numbers)."""
+    names = recipe.world_ingredients
+    return [F.build_context(i, s.text, 0, len(s.text), [], names, None) for i, s in enumerate(recipe.sentences)]
+
+
 def expanded(recipe: C.Recipe) -> list[tuple]:
     """Each sentence's gold plan replayed through the kitchen (implied steps added), as the
     signatures exact-match evaluation compares."""
-    names = recipe.world_ingredients
-    ctxs = [F.build_context(i, s.text, 0, len(s.text), [], names, None) for i, s in enumerate(recipe.sentences)]
-    return [tuple(a.signature() for a in acts) for acts in C.gold_plans(recipe, ctxs)]
+    return [tuple(a.signature() for a in acts) for acts in C.gold_plans(recipe, _contexts(recipe))]
 
 
 def _singular(name: str) -> str:
-    return '_'.join(w[:-2] if w.endswith(('oes', 'ches', 'shes')) else w[:-1] if w.endswith('s') and
-                    not w.endswith('ss') else w for w in name.split('_'))
+    return '_'.join(F.singular(w) for w in name.split('_'))
 
 
 def align_names(theirs: Sequence[str], ours: Sequence[str]) -> dict[str, str]:
