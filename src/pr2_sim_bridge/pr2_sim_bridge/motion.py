@@ -513,7 +513,10 @@ class Motion:
         w = self.world
         h1 = float(np.clip(height_m, 0.0, 0.31))
         h0 = self.torso()
-        n = max(1, int(abs(h1 - h0) / speed_m_s / w.dt))
+
+        def ticks(h0: float) -> int:
+            return max(1, int(abs(h1 - h0) / speed_m_s / w.dt))
+        n = ticks(h0)
         if w.quiet(carrying=True):
             riding = self._dormant_held()
             for k in range(1, n + 1):
@@ -528,7 +531,7 @@ class Motion:
                 return
             w.move_dormant(riding)
             h0 = self.torso()
-            n = max(1, int(abs(h1 - h0) / speed_m_s / w.dt))
+            n = ticks(h0)
         riding, awake = self._ride_along()
         for k in range(1, n + 1):
             s = k / n
@@ -571,9 +574,11 @@ class Motion:
         x0, y0 = w.base_xy
         yaw0 = w.base_yaw
         yaw = yaw0 if yaw is None else yaw
-        dist = math.hypot(x - x0, y - y0)
-        # smooth start and stop (carried bowls must not slosh): 1.5x the constant-speed time
-        n = max(1, int(math.ceil(1.5 * max(dist / speed, abs(yaw - yaw0) / 0.8) / w.dt)))
+
+        def ticks(x0: float, y0: float, yaw0: float) -> int:
+            # smooth start and stop (carried bowls must not slosh): 1.5x the constant-speed time
+            return max(1, int(math.ceil(1.5 * max(math.hypot(x - x0, y - y0) / speed, abs(yaw - yaw0) / 0.8) / w.dt)))
+        n = ticks(x0, y0, yaw0)
         steps = 0
         if w.quiet(carrying=True):    # nothing moving, nothing held touches anything: kinematic, time passes
             riding = self._dormant_held()
@@ -595,7 +600,7 @@ class Motion:
                 return MotionResult(True, '', steps)
             w.move_dormant(riding)
             (x0, y0), yaw0 = w.base_xy, w.base_yaw
-            n = max(1, int(math.ceil(1.5 * max(math.hypot(x - x0, y - y0) / speed, abs(yaw - yaw0) / 0.8) / w.dt)))
+            n = ticks(x0, y0, yaw0)
         # what is in a carried bowl or on a carried tray rides along without sloshing (the base is moved
         # kinematically, which would jolt loose grains): dormant, moved with its container, woken after
         riding, awake = self._ride_along()
