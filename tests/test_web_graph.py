@@ -34,7 +34,8 @@ from graph_testing import ROOT, wait_until
 ARTIFACTS = ROOT / 'artifacts'
 STUCK = 'scripted: the oven door is stuck'
 
-pytestmark = [pytest.mark.integration, pytest.mark.timeout(170)]
+# 80 s on an idle machine; a 2-core CI runner took over 170 s (the page's software WebGL competes with the graph)
+pytestmark = [pytest.mark.integration, pytest.mark.timeout(400)]
 
 
 class FakeBridgeNode:
