@@ -171,8 +171,7 @@ def analyse_verb(reasoner, verb: str) -> VerbResult:
 
     res = reasoner.resolve(verb)
     sim_score, sim_core = None, ''
-    non_action = nv.head in reasoner.index.non_actions and nv.text not in reasoner.index.lexicon
-    if reasoner.similarity is not None and not non_action:
+    if reasoner.similarity is not None and not reasoner.non_action_of(nv):
         m = reasoner.similarity.nearest(nv.head)
         if m is not None:
             sim_score, sim_core = m.score, reasoner.index.groups[m.group_iri].core_label

@@ -93,6 +93,7 @@ class GraphIndex:
     groups: Dict[str, GroupInfo] = field(default_factory=dict)        # IRI -> group
     lexicon: Dict[str, str] = field(default_factory=dict)             # verb/phrase -> group IRI
     non_actions: Dict[str, str] = field(default_factory=dict)         # verb -> reason
+    non_action_classes: Dict[str, str] = field(default_factory=dict)  # verb -> class label ('Waiting')
     no_prefix_trim: frozenset = frozenset()
     foods: Dict[str, FoodInfo] = field(default_factory=dict)          # label/alt label -> food
     cores: Dict[str, str] = field(default_factory=dict)               # IRI -> label
@@ -237,6 +238,7 @@ class AkgGraph:
             reason = str(g.value(nav, AKG.reason) or 'not an action verb')
             for v in g.objects(nav, AKG.verb):
                 idx.non_actions[str(v).lower()] = reason
+                idx.non_action_classes[str(v).lower()] = self.label(nav)
         for sense in g.subjects(RDF.type, AKG.ContextSense):
             grp = g.value(sense, AKG.senseGroup)
             cues = frozenset(str(c).lower() for c in g.objects(sense, AKG.cueWord))

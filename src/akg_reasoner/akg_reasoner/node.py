@@ -70,6 +70,7 @@ def resolution_to_response(res, response: ResolveAction.Response) -> ResolveActi
         for p in res.parameters]
     response.prior_tasks = list(res.prior_tasks)
     response.explanation = res.explanation
+    response.non_action = res.non_action
     return response
 
 

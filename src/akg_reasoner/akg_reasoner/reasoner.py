@@ -79,6 +79,10 @@ class ReasonerConfig:
         return cls(**kwargs)
 
 
+#: why a NonActionVerb of the AKG is not placed (also how resolve() tells it from a noun reading)
+NOT_AN_ACTION = 'is not an action verb'
+
+
 @dataclass
 class Resolution:
     """What a verb means for the robot. to_dict() is the `akg-resolve --json` contract."""
@@ -96,6 +100,7 @@ class Resolution:
     input_verb: str = ''
     via: str = ''
     object: str = ''
+    non_action: str = ''    # the AKG's class of a verb that is no robot action ('Waiting'), else ''
 
     @property
     def placed(self) -> bool:
@@ -299,12 +304,18 @@ class Reasoner:
         tmp.write_text(out.serialize(format='turtle'), encoding='utf-8')
         tmp.replace(path)
 
+    def non_action_of(self, nv: NormalizedVerb) -> str:
+        """The AKG's class of a verb that is no robot action ('Waiting' for 'stand'), or ''."""
+        if nv.head in self.index.non_actions and nv.text not in self.index.lexicon:
+            return self.index.non_action_classes.get(nv.head, '')
+        return ''
+
     # ------------------------------------------------------------------ cascade
     def place(self, nv: NormalizedVerb, stages: Sequence[str] = STAGES) -> Tuple[Optional[_Match], str]:
         """Run the cascade stages in order; return (match or None, why-not notes)."""
         notes: List[str] = []
-        if nv.head in self.index.non_actions and nv.text not in self.index.lexicon:
-            return None, f"'{nv.head}' is not an action verb: {self.index.non_actions[nv.head]}"
+        if self.non_action_of(nv):
+            return None, f"'{nv.head}' {NOT_AN_ACTION}: {self.index.non_actions[nv.head]}"
         for stage in stages:
             if stage == 'direct':
                 m = self._stage_direct(nv)
@@ -453,7 +464,9 @@ class Reasoner:
                               explanation=f'bad input: {exc}')
         m, why, nv = self.place_in_context(nv, obj, ctx)
         if m is None:
-            return Resolution(verb=nv.phrase, input_verb=nv.raw, object=obj,
+            # a waiting verb read as a noun in its sentence is no waiting
+            non_action = self.non_action_of(nv) if NOT_AN_ACTION in why else ''
+            return Resolution(verb=nv.phrase, input_verb=nv.raw, object=obj, non_action=non_action,
                               explanation=f"'{nv.phrase}' could not be placed: {why}. Ask a human.")
         group = self.index.groups[m.group_iri]
         return Resolution(

@@ -58,6 +58,15 @@ def test_a_verb_after_a_clause_opening_phrase_is_an_action(reasoner, verb, ctx, 
 def test_non_actions_are_none(reasoner, verb):
     res = reasoner.resolve(verb, '', 'Let it ' + verb + ' for 10 minutes.')
     assert res.ok and res.match_kind == 'none' and 'not an action' in res.explanation
+    # the class says why: waiting verbs are carried out by waiting (the executive's wait primitive)
+    waiting = {'leave', 'sit', 'stand', 'rest', 'proof'}
+    assert res.non_action == ('Waiting' if verb in waiting else res.non_action) and res.non_action
+
+
+def test_an_action_or_a_noun_reading_has_no_non_action_class(reasoner):
+    assert reasoner.resolve('bake', '', 'Bake for 10 minutes.').non_action == ''
+    assert reasoner.resolve('blorp', '', 'Blorp for 10 minutes.').non_action == ''
+    assert reasoner.resolve('rise', '', 'Let rise until doubled.').non_action == 'Waiting'
 
 
 def test_unicode_context_is_normalised(reasoner):

@@ -70,6 +70,9 @@ def test_services(node_proc):
         assert not r.ok and r.match_kind == 'none' and r.error
     r = _call(probe, resolve, ResolveAction.Request(verb='think'))
     assert r.ok and r.match_kind == 'none' and 'Ask a human' in r.explanation
+    assert r.non_action == ''
+    r = _call(probe, resolve, ResolveAction.Request(verb='stand', context='Let stand 10 minutes.'))
+    assert r.ok and r.match_kind == 'none' and r.non_action == 'Waiting', r.explanation   # why: a waiting verb
 
     count = 'SELECT (COUNT(*) AS ?n) WHERE { ?s ?p ?o }'
     first = _call(probe, query, QueryGraph.Request(query=count))

@@ -46,14 +46,8 @@ class _Reasoner:
         return True
 
     def resolve(self, verb: str, obj: str = '', context: str = ''):
-        from bakebot_executive.ports import CallStatus, Resolution
-        from bakebot_executive.primitives import Param
-        x = self.reasoner.resolve(verb, object=obj, context=context)
-        if not x.ok:
-            return Resolution(CallStatus.ERROR, verb, error=x.error)
-        params = tuple(Param(p.name, str(p.value), p.numeric, p.unit, p.source) for p in x.parameters)
-        return Resolution(CallStatus.OK, x.verb, x.action_core, x.action_group, x.match_kind, float(x.score),
-                          params, tuple(x.prior_tasks), x.explanation)
+        from bakebot_executive.ports import Resolution
+        return Resolution.of_reasoner(self.reasoner.resolve(verb, object=obj, context=context), verb)
 
 
 def _params(parameters) -> dict:

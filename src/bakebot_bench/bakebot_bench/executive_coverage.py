@@ -15,7 +15,7 @@ import time
 
 from bakebot_executive import corpus as C
 from bakebot_executive import inference as I
-from bakebot_executive.ports import CallStatus, Resolution
+from bakebot_executive.ports import Resolution
 
 from bakebot_bench.checkout import use_test_helpers
 
@@ -24,7 +24,7 @@ from fakes import FakeBridge  # noqa: E402
 from bakebot_executive.executor import ExecConfig, PlanExecutor
 from bakebot_executive.help import HelpDesk
 from bakebot_executive.machine import AssemblyConfig, assemble
-from bakebot_executive.primitives import Param, ROBOT_PRIMITIVES
+from bakebot_executive.primitives import ROBOT_PRIMITIVES
 
 BAKEBOT_PRIMITIVES = ('pour', 'mix', 'scrape', 'preheat', 'bake')
 
@@ -35,12 +35,7 @@ def akg_resolver():
     r = Reasoner.from_default_graph()
 
     def resolve(lemma, obj='', context=''):
-        x = r.resolve(lemma, object=obj, context=context)
-        if not x.ok:
-            return Resolution(CallStatus.ERROR, lemma, error=x.error)
-        params = tuple(Param(p.name, str(p.value), p.numeric, p.unit, p.source) for p in x.parameters)
-        return Resolution(CallStatus.OK, x.verb, x.action_core, x.action_group, x.match_kind, float(x.score),
-                          params, tuple(x.prior_tasks), x.explanation)
+        return Resolution.of_reasoner(r.resolve(lemma, object=obj, context=context), lemma)
     return resolve
 
 

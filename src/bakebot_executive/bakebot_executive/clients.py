@@ -137,7 +137,7 @@ class RosReasonerClient:
             return Resolution(CallStatus.ERROR, verb=r.verb or verb, match_kind='none', error=r.error)
         return Resolution(CallStatus.OK, r.verb or verb, r.action_core, r.action_group, r.match_kind or 'none',
                           float(r.score), tuple(param_from_msg(p) for p in r.parameters),
-                          tuple(r.prior_tasks), r.explanation)
+                          tuple(r.prior_tasks), r.explanation, non_action=r.non_action)
 
 
 class RosBridgeClient:

@@ -26,6 +26,9 @@ from .primitives import (BakingPrimitive, CUT_FAMILY, FIXED_OBJECTS, HUMAN, Para
 ROBOT = 'robot'
 MISE_EN_PLACE = 'mise_en_place'
 INGREDIENT_PRIMITIVES = ('pour', 'sprinkle', 'drain', 'peel', 'core') + CUT_FAMILY
+#: primitives that are no motion, and the AKG class of the non-action verbs they carry out: "let stand
+#: 10 minutes" has no action core, and the AKG says why (waiting), so the robot waits rather than a person
+NON_ACTION_PRIMITIVES = {'wait': 'Waiting'}
 
 
 @dataclass(frozen=True)
@@ -229,7 +232,7 @@ def assemble(plan: Mapping[str, Any], parsed: Mapping[str, Any] | None = None,
             elif name in cfg.unsupported:
                 reason = f"the bridge does not support '{name}'"
             elif cfg.human_on_akg_none and res is not None and res.status is CallStatus.OK \
-                    and res.match_kind == 'none':
+                    and res.match_kind == 'none' and not (res.non_action and NON_ACTION_PRIMITIVES.get(name) == res.non_action):
                 reason = f"the AKG has no action core for the verb '{lemma}'"
             kind = HUMAN if reason else ROBOT
             instruction = str(args.get('instruction') or text)

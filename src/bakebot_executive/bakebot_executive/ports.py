@@ -38,11 +38,22 @@ class Resolution:
     prior_tasks: tuple[str, ...] = ()
     explanation: str = ''
     error: str = ''
+    non_action: str = ''     # the AKG's class of a verb that is no robot action ('Waiting'), else ''
 
     @property
     def matched(self) -> bool:
         """True when the AKG knows an action core for the verb."""
         return self.status is CallStatus.OK and self.match_kind != 'none' and bool(self.action_core)
+
+    @classmethod
+    def of_reasoner(cls, x: Any, verb: str = '') -> 'Resolution':
+        """The Resolution of an in-process ``akg_reasoner.Resolution`` (what the service would answer)."""
+        from .primitives import Param
+        if not x.ok:
+            return cls(CallStatus.ERROR, verb or x.verb, error=x.error)
+        params = tuple(Param(p.name, str(p.value), p.numeric, p.unit, p.source) for p in x.parameters)
+        return cls(CallStatus.OK, x.verb, x.action_core, x.action_group, x.match_kind, float(x.score),
+                   params, tuple(x.prior_tasks), x.explanation, non_action=x.non_action)
 
 
 @dataclass(frozen=True)

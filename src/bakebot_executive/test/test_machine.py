@@ -53,6 +53,24 @@ def test_human_steps_for_missing_primitives_unknown_verbs_and_unsupported():
     assert b.steps[3].kind == 'robot'
 
 
+def test_a_wait_on_a_waiting_verb_is_the_robots_and_on_an_unknown_verb_a_persons():
+    """'Let stand 10 minutes': the AKG has no core for 'stand' but knows it as waiting (RISeC batch runs asked a
+    person to wait); a wait the plan gives an unknown verb, or a waiting verb under a motion, stays a person's."""
+    plan = {'sentences': [{'index': 0, 'text': 'Let stand 10 minutes. Blorp for 5 minutes. Stand the bowl.',
+                           'actions': [{'primitive': 'wait', 'args': {'duration_s': 600.0}, 'verb_index': 0},
+                                       {'primitive': 'wait', 'args': {'duration_s': 300.0}, 'verb_index': 1},
+                                       {'primitive': 'mix', 'args': {}, 'verb_index': 2}]}]}
+    parsed = {'verbs': [{'index': 0, 'lemma': 'stand'}, {'index': 1, 'lemma': 'blorp'}, {'index': 2, 'lemma': 'stand'}]}
+    res = {0: Resolution(CallStatus.OK, 'stand', match_kind='none', non_action='Waiting'),
+           1: Resolution(CallStatus.OK, 'blorp', match_kind='none'),
+           2: Resolution(CallStatus.OK, 'stand', match_kind='none', non_action='Waiting')}
+    a = assemble(plan, parsed, res)
+    assert [(s.primitive, s.kind) for s in a.steps] == [('wait', 'robot'), ('wait', 'human'), ('mix', 'human')]
+    assert "no action core for the verb 'blorp'" in a.steps[1].reason
+    keeping = {0: Resolution(CallStatus.OK, 'keep', match_kind='none', non_action='Keeping')}
+    assert assemble({'sentences': plan['sentences'][:1]}, parsed, keeping).steps[0].kind == 'human'
+
+
 def test_recipe_numbers_come_from_parsed_arguments():
     plan = {'sentences': [{'index': 0, 'text': 'Bake 20 minutes at 200 C.',
                            'actions': [{'primitive': 'bake', 'args': {}, 'verb_index': 0}]}]}
