@@ -4,9 +4,6 @@
 SHELL := /bin/bash
 .DEFAULT_GOAL := demo
 PYTEST_ARGS ?=
-# two pytest workers (the CI runner's two cores); a test file stays on one worker. PYTEST_WORKERS=0 runs in one process
-PYTEST_WORKERS ?= 2
-XDIST = $(if $(filter 0,$(PYTEST_WORKERS)),,-n $(PYTEST_WORKERS) --dist loadfile)
 
 .PHONY: setup demo test test-unit test-integration clean
 
@@ -17,13 +14,13 @@ demo: setup
 	@source env.sh && bakebot-demo $(DEMO_ARGS)
 
 test: setup
-	@source env.sh && python -m pytest $(XDIST) $(PYTEST_ARGS)
+	@source env.sh && python -m pytest $(PYTEST_ARGS)
 
 test-unit: setup
-	@source env.sh && python -m pytest $(XDIST) -m "not integration" $(PYTEST_ARGS)
+	@source env.sh && python -m pytest -m "not integration" $(PYTEST_ARGS)
 
 test-integration: setup
-	@source env.sh && python -m pytest $(XDIST) -m integration $(PYTEST_ARGS)
+	@source env.sh && python -m pytest -m integration $(PYTEST_ARGS)
 
 clean:
 	rm -rf ros2_ws/build ros2_ws/install ros2_ws/log ros2_ws/build.log .setup-stamps
