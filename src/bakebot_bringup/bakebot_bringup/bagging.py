@@ -92,6 +92,7 @@ class McapBag:
         self._flush_period_s = flush_period_s
         self._last_flush = time.monotonic()
         self.counts: dict[str, int] = {}
+        self.flushed_messages = 0   # messages on disk as of the last flush (what a SIGKILL cannot lose)
 
     def write(self, msg: BufferedMessage, qos: list[Qos] | None = None) -> None:
         """Append one serialized message; `qos` (its publishers' offered profiles) is used for a new topic."""
@@ -119,6 +120,7 @@ class McapBag:
         bio = getattr(storage, 'bio', None)
         if bio is not None:
             bio.flush()
+        self.flushed_messages = sum(self.counts.values())
 
     def set_custom_data(self, key: str, value: str) -> None:
         """A key of metadata.yaml's custom_data (written at close)."""

@@ -69,7 +69,9 @@ def test_safe_bag_name_has_no_path_separators():
 
 
 def test_a_sigkilled_writer_is_recovered_by_reindex(tmp_path):
-    """The writer flushes every 0.2 s; after SIGKILL reindex keeps all but the last unflushed period."""
+    """The writer flushes every 0.2 s; after SIGKILL reindex keeps every message up to the last flush (counted
+    by the writer itself: a share of the messages written failed on a loaded machine, where the unflushed tail
+    is a larger part of a 2 s run)."""
     bag_dir = tmp_path / 'killed'
     writer = textwrap.dedent(f"""
         import sys, time
@@ -85,19 +87,23 @@ def test_a_sigkilled_writer_is_recovered_by_reindex(tmp_path):
             data = bytes(ts.serialize_cdr(cls(data=f'msg {{i}}'), 'std_msgs/msg/String'))
             bag.write(BufferedMessage('/recipe/text', 'std_msgs/msg/String', 1_000_000 + i, data))
             i += 1
-            print(i, flush=True)
+            print(i, bag.flushed_messages, flush=True)
             time.sleep(0.002)
     """)
     proc = subprocess.Popen([sys.executable, '-c', writer], stdout=subprocess.PIPE, text=True)
-    time.sleep(2.0)
+    first = proc.stdout.readline()   # the writer is up and writing (its imports can take seconds under load)
+    assert first.strip(), 'the writer printed nothing'
+    time.sleep(1.5)
     proc.kill()
     out, _ = proc.communicate()
-    written = int(out.split()[-1])
+    lines = [ln.split() for ln in (first + out).splitlines() if len(ln.split()) == 2]
+    written, flushed = int(lines[-1][0]), int(lines[-1][1])
+    assert flushed > 0, 'no flush in 1.5 s of writing'
     assert not (bag_dir / 'metadata.yaml').exists()
     with pytest.raises(Exception):
         summarize(bag_dir)
     result = reindex(bag_dir)
-    assert result['messages_recovered'] >= written * 0.6
+    assert flushed <= result['messages_recovered'] <= written + 1
     summary = summarize(bag_dir)
     assert summary.topics['/recipe/text']['count'] == result['messages_recovered']
     assert count_with_mcap(bag_dir)['/recipe/text'] == result['messages_recovered']
