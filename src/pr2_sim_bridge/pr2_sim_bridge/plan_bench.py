@@ -58,6 +58,28 @@ def bridge_goals(plan) -> list[tuple[str, str, str, dict]]:
     return goals
 
 
+class PhaseClock:
+    """Wall time and physics steps per motion phase, the waits inside a phase left out.
+
+    ``switch(name)`` closes the running phase and opens ``name`` (None: no phase runs); ``now``, ``steps``
+    and ``wait_wall`` read the wall clock, the world's physics step count and the wall time spent in waits so
+    far (injectable, so the accounting is tested with a fake clock).
+    """
+
+    def __init__(self, steps, wait_wall, now=time.perf_counter) -> None:
+        self._steps, self._wait_wall, self._now = steps, wait_wall, now
+        self.phases: dict[str, dict] = {}    # '<primitive>/<motion>' -> {'wall_s', 'physics_steps'}
+        self._name: str | None = None
+        self._t = self._n = self._w = 0.0
+
+    def switch(self, name: str | None = None) -> None:
+        if self._name is not None:
+            ph = self.phases.setdefault(self._name, {'wall_s': 0.0, 'physics_steps': 0})
+            ph['wall_s'] += self._now() - self._t - (self._wait_wall() - self._w)
+            ph['physics_steps'] += self._steps() - self._n
+        self._name, self._t, self._n, self._w = name, self._now(), self._steps(), self._wait_wall()
+
+
 def run_recipe(ref: str, inferencer, senses, log=print, mixing: dict | None = None,
                until_last_mix: bool = False, physics_everywhere: bool = False) -> dict:
     """Plan one recipe and run it in a fresh world; the split real-time factors. ``mixing`` overrides
@@ -90,25 +112,17 @@ def run_recipe(ref: str, inferencer, senses, log=print, mixing: dict | None = No
         waits['cpu'] += time.process_time() - c
     world.advance_clock = timed_advance
     steps = []
-    phases: dict[str, dict] = {}     # '<primitive>/<motion>' -> wall s, physics steps (waits left out)
-    mark = {'name': None, 't': 0.0, 'steps': 0, 'wait': 0.0}
-
-    def close_phase(name_next=None):
-        if mark['name'] is not None:
-            ph = phases.setdefault(mark['name'], {'wall_s': 0.0, 'physics_steps': 0})
-            ph['wall_s'] += time.perf_counter() - mark['t'] - (waits['wall'] - mark['wait'])
-            ph['physics_steps'] += world.physics_steps - mark['steps']
-        mark.update(name=name_next, t=time.perf_counter(), steps=world.physics_steps, wait=waits['wall'])
+    clock = PhaseClock(lambda: world.physics_steps, lambda: waits['wall'])
     try:
         t_all, c_all = time.perf_counter(), time.process_time()
         sim0 = world.sim_time
         for prim, target, dest, params in goals:
             t = time.perf_counter()
             s = world.sim_time
-            close_phase(prim)
+            clock.switch(prim)
             r = prims.run(prim, target, dest, params,
-                          feedback=lambda i, n, motion, detail, prim=prim: close_phase(f'{prim}/{motion}'))
-            close_phase()
+                          feedback=lambda i, n, motion, detail, prim=prim: clock.switch(f'{prim}/{motion}'))
+            clock.switch()
             steps.append({'primitive': prim, 'target': target, 'outcome': r.outcome, 'sim_s': world.sim_time - s,
                           'wall_s': time.perf_counter() - t, 'detail': r.detail or r.failure_reason,
                           'data': {k: v for k, v in r.data.items() if k.startswith('mixing_')
@@ -129,7 +143,7 @@ def run_recipe(ref: str, inferencer, senses, log=print, mixing: dict | None = No
             'wait_sim_s': waits['sim'], 'wait_wall_s': waits['wall'],
             'wait_rtf': waits['sim'] / max(waits['wall'], 1e-9),
             'pour_transfer': prims.metrics['pour_transfer'], 'mix_containment': prims.metrics['mix_containment'],
-            'phases': phases}
+            'phases': clock.phases}
 
 
 def run_rtf(args) -> dict:

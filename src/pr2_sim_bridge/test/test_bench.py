@@ -116,6 +116,23 @@ def test_sim_delegates_to_sim_bench(monkeypatch, capsys):
     assert _last_json(capsys)['real_time_factor'] == 10.0
 
 
+def test_rtf_phases_count_wall_time_and_steps_and_leave_the_waits_out():
+    from pr2_sim_bridge.plan_bench import PhaseClock
+    t, steps, wait = [0.0], [0], [0.0]
+    clock = PhaseClock(lambda: steps[0], lambda: wait[0], now=lambda: t[0])
+    clock.switch('pour/tilt')
+    t[0], steps[0] = 2.0, 100
+    clock.switch('pour/shake')
+    t[0], steps[0], wait[0] = 10.0, 150, 5.0      # a 5 s wait (no steps) inside the shake
+    clock.switch(None)
+    t[0] = 50.0                                    # between primitives: no phase runs
+    clock.switch('pour/tilt')
+    t[0], steps[0] = 51.5, 180
+    clock.switch()
+    assert clock.phases == {'pour/tilt': {'wall_s': pytest.approx(3.5), 'physics_steps': 130},
+                            'pour/shake': {'wall_s': pytest.approx(3.0), 'physics_steps': 50}}
+
+
 def test_rtf_baseline_ratio_is_ours_over_the_baseline():
     from pr2_sim_bridge.plan_bench import baseline_ratios
 
