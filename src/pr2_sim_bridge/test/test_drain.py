@@ -1,0 +1,50 @@
+"""Draining keeps the food for later: its bowl is tipped over the bin and set back, nothing reaches the mixing
+bowl (a RISeC batch run's "Boil cabbage leaves 2 minutes; drain." poured the water into the dish, and the
+executive flagged it as a deviation from the plan)."""
+import pytest
+
+from pr2_sim_bridge.primitives import Primitives
+from pr2_sim_bridge.world import World
+
+
+@pytest.fixture(scope='module')
+def prims():
+    w = World()
+    yield Primitives(w)
+    w.close()
+
+
+def test_a_drained_food_stays_in_its_bowl_on_the_table_and_a_drained_liquid_goes_to_the_bin(prims):
+    w = prims.w
+    r = prims.run('mise_en_place', '', '', {'ingredients': ['beans', 'water', 'sugar'],
+                                            'consistency_beans': 'powder', 'consistency_water': 'liquid'})
+    assert r.success, r.failure_reason
+    n0 = {name: sum(w.contents(name).values()) for name in ('beans', 'water', 'sugar')}
+    n_beans, n_water = n0['beans'], n0['water']
+    slot = list(w.objects['beans'].geometry['home_xy'])
+
+    r = prims.run('drain', 'beans', '', {})
+    assert r.success, r.failure_reason
+    assert w.contents('beans') == {'beans': n_beans} and w.objects['beans'].holder == 'table'
+    x, y = w.pose('beans')[0][:2]
+    assert abs(x - slot[0]) < 0.03 and abs(y - slot[1]) < 0.03           # back on its slot
+    assert w.contents('mixing_bowl') == {}
+    assert r.data['kept'] == 1.0 and not r.data['liquid']
+    for other in ('water', 'sugar'):   # carried back high, not swept across the table from the bin
+        x, y = w.pose(other)[0][:2]
+        home = w.objects[other].geometry['home_xy']
+        assert abs(x - home[0]) < 0.02 and abs(y - home[1]) < 0.02, (other, x, y)
+        assert sum(w.contents(other).values()) == n0[other]
+
+    r = prims.run('drain', 'water', '', {})
+    assert r.success, r.failure_reason
+    assert sum(w.contents('water').values()) <= 0.1 * n_water and r.data['liquid']
+    assert w.contents('mixing_bowl') == {}
+
+    # the drained beans are still there to be poured in, as the plan has it
+    r = prims.run('pour', 'beans', 'mixing_bowl', {})
+    assert r.success, r.failure_reason
+    assert w.contents('mixing_bowl').get('beans', 0) >= 0.9 * n_beans
+
+    r = prims.run('drain', 'sugar', 'mixing_bowl', {})
+    assert not r.success and 'into the bin' in r.failure_reason
