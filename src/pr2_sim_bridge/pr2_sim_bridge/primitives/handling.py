@@ -8,6 +8,7 @@ import numpy as np
 
 from .. import perception as P
 from ..motion import quat_from_axes, quat_matrix
+from ..scene import CONTAINER_KINDS
 from .base import CLOCK, CLOCK_DIR, Canceled, PrimitivesBase, StepFailed
 
 
@@ -179,6 +180,15 @@ class Handling(PrimitivesBase):
         self._ok(self.m.move_cartesian(arm, above - [0, 0, 0.04], quat), f'carry {tool} to its stand')
         self._ok(self.m.move_cartesian(arm, above - [0, 0, 0.04 + 0.11], quat, step_m=0.01), f'lower {tool}')
         self.release(arm, retreat=[0, 0, 0.08])
+
+    def _clear_of_the_table_z(self, held: str) -> float:
+        """Tool height at which a bowl held by its rim passes over every container on the table: a sideways
+        drive lower than that (from over the cookie sheet to the bin) swept the mixing bowl off its slot."""
+        top = self.w.cfg['table']['height_m']
+        tallest = max((o.geometry.get('height', 0.0) + o.geometry.get('flange_thickness', 0.0)
+                       for o in self.w.objects.values()
+                       if o.name != held and o.holder == 'table' and o.kind in CONTAINER_KINDS), default=0.0)
+        return top + tallest + self.s.carry_clearance_m + self.w.objects[held].geometry['height']
 
     def _tilt(self, arm: str, angle: float, duration: float) -> None:
         q = self.m.arm_q(arm)

@@ -62,9 +62,10 @@ class PourPrimitives(Handling):
             - mouth * self.s.pour_aim_offset_m
         tp, tq = self.w.tool_pose(arm)
         up = tp.copy()
-        up[2] = max(up[2], over[2])
+        side_step = abs(over[1] - self.w.base_xy[1]) > 0.3   # far to the side: step over with the base
+        up[2] = max(up[2], over[2], self._clear_of_the_table_z(target) if side_step else 0.0)
         self._ok(self.m.move_cartesian(arm, up, tq), 'carry upright (rise)')
-        if abs(over[1] - self.w.base_xy[1]) > 0.3:   # far to the side: step over with the base
+        if side_step:
             self._carry_base(arm, over[1])
         self._ok(self.m.move_cartesian(arm, over, tq), 'carry upright')
         tilt = math.pi / 2 + angle
@@ -103,7 +104,8 @@ class PourPrimitives(Handling):
         u, rg = self._rim_offset(arm, name)
         tp, tq = self.w.tool_pose(arm)
         drop = np.array([bp[0], bp[1], b.geometry['top_z'] + 0.12 + g['height']]) + u * rg
-        self._ok(self.m.move_cartesian(arm, [tp[0], tp[1], max(tp[2], drop[2])], tq), 'rise')
+        rise = max(tp[2], drop[2], self._clear_of_the_table_z(name))
+        self._ok(self.m.move_cartesian(arm, [tp[0], tp[1], rise], tq), 'rise')
         self._carry_base(arm, drop[1])
         r = self.m.move_cartesian(arm, drop, tq, step_m=0.03)
         if not r.ok:   # bin out of reach from here: put the bowl back on its slot instead
@@ -130,8 +132,8 @@ class PourPrimitives(Handling):
         tp, tq = self.w.tool_pose(arm)
         home = np.array(g['home_xy'] + [self.w.cfg['table']['height_m'] + g['height'] + 0.01]) + u * rg
         # carried back high: from over the bin (below the table top) a sideways drive swept the table's bowls
-        self._ok(self.m.move_cartesian(arm, [tp[0], tp[1], max(tp[2], home[2] + self.s.lift_height_m)], tq),
-                 f'rise with {name}')
+        rise = max(tp[2], home[2] + self.s.lift_height_m, self._clear_of_the_table_z(name))
+        self._ok(self.m.move_cartesian(arm, [tp[0], tp[1], rise], tq), f'rise with {name}')
         self._carry_base(arm, g['home_xy'][1] + u[1] * rg)
         self._ok(self.m.move_cartesian(arm, home + [0, 0, 0.05], tq), f'carry {name} back to its slot')
         self._ok(self.m.move_cartesian(arm, home, tq), f'set down {name}')
@@ -190,7 +192,8 @@ class PourPrimitives(Handling):
         over = np.array([bp[0], bp[1], b.geometry['top_z'] + self.s.carry_clearance_m + 0.12
                          + src.geometry['height']]) + u * rg
         tp, tq = self.w.tool_pose(arm)
-        self._ok(self.m.move_cartesian(arm, [tp[0], tp[1], max(tp[2], over[2])], tq), 'rise')
+        self._ok(self.m.move_cartesian(arm, [tp[0], tp[1], max(tp[2], over[2], self._clear_of_the_table_z(target))],
+                                       tq), 'rise')
         self._carry_base(arm, over[1])
         self._ok(self.m.move_cartesian(arm, over, tq, step_m=0.03), 'carry over the bin')
         tilt = math.pi / 2 + angle if liquid else DRAIN_TILT_RAD

@@ -1,6 +1,9 @@
-"""Draining keeps the food for later: its bowl is tipped over the bin and set back, nothing reaches the mixing
-bowl (a RISeC batch run's "Boil cabbage leaves 2 minutes; drain." poured the water into the dish, and the
-executive flagged it as a deviation from the plan)."""
+"""Bowls carried across the table leave the others where they are, and draining keeps the food for later.
+
+Both from RISeC batch runs the executive flagged as deviations from the plan: "Boil cabbage leaves 2 minutes;
+drain." poured the water into the dish; and a salt bowl carried from over the cookie sheet to the bin, at the
+sheet's low pouring height, swept the full mixing bowl 19 cm off its slot (its resting grains left behind), so
+the next scrape found the bowl "empty" and skipped."""
 import pytest
 
 from pr2_sim_bridge.primitives import Primitives
@@ -48,3 +51,20 @@ def test_a_drained_food_stays_in_its_bowl_on_the_table_and_a_drained_liquid_goes
 
     r = prims.run('drain', 'sugar', 'mixing_bowl', {})
     assert not r.success and 'into the bin' in r.failure_reason
+
+
+def test_a_bowl_carried_from_the_sheet_to_the_bin_passes_over_the_full_mixing_bowl(prims):
+    w = prims.w
+    r = prims.run('mise_en_place', '', '', {'ingredients': ['flour', 'salt', 'carrots']})
+    assert r.success, r.failure_reason
+    for args in (('pour', 'carrots', 'mixing_bowl'), ('scrape', 'mixing_bowl', 'cookie_sheet'),
+                 ('pour', 'flour', 'mixing_bowl')):
+        r = prims.run(*args, {})
+        assert r.success, (args, r.failure_reason)
+    n_flour = w.contents('mixing_bowl')['flour']
+    r = prims.run('sprinkle', 'salt', 'cookie_sheet', {})
+    assert r.success, r.failure_reason
+    x, y = w.pose('mixing_bowl')[0][:2]
+    home = w.objects['mixing_bowl'].geometry['home_xy']
+    assert abs(x - home[0]) < 0.02 and abs(y - home[1]) < 0.02, (x, y)
+    assert w.contents('mixing_bowl') == {'flour': n_flour}
