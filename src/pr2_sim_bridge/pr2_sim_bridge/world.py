@@ -359,6 +359,24 @@ class World(Scene):
                     p.resetBasePositionAndOrientation(pt.body, (cpos + rot @ pt.local).tolist(), [0, 0, 0, 1],
                                                       physicsClientId=self.client)
 
+    def follow_resting_grains(self, max_tilt_rad: float = 0.6) -> list[str]:
+        """Resting grains go where their container went; returns the containers that spilled theirs.
+
+        Dormant grains are visual bodies that touch nothing: a bowl pushed across the table (by an arm, or a
+        bowl set down against it) left them floating where it had stood, and the world said it was empty. Now
+        they follow it, and a container tipped past ``max_tilt_rad`` spills them: they wake and fall.
+        """
+        with self.lock:
+            holders = {pt.container for pt in self.particles
+                       if not pt.active and pt.container in self.objects}
+            spilled = [c for c in sorted(holders) if self._container_frame(c)[1][2, 2] < math.cos(max_tilt_rad)]
+        for c in spilled:
+            self.wake(c)
+        if spilled:
+            self.step(int(1.0 / self.dt))
+        self.move_dormant(sorted(holders - set(spilled)))
+        return spilled
+
     def set_batter_dynamics(self, pt: Particle) -> None:
         """Give an active particle the sticky dynamics of batter."""
         pc = self.cfg['particles']

@@ -4,6 +4,7 @@ Both from RISeC batch runs the executive flagged as deviations from the plan: "B
 drain." poured the water into the dish; and a salt bowl carried from over the cookie sheet to the bin, at the
 sheet's low pouring height, swept the full mixing bowl 19 cm off its slot (its resting grains left behind), so
 the next scrape found the bowl "empty" and skipped."""
+import numpy as np
 import pytest
 
 from pr2_sim_bridge.primitives import Primitives
@@ -68,3 +69,26 @@ def test_a_bowl_carried_from_the_sheet_to_the_bin_passes_over_the_full_mixing_bo
     home = w.objects['mixing_bowl'].geometry['home_xy']
     assert abs(x - home[0]) < 0.02 and abs(y - home[1]) < 0.02, (x, y)
     assert w.contents('mixing_bowl') == {'flour': n_flour}
+
+
+def test_resting_grains_follow_a_pushed_bowl_and_spill_from_a_tipped_one(prims):
+    import pybullet as p
+    w = prims.w
+    r = prims.run('mise_en_place', '', '', {'ingredients': ['flour', 'sugar']})
+    assert r.success, r.failure_reason
+    n = {name: sum(w.contents(name).values()) for name in ('flour', 'sugar')}
+    pos, orn = w.pose('flour')
+    p.resetBasePositionAndOrientation(w.objects['flour'].body, [pos[0] + 0.08, pos[1], pos[2]], orn,
+                                      physicsClientId=w.client)   # pushed along the table
+    assert prims.run('wait', '', '', {'duration': 1.0}).success   # any primitive tidies up after itself
+    assert sum(w.contents('flour').values()) == n['flour']
+    pos, _ = w.pose('sugar')
+    p.resetBasePositionAndOrientation(w.objects['sugar'].body, [pos[0], pos[1], pos[2] + 0.05],
+                                      p.getQuaternionFromEuler([1.57, 0, 0]), physicsClientId=w.client)  # knocked over
+    floating = w.particle_positions('sugar')[1]
+    assert w.follow_resting_grains() == ['sugar']            # what the tidying after a primitive does ...
+    w.sleep()                                                # ... before the grains rest again
+    grains, now = w.particle_positions('sugar')
+    assert all(not pt.active for pt in grains)               # spilled, fallen, and resting again
+    assert np.linalg.norm(now - floating, axis=1).min() > 0.01   # none left floating where the bowl was
+    assert sum(w.contents('flour').values()) == n['flour']

@@ -167,7 +167,8 @@ class PrimitivesBase:
                 pass
 
     def _tidy(self) -> None:
-        """After a primitive: dormant particles (cheap stepping)."""
+        """After a primitive: resting grains where their containers are, then dormant (cheap stepping)."""
+        self.w.follow_resting_grains()
         self.w.sleep()
 
     # ================================================================== helpers
