@@ -238,6 +238,24 @@ def match_layout(clusters: list[Cluster], expected: dict[str, np.ndarray],
     return out
 
 
+def find_displaced(clusters: list[Cluster], taken: list[Cluster], others_xy: list, footprint_radius: float,
+                   top_z: float, gate_m: float = 0.08, tol_m: float = 0.02) -> Cluster | None:
+    """The one cluster that can be an object pushed away from where it was expected, or None.
+
+    A candidate is a cluster no asked-for object took, no other object is expected at (within ``gate_m``), and
+    of the object's footprint radius and top height (within ``tol_m``). Only a unique candidate is returned:
+    two of them (two bowls of one size, pushed) are not told apart.
+    """
+    ids = {id(c) for c in taken}
+    cands = [c for c in clusters
+             if id(c) not in ids
+             and all(np.linalg.norm(c.centre_xy - np.asarray(o)[:2]) > gate_m for o in others_xy)
+             and abs(max(c.extent_max[0] - c.extent_min[0], c.extent_max[1] - c.extent_min[1]) / 2
+                     - footprint_radius) <= tol_m
+             and abs(c.top_z - top_z) <= tol_m]
+    return cands[0] if len(cands) == 1 else None
+
+
 def refine_round(points: np.ndarray, guess_xy, outer_radius: float, rim_z: float,
                  band: float = 0.008) -> tuple[np.ndarray, float, int]:
     """Bowl centre from its rim: circle fit on the points near the known rim height around a guess.

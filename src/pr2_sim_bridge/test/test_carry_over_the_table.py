@@ -92,3 +92,22 @@ def test_resting_grains_follow_a_pushed_bowl_and_spill_from_a_tipped_one(prims):
     assert all(not pt.active for pt in grains)               # spilled, fallen, and resting again
     assert np.linalg.norm(now - floating, axis=1).min() > 0.01   # none left floating where the bowl was
     assert sum(w.contents('flour').values()) == n['flour']
+
+
+def test_a_bowl_pushed_off_its_place_is_found_where_it_is(prims):
+    import pybullet as p
+    w = prims.w
+    r = prims.run('mise_en_place', '', '', {'ingredients': ['flour', 'sugar']})
+    assert r.success, r.failure_reason
+    w.objects['mixing_bowl'].perceived_pose = None            # expected at its slot
+    pos, orn = w.pose('mixing_bowl')
+    moved = [pos[0] + 0.09, pos[1] + 0.05, pos[2]]             # 10 cm: past the 8 cm gate of the layout match
+    p.resetBasePositionAndOrientation(w.objects['mixing_bowl'].body, moved, orn, physicsClientId=w.client)
+    w.step(60)
+    errors = prims.perceive(['mixing_bowl'])
+    assert errors['mixing_bowl'] < 0.01, errors
+    assert np.linalg.norm(np.array(w.objects['mixing_bowl'].perceived_pose[0][:2]) - moved[:2]) < 0.015
+    w.objects['mixing_bowl'].perceived_pose = None
+    w.objects['flour'].perceived_pose = None
+    errors = prims.perceive(['mixing_bowl', 'flour'])          # beside a bowl that is where it should be
+    assert max(errors.values()) < 0.01, errors

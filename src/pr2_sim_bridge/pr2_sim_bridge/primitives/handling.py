@@ -65,13 +65,34 @@ class Handling(PrimitivesBase):
             except ValueError as exc:
                 raise StepFailed(f"perception: '{n}' not found on the table ({exc})") from exc
             if c is None and np.linalg.norm(xy - exp[n]) > self.s.perception_gate_m:
-                raise StepFailed(f"perception: '{n}' not found near its expected place")
+                xy = self._displaced(n, seg, matched, names)
+                if xy is None:
+                    raise StepFailed(f"perception: '{n}' not found near its expected place")
             pos = np.array([xy[0], xy[1], seg.table_z])
             obj.perceived_pose = (pos.tolist(), [0.0, 0.0, 0.0, 1.0])
             gt, _ = w.pose(n)
             errors[n] = float(np.linalg.norm(gt[:2] - xy))
             self.perception_errors[n] = errors[n]
         return errors
+
+    def _displaced(self, name: str, seg, matched: dict, names: list[str]):
+        """Where a bowl pushed off its expected place is now (a unique unexplained cluster of its size), or None."""
+        obj = self.w.objects[name]
+        if obj.kind not in ('ingredient_bowl', 'mixing_bowl'):
+            return None
+        g = obj.geometry
+        others = [np.array(o.perceived_pose[0][:2] if o.perceived_pose else o.geometry['home_xy'])
+                  for o in self.w.objects.values()
+                  if o.name != name and o.holder == 'table' and 'home_xy' in o.geometry]
+        c = P.find_displaced(seg.clusters, list(matched.values()), others, g['outer_radius'],
+                             seg.table_z + g['height'] + g.get('flange_thickness', 0.0), self.s.perception_gate_m)
+        if c is None:
+            return None
+        try:
+            xy, _, _ = P.refine_round(seg.points, c.centre_xy, g['outer_radius'], seg.table_z + g['height'])
+        except ValueError:
+            return None
+        return xy
 
     def _perceived(self, name: str) -> np.ndarray:
         obj = self.w.objects[name]
