@@ -208,7 +208,6 @@ class PourPrimitives(Handling):
         if liquid:
             self.w.step(int(0.5 / self.w.dt))
             self.w.sleep()
-        if liquid:
             n1 = sum(self.w.contents(target).values())
             self._step('discard_bowl', 'into the bin')
             self._discard(arm, target, clock)
